@@ -1,0 +1,46 @@
+# rotorsim: real-time helicopter flight-dynamics engine (see README.md, ../shared/DESIGN.md).
+cmake_minimum_required(VERSION 3.25)
+project(rotorsim VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Real-time hingeless-rotor helicopter flight dynamics")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ROTORSIM_BUILD_TESTS "Build the ctest suite and benchmarks" ON)
+option(ROTORSIM_WERROR "Treat warnings in project code as errors" ON)
+
+include(GNUInstallDirs)
+include(cmake/Dependencies.cmake)
+include(cmake/Warnings.cmake)
+
+# The engine library: every module under src/ adds its sources to this one target.
+add_library(rotorsim SHARED)
+add_library(rotorsim::rotorsim ALIAS rotorsim)
+target_include_directories(rotorsim PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(rotorsim PUBLIC Eigen3::Eigen
+  PRIVATE yaml-cpp fmt::fmt assimp::assimp lcmtypes
+          SUNDIALS::kinsol SUNDIALS::cvode SUNDIALS::nvecserial
+          SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+rotorsim_warnings(rotorsim)
+set_target_properties(rotorsim PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/rotorsim/version.hpp @ONLY)
+
+add_subdirectory(src)
+add_subdirectory(apps)
+if(ROTORSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/Install.cmake)

@@ -1,0 +1,21 @@
+# Installable package: find_package(rotorsim) gives rotorsim::rotorsim (headers + shared library).
+include(CMakePackageConfigHelpers)
+install(TARGETS rotorsim EXPORT rotorsimTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/rotorsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/rotorsim/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotorsim)
+install(EXPORT rotorsimTargets NAMESPACE rotorsim::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotorsim)
+configure_package_config_file(cmake/rotorsimConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/rotorsimConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotorsim)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rotorsimConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotorsimConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/rotorsimConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotorsim)
+install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rotorsim/config)

@@ -1,0 +1,267 @@
+// Strict, located YAML reading on top of yaml-cpp (see include/rotorsim/config/config_node.hpp).
+#include "rotorsim/config/config_node.hpp"
+
+#include "rotorsim/config/input_error.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace rotorsim::config {
+
+struct ConfigNode::Impl {
+  YAML::Node node;
+  std::shared_ptr<const std::string> file;
+  std::string path;     // dotted key path; "" for the document root
+  YAML::Mark mark;      // where this node (or, for a missing key, its parent) sits
+  std::shared_ptr<std::vector<ConfigNode::Resolved>> resolved;  // shared by the whole document
+
+  void record(const std::string& value) const { resolved->push_back({path, value}); }
+};
+
+namespace {
+
+std::string scalar_text(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a map";
+  return "nothing";
+}
+
+std::string format_number(double v) { return fmt::format("{:g}", v); }
+
+// yaml-cpp accepts `.inf`, `-.inf`, `.nan` (YAML 1.2 core schema) and ordinary decimals.
+bool parse_double(const YAML::Node& n, double& out) {
+  if (!n.IsScalar()) return false;
+  try {
+    out = n.as<double>();
+    return true;
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+// --- Range ----------------------------------------------------------------------------------------
+bool Range::contains(double v) const {
+  if (std::isnan(v)) return false;
+  if (std::isinf(v) && !allow_infinite) return false;
+  if (min_inclusive ? v < min : v <= min) return false;
+  if (max_inclusive ? v > max : v >= max) return false;
+  return true;
+}
+
+std::string Range::describe() const {
+  const bool lo = std::isfinite(min), hi = std::isfinite(max);
+  std::string s;
+  if (!lo && !hi) s = "a finite number";
+  else if (lo && !hi && min == 0.0 && !min_inclusive) s = "a positive number";
+  else if (lo && !hi && min == 0.0 && min_inclusive) s = "a non-negative number";
+  else if (lo && !hi) s = fmt::format("a number {} {}", min_inclusive ? ">=" : ">", format_number(min));
+  else if (!lo && hi) s = fmt::format("a number {} {}", max_inclusive ? "<=" : "<", format_number(max));
+  else
+    s = fmt::format("a number in {}{}, {}{}", min_inclusive ? "[" : "(", format_number(min),
+                    format_number(max), max_inclusive ? "]" : ")");
+  if (allow_infinite) s += " (or .inf)";
+  return s;
+}
+
+// --- construction -----------------------------------------------------------------------------------
+ConfigNode::ConfigNode(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+ConfigNode::ConfigNode(const ConfigNode& o) : impl_(std::make_unique<Impl>(*o.impl_)) {}
+ConfigNode& ConfigNode::operator=(const ConfigNode& o) {
+  if (this != &o) impl_ = std::make_unique<Impl>(*o.impl_);
+  return *this;
+}
+ConfigNode::ConfigNode(ConfigNode&&) noexcept = default;
+ConfigNode& ConfigNode::operator=(ConfigNode&&) noexcept = default;
+ConfigNode::~ConfigNode() = default;
+
+ConfigNode ConfigNode::load_string(const std::string& text, const std::string& name) {
+  auto impl = std::make_unique<Impl>();
+  impl->file = std::make_shared<const std::string>(name);
+  impl->resolved = std::make_shared<std::vector<ConfigNode::Resolved>>();
+  try {
+    impl->node = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", name, e.mark.line + 1,
+                                 e.mark.column + 1, e.msg));
+  }
+  if (!impl->node.IsMap())
+    throw InputError(fmt::format("{}:1:1: expected a YAML map of sections at the top level, got {}",
+                                 name, scalar_text(impl->node)));
+  impl->mark = impl->node.Mark();
+  return ConfigNode(std::move(impl));
+}
+
+ConfigNode ConfigNode::load_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("{}: cannot open the file (does it exist and is it readable?)", path));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return load_string(ss.str(), path);
+}
+
+// --- structure ------------------------------------------------------------------------------------------
+bool ConfigNode::is_map() const { return impl_->node.IsMap(); }
+bool ConfigNode::is_sequence() const { return impl_->node.IsSequence(); }
+bool ConfigNode::is_scalar() const { return impl_->node.IsScalar(); }
+
+bool ConfigNode::has(std::string_view key) const {
+  return impl_->node.IsMap() && impl_->node[std::string(key)].IsDefined();
+}
+
+std::string ConfigNode::child_path(std::string_view key) const {
+  return impl_->path.empty() ? std::string(key) : impl_->path + "." + std::string(key);
+}
+
+std::optional<ConfigNode> ConfigNode::optional_child(std::string_view key) const {
+  if (!impl_->node.IsMap()) fail(fmt::format("a map containing '{}'", key), scalar_text(impl_->node));
+  const YAML::Node c = impl_->node[std::string(key)];
+  if (!c.IsDefined()) return std::nullopt;
+  auto impl = std::make_unique<Impl>();
+  impl->node = c;
+  impl->file = impl_->file;
+  impl->resolved = impl_->resolved;
+  impl->path = child_path(key);
+  impl->mark = c.Mark().is_null() ? impl_->mark : c.Mark();
+  return ConfigNode(std::move(impl));
+}
+
+ConfigNode ConfigNode::child(std::string_view key) const {
+  auto c = optional_child(key);
+  if (!c) {
+    throw InputError(fmt::format("{}: {}: missing required key (expected '{}' inside {})", location(),
+                                 child_path(key), key,
+                                 impl_->path.empty() ? std::string("the top level") : "'" + impl_->path + "'"));
+  }
+  return *c;
+}
+
+void ConfigNode::expect_keys(std::initializer_list<std::string_view> allowed) const {
+  if (!impl_->node.IsMap()) fail("a map", scalar_text(impl_->node));
+  for (auto it = impl_->node.begin(); it != impl_->node.end(); ++it) {
+    const std::string k = it->first.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;
+    std::string list;
+    for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+    const YAML::Mark m = it->first.Mark();
+    throw InputError(fmt::format("{}:{}:{}: {}: unknown key (expected one of: {})", *impl_->file,
+                                 m.line + 1, m.column + 1, child_path(k), list));
+  }
+}
+
+std::vector<std::string> ConfigNode::keys() const {
+  std::vector<std::string> out;
+  if (!impl_->node.IsMap()) return out;
+  for (auto it = impl_->node.begin(); it != impl_->node.end(); ++it) out.push_back(it->first.Scalar());
+  return out;
+}
+
+std::size_t ConfigNode::size() const { return impl_->node.size(); }
+
+ConfigNode ConfigNode::at(std::size_t i) const {
+  if (!impl_->node.IsSequence()) fail("a list", scalar_text(impl_->node));
+  if (i >= impl_->node.size()) fail(fmt::format("a list of at least {} elements", i + 1));
+  auto impl = std::make_unique<Impl>();
+  impl->node = impl_->node[i];
+  impl->file = impl_->file;
+  impl->resolved = impl_->resolved;
+  impl->path = fmt::format("{}[{}]", impl_->path, i);
+  impl->mark = impl->node.Mark().is_null() ? impl_->mark : impl->node.Mark();
+  return ConfigNode(std::move(impl));
+}
+
+// --- values ------------------------------------------------------------------------------------------------
+double ConfigNode::as_number(Range range) const {
+  double v = 0.0;
+  if (!parse_double(impl_->node, v)) fail(range.describe(), scalar_text(impl_->node));
+  if (!range.contains(v)) fail(range.describe(), format_number(v));
+  impl_->record(format_number(v));
+  return v;
+}
+
+std::string ConfigNode::as_string() const {
+  if (!impl_->node.IsScalar()) fail("a text value", scalar_text(impl_->node));
+  impl_->record(impl_->node.Scalar());
+  return impl_->node.Scalar();
+}
+
+double ConfigNode::number(std::string_view key, Range range) const { return child(key).as_number(range); }
+
+int ConfigNode::integer(std::string_view key, int min, int max) const {
+  const ConfigNode c = child(key);
+  const std::string what = fmt::format("an integer in [{}, {}]", min, max);
+  double v = 0.0;
+  if (!parse_double(c.impl_->node, v) || !std::isfinite(v) || v != std::floor(v))
+    c.fail(what, scalar_text(c.impl_->node));
+  if (v < min || v > max) c.fail(what, format_number(v));
+  c.impl_->record(format_number(v));
+  return static_cast<int>(v);
+}
+
+bool ConfigNode::boolean(std::string_view key) const {
+  const ConfigNode c = child(key);
+  try {
+    if (c.impl_->node.IsScalar()) {
+      const bool b = c.impl_->node.as<bool>();
+      c.impl_->record(b ? "true" : "false");
+      return b;
+    }
+  } catch (const YAML::Exception&) {
+  }
+  c.fail("true or false", scalar_text(c.impl_->node));
+}
+
+std::string ConfigNode::string(std::string_view key) const { return child(key).as_string(); }
+
+std::string ConfigNode::choice(std::string_view key, std::initializer_list<std::string_view> choices) const {
+  const ConfigNode c = child(key);
+  std::string list;
+  for (auto a : choices) list += (list.empty() ? "" : " | ") + std::string(a);
+  if (!c.impl_->node.IsScalar()) c.fail("one of " + list, scalar_text(c.impl_->node));
+  const std::string v = c.impl_->node.Scalar();
+  if (std::find(choices.begin(), choices.end(), v) == choices.end()) c.fail("one of " + list, "'" + v + "'");
+  c.impl_->record(v);
+  return v;
+}
+
+std::vector<double> ConfigNode::numbers(std::string_view key, Range range, std::size_t min_size) const {
+  const ConfigNode c = child(key);
+  if (!c.impl_->node.IsSequence())
+    c.fail(fmt::format("a list of at least {} numbers", min_size), scalar_text(c.impl_->node));
+  if (c.size() < min_size)
+    c.fail(fmt::format("a list of at least {} numbers", min_size), fmt::format("{} elements", c.size()));
+  std::vector<double> out;
+  out.reserve(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) out.push_back(c.at(i).as_number(range));
+  return out;
+}
+
+const std::vector<ConfigNode::Resolved>& ConfigNode::resolved() const { return *impl_->resolved; }
+
+// --- location and errors ---------------------------------------------------------------------------------------
+const std::string& ConfigNode::file() const { return *impl_->file; }
+int ConfigNode::line() const { return impl_->mark.is_null() ? 1 : impl_->mark.line + 1; }
+int ConfigNode::column() const { return impl_->mark.is_null() ? 1 : impl_->mark.column + 1; }
+std::string ConfigNode::key_path() const { return impl_->path.empty() ? std::string("(top level)") : impl_->path; }
+std::string ConfigNode::location() const { return fmt::format("{}:{}:{}", file(), line(), column()); }
+
+void ConfigNode::fail(std::string_view expected, std::string_view got) const {
+  if (got.empty())
+    throw InputError(fmt::format("{}: {}: expected {}", location(), key_path(), expected));
+  throw InputError(fmt::format("{}: {}: expected {}, got {}", location(), key_path(), expected, got));
+}
+
+void ConfigNode::fail_at(std::string_view key, std::string_view expected, std::string_view got) const {
+  if (auto c = optional_child(key)) c->fail(expected, got);
+  throw InputError(fmt::format("{}: {}: expected {}{}{}", location(), child_path(key), expected,
+                               got.empty() ? "" : ", got ", got));
+}
+
+}  // namespace rotorsim::config
