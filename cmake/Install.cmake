@@ -19,3 +19,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotorsimConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/rotorsimConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotorsim)
 install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rotorsim/config)
+install(DIRECTORY tools/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rotorsim/tools FILES_MATCHING PATTERN "*.py")
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/meshes)
+  install(DIRECTORY meshes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rotorsim/meshes)
+endif()

@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # Installs the built engine into a scratch prefix and builds + runs a consumer project against it.
-# Usage: check_install.sh <build-dir> <scratch-dir>
+# Usage: check_install.sh <build-dir> <scratch-dir> [compiler flags of the build, e.g. sanitizers]
 set -euo pipefail
 build=$1
 scratch=$2
+flags=${3:-}
 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$scratch"
 cmake --install "$build" --prefix "$scratch/prefix" >/dev/null
-cmake -S "$here/consumer" -B "$scratch/consumer" -G Ninja -DCMAKE_PREFIX_PATH="$scratch/prefix" >/dev/null
+cmake -S "$here/consumer" -B "$scratch/consumer" -G Ninja -DCMAKE_PREFIX_PATH="$scratch/prefix" \
+      -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" >/dev/null
 cmake --build "$scratch/consumer" >/dev/null
 LD_LIBRARY_PATH="$scratch/prefix/lib:${LD_LIBRARY_PATH:-}" "$scratch/consumer/consumer"
