@@ -1,0 +1,24 @@
+// Start-up assembly of the fuselage flow model from an aircraft configuration: mesh (fuselage_mesh:
+// section) -> checked panels -> source body (direct | neumann) -> rotor-plane operator on the main
+// rotor's disc grid (main_rotor: radius, root cut-out, hub position, shaft tilt, rotation direction).
+#pragma once
+
+#include "rotorsim/config/aircraft_config.hpp"
+#include "rotorsim/config/fuselage_mesh_config.hpp"
+#include "rotorsim/panel/mesh.hpp"
+#include "rotorsim/panel/rotor_plane_operator.hpp"
+
+namespace rotorsim::panel {
+
+struct FuselageFlowModel {
+  RotorPlaneOperator op;     // the only part the run time needs
+  MeshReport mesh_report;
+  std::size_t n_panels = 0;
+  std::size_t setup_bytes = 0;  // peak held during the build (panels + LU for neumann), released after
+};
+
+// Reads the mesh (InputError for bad files) and builds the operator.
+FuselageFlowModel build_fuselage_flow(const config::FuselageMeshConfig& mesh_config,
+                                      const config::MainRotorConfig& rotor);
+
+}  // namespace rotorsim::panel

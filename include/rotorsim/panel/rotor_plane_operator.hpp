@@ -1,0 +1,98 @@
+// The precomputed rotor-plane operator (DESIGN.md "Fuselage flow"): on a grid of disc points (blade
+// radial stations x an azimuth grid, hub axes placed on the body) the fuselage-induced velocity is
+//   v(r_i, psi_k) = G_V v_air + G_omega omega + G_w(chi) w_wake          (body axes, m/s)
+// because the source strengths are linear in the onset (paper eqs 8-12) and the induced velocity is
+// linear in them. Built once at start-up; run-time lookups interpolate in azimuth (and optionally in
+// radius), allocate nothing and cost O(1), independent of the panel count. No panels x points
+// storage is kept after the build.
+#pragma once
+
+#include "rotorsim/panel/source_body.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <vector>
+
+namespace rotorsim::panel {
+
+// Where the disc grid sits and what the wake column covers.
+struct RotorDiscGrid {
+  std::vector<double> radial_stations_m;   // increasing, in (0, rotor_radius_m]
+  int n_azimuth = 72;                      // psi_k = 2 pi k / n_azimuth
+  double rotor_radius_m = 1.0;
+  Eigen::Vector3d hub_position_m = Eigen::Vector3d::Zero();  // body axes
+  double shaft_tilt_forward_rad = 0.0;     // shaft top tilted forward (hub axes = body turned by this)
+  bool counterclockwise_from_above = true; // azimuth measured from aft towards starboard (else port)
+  int n_skew = 19;                         // wake-skew table over [0, 90 deg], uniform
+};
+
+// Body-axes position of the disc point at radius r and blade azimuth psi (0 = aft).
+Eigen::Vector3d disc_point_body(const RotorDiscGrid& grid, double r_m, double psi_rad);
+// Unit vector down the shaft (hub z) in body axes: the direction of the rotor downwash.
+Eigen::Vector3d shaft_down_body(const RotorDiscGrid& grid);
+
+// Panels inside the time-averaged wake column at skew chi (paper §2.4.3): the disc swept along the
+// skewed axis cos(chi) z_hub - sin(chi) x_hub (downstream, aft); only points below the disc plane count.
+// At chi -> 90 deg the column no longer reaches the body and only the free stream remains.
+std::vector<char> wake_covered_panels(const std::vector<Panel>& panels, const RotorDiscGrid& grid, double chi_rad);
+
+// Onset normal velocity of the wake downwash w (m/s, along shaft_down_body) on the covered panels.
+Eigen::VectorXd wake_onset_normal(const std::vector<Panel>& panels, const RotorDiscGrid& grid, double chi_rad,
+                                  double w_wake_m_s);
+
+// What the run-time lookup needs for one frame: the onset and the skew-table bracket.
+struct FuselageOnset {
+  Eigen::Vector3d v_air_body = Eigen::Vector3d::Zero();   // air velocity relative to the body at its origin, m/s
+  Eigen::Vector3d omega_body = Eigen::Vector3d::Zero();   // body angular velocity, rad/s
+  double w_wake_m_s = 0.0;  // time-averaged wake downwash on the covered panels, m/s along the shaft (down)
+  double wake_skew_rad = 0.0;
+  int skew_index = 0;       // set by RotorPlaneOperator::prepare
+  double skew_weight = 0.0;
+  std::array<double, 8> input{};  // set by prepare: v_air, omega, and the downwash split over the skew bracket
+};
+
+class RotorPlaneOperator {
+ public:
+  RotorPlaneOperator() = default;
+  RotorPlaneOperator(const SourceBody& body, const RotorDiscGrid& grid);
+
+  const RotorDiscGrid& grid() const { return grid_; }
+  SourceMethod method() const { return method_; }
+  int n_radial() const { return static_cast<int>(grid_.radial_stations_m.size()); }
+  int n_azimuth() const { return grid_.n_azimuth; }
+
+  // Fills the skew bracket and the input vector of `onset` (skew clamped to [0, 90 deg]); call once per
+  // frame, after changing the onset, before the lookups. No allocation.
+  void prepare(FuselageOnset& onset) const;
+  // Induced velocity (body axes, m/s) at radial station i and any azimuth (periodic linear interpolation).
+  Eigen::Vector3d induced_velocity(const FuselageOnset& onset, int i_radial, double psi_rad) const;
+  // Same at any radius (linear between stations, held outside them) and azimuth.
+  Eigen::Vector3d induced_velocity_at(const FuselageOnset& onset, double r_m, double psi_rad) const;
+  // At a grid node, no interpolation.
+  Eigen::Vector3d induced_velocity_at_node(const FuselageOnset& onset, int i_radial, int i_azimuth) const;
+
+  // The maps at a node (body axes): G_V, G_omega and the wake column G_w at skew-table entry j.
+  Eigen::Matrix3d G_V(int i_radial, int i_azimuth) const;
+  Eigen::Matrix3d G_omega(int i_radial, int i_azimuth) const;
+  Eigen::Vector3d G_w(int i_radial, int i_azimuth, int i_skew) const;
+  double skew_table_rad(int i_skew) const;
+
+  std::size_t memory_bytes() const;
+
+ private:
+  std::size_t index(int i_radial, int i_azimuth) const {
+    return static_cast<std::size_t>(i_azimuth) * grid_.radial_stations_m.size() + static_cast<std::size_t>(i_radial);
+  }
+  const double* wake(int i_skew, std::size_t node_index) const {
+    return &wake_[(static_cast<std::size_t>(i_skew) * n_nodes_ + node_index) * 3];
+  }
+  RotorDiscGrid grid_;
+  SourceMethod method_ = SourceMethod::Direct;
+  std::size_t n_nodes_ = 0;
+  std::vector<double> main_;   // per node: [G_V G_omega], 3 x 6 column-major
+  std::vector<double> wake_;   // per skew entry, per node: G_w (3)
+  double dpsi_ = 0.0, inv_dpsi_ = 0.0, dchi_ = 0.0;
+};
+
+}  // namespace rotorsim::panel

@@ -1,0 +1,31 @@
+// Fuselage flow model assembly from configuration (see fuselage_flow.hpp).
+#include "rotorsim/panel/fuselage_flow.hpp"
+
+namespace rotorsim::panel {
+
+FuselageFlowModel build_fuselage_flow(const config::FuselageMeshConfig& c, const config::MainRotorConfig& rotor) {
+  MeshTransform T;
+  T.scale = c.scale;
+  T.rotation_rad = c.rotation_rad;
+  T.translation_m = c.translation_m;
+  SurfaceMesh mesh = load_mesh(c.mesh_path, T);
+  FuselageFlowModel m;
+  MeshCheckOptions opt;
+  opt.warp_split_threshold = c.warp_split_threshold;
+  std::vector<Panel> panels = build_panels(mesh, &m.mesh_report, opt);
+  m.n_panels = panels.size();
+  RotorDiscGrid g;
+  g.radial_stations_m = config::fuselage_grid_radial_stations_m(c, rotor.radius_m, rotor.root_cutout_m);
+  g.n_azimuth = c.n_azimuth;
+  g.n_skew = c.n_skew;
+  g.rotor_radius_m = rotor.radius_m;
+  g.hub_position_m = rotor.hub_position_m;
+  g.shaft_tilt_forward_rad = rotor.shaft_tilt_forward_rad;
+  g.counterclockwise_from_above = rotor.rotation == config::RotationDirection::CounterClockwiseFromAbove;
+  const SourceBody body(std::move(panels), parse_source_method(c.method));
+  m.setup_bytes = body.memory_bytes();
+  m.op = RotorPlaneOperator(body, g);
+  return m;
+}
+
+}  // namespace rotorsim::panel

@@ -1,0 +1,176 @@
+// Build and run-time lookup of the rotor-plane operator (see rotor_plane_operator.hpp).
+#include "rotorsim/panel/rotor_plane_operator.hpp"
+
+#include "rotorsim/math/rotations.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace rotorsim::panel {
+
+namespace {
+Eigen::Matrix3d R_body_from_hub(const RotorDiscGrid& g) {
+  return math::Ry(-g.shaft_tilt_forward_rad).transpose();  // hub axes: body pitched by -gamma_s (passive)
+}
+}  // namespace
+
+Eigen::Vector3d disc_point_body(const RotorDiscGrid& g, double r, double psi) {
+  // O frame: x aft, y starboard, z up; a counter-clockwise rotor sweeps from aft to starboard.
+  const double side = g.counterclockwise_from_above ? 1.0 : -1.0;
+  const Eigen::Vector3d p_hub(-r * std::cos(psi), side * r * std::sin(psi), 0.0);
+  return g.hub_position_m + R_body_from_hub(g) * p_hub;
+}
+
+Eigen::Vector3d shaft_down_body(const RotorDiscGrid& g) { return R_body_from_hub(g).col(2); }
+
+std::vector<char> wake_covered_panels(const std::vector<Panel>& panels, const RotorDiscGrid& g, double chi) {
+  const Eigen::Matrix3d R = R_body_from_hub(g);
+  const Eigen::Vector3d z_hub = R.col(2), x_hub = R.col(0);
+  const Eigen::Vector3d axis = std::cos(chi) * z_hub - std::sin(chi) * x_hub;
+  std::vector<char> covered(panels.size(), 0);
+  const double c = std::cos(chi);
+  if (c < 1e-9) return covered;
+  for (std::size_t j = 0; j < panels.size(); ++j) {
+    const Eigen::Vector3d q = panels[j].centroid - g.hub_position_m;
+    const double depth = q.dot(z_hub);
+    if (depth <= 0.0) continue;
+    const Eigen::Vector3d on_disc = q - (depth / c) * axis;  // back along the column to the disc plane
+    covered[j] = on_disc.norm() <= g.rotor_radius_m ? 1 : 0;
+  }
+  return covered;
+}
+
+Eigen::VectorXd wake_onset_normal(const std::vector<Panel>& panels, const RotorDiscGrid& g, double chi, double w) {
+  const std::vector<char> covered = wake_covered_panels(panels, g, chi);
+  const Eigen::Vector3d d = shaft_down_body(g);
+  Eigen::VectorXd m = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(panels.size()));
+  for (std::size_t j = 0; j < panels.size(); ++j)
+    if (covered[j]) m(static_cast<Eigen::Index>(j)) = w * panels[j].normal.dot(d);
+  return m;
+}
+
+RotorPlaneOperator::RotorPlaneOperator(const SourceBody& body, const RotorDiscGrid& grid)
+    : grid_(grid), method_(body.method()) {
+  if (grid_.radial_stations_m.empty()) throw std::invalid_argument("RotorPlaneOperator: no radial stations");
+  for (std::size_t i = 0; i < grid_.radial_stations_m.size(); ++i)
+    if (!(grid_.radial_stations_m[i] > (i ? grid_.radial_stations_m[i - 1] : 0.0)))
+      throw std::invalid_argument("RotorPlaneOperator: radial stations must be positive and increasing");
+  if (grid_.n_azimuth < 4) throw std::invalid_argument("RotorPlaneOperator: n_azimuth must be >= 4");
+  if (grid_.n_skew < 2) throw std::invalid_argument("RotorPlaneOperator: n_skew must be >= 2");
+  const auto& panels = body.panels();
+  const Eigen::Index N = static_cast<Eigen::Index>(panels.size());
+  const int n_cols = 6 + grid_.n_skew;
+  dpsi_ = 2.0 * M_PI / grid_.n_azimuth;
+  inv_dpsi_ = grid_.n_azimuth / (2.0 * M_PI);
+  dchi_ = 0.5 * M_PI / (grid_.n_skew - 1);
+
+  // Onset normal velocity per unit input: v_air (3 columns), omega (3), wake downwash per skew entry.
+  // m = N v_air - (c x n) . omega + W(chi) w, since n.(omega x c) = omega.(c x n).
+  Eigen::MatrixXd M(N, n_cols);
+  for (Eigen::Index j = 0; j < N; ++j) {
+    const Panel& p = panels[static_cast<std::size_t>(j)];
+    M.block<1, 3>(j, 0) = p.normal.transpose();
+    M.block<1, 3>(j, 3) = -p.centroid.cross(p.normal).transpose();
+  }
+  for (int s = 0; s < grid_.n_skew; ++s) M.col(6 + s) = wake_onset_normal(panels, grid_, skew_table_rad(s), 1.0);
+  const Eigen::MatrixXd X = body.strengths(M);  // sigma per unit input (N x n_cols)
+
+  const std::size_t n_radial = grid_.radial_stations_m.size();
+  n_nodes_ = n_radial * static_cast<std::size_t>(grid_.n_azimuth);
+  main_.assign(n_nodes_ * 18, 0.0);
+  wake_.assign(static_cast<std::size_t>(grid_.n_skew) * n_nodes_ * 3, 0.0);
+  const KernelOptions kernel = body.kernel();
+  parallel_for(n_nodes_, [&](std::size_t node_index) {
+    // Nodes are stored azimuth-major (all radial stations of one azimuth together): a blade's elements
+    // at one instant read one contiguous block.
+    const int k = static_cast<int>(node_index / n_radial), i = static_cast<int>(node_index % n_radial);
+    const Eigen::Vector3d P = disc_point_body(grid_, grid_.radial_stations_m[i], k * dpsi_);
+    // Row block B_p (3 x N) of velocity per unit sigma, folded at once into G_p = B_p X.
+    Eigen::Matrix<double, 3, Eigen::Dynamic> B(3, N);
+    for (Eigen::Index j = 0; j < N; ++j) B.col(j) = source_velocity(panels[static_cast<std::size_t>(j)], P, kernel);
+    const Eigen::Matrix<double, 3, Eigen::Dynamic> G = B * X;
+    std::copy(G.data(), G.data() + 18, main_.data() + node_index * 18);
+    for (int s = 0; s < grid_.n_skew; ++s)
+      for (int r = 0; r < 3; ++r) wake_[(static_cast<std::size_t>(s) * n_nodes_ + node_index) * 3 + r] = G(r, 6 + s);
+  });
+}
+
+double RotorPlaneOperator::skew_table_rad(int s) const { return s * dchi_; }
+
+void RotorPlaneOperator::prepare(FuselageOnset& o) const {
+  const double x = std::clamp(o.wake_skew_rad, 0.0, 0.5 * M_PI) / dchi_;
+  int s = static_cast<int>(x);
+  if (s >= grid_.n_skew - 1) s = grid_.n_skew - 2;
+  o.skew_index = s;
+  o.skew_weight = x - s;
+  o.input = {o.v_air_body.x(), o.v_air_body.y(), o.v_air_body.z(), o.omega_body.x(), o.omega_body.y(),
+             o.omega_body.z(), o.w_wake_m_s * (1.0 - o.skew_weight), o.w_wake_m_s * o.skew_weight};
+}
+
+namespace {
+// [G_V G_omega] (3 x 6, column-major) times (v_air, omega), plus the two bracketing skew columns of G_w
+// weighted by the downwash.
+inline void apply_node(const double* g, const double* w0, const double* w1, const FuselageOnset& o, double scale,
+                       double* out) {
+  const double* u = o.input.data();
+  for (int r = 0; r < 3; ++r) {
+    double acc = 0.0;
+    for (int c = 0; c < 6; ++c) acc += g[3 * c + r] * u[c];
+    acc += w0[r] * u[6] + w1[r] * u[7];
+    out[r] += scale * acc;
+  }
+}
+}  // namespace
+
+Eigen::Vector3d RotorPlaneOperator::induced_velocity_at_node(const FuselageOnset& o, int i, int k) const {
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  const std::size_t n = index(i, k);
+  apply_node(&main_[n * 18], wake(o.skew_index, n), wake(o.skew_index + 1, n), o, 1.0, v.data());
+  return v;
+}
+
+Eigen::Vector3d RotorPlaneOperator::induced_velocity(const FuselageOnset& o, int i, double psi) const {
+  // floor and wrap without libm or integer division on the usual path (0 <= psi < 2 pi).
+  const double x = psi * inv_dpsi_;
+  long k = static_cast<long>(x);
+  if (x < static_cast<double>(k)) --k;
+  const double t = x - static_cast<double>(k);
+  if (k < 0 || k >= grid_.n_azimuth) {
+    k %= grid_.n_azimuth;
+    if (k < 0) k += grid_.n_azimuth;
+  }
+  const int k0 = static_cast<int>(k), k1 = k0 + 1 == grid_.n_azimuth ? 0 : k0 + 1;
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  const std::size_t n0 = index(i, k0), n1 = index(i, k1);
+  apply_node(&main_[n0 * 18], wake(o.skew_index, n0), wake(o.skew_index + 1, n0), o, 1.0 - t, v.data());
+  apply_node(&main_[n1 * 18], wake(o.skew_index, n1), wake(o.skew_index + 1, n1), o, t, v.data());
+  return v;
+}
+
+Eigen::Vector3d RotorPlaneOperator::induced_velocity_at(const FuselageOnset& o, double r, double psi) const {
+  const auto& rs = grid_.radial_stations_m;
+  const int n = static_cast<int>(rs.size());
+  if (n == 1 || r <= rs.front()) return induced_velocity(o, 0, psi);
+  if (r >= rs.back()) return induced_velocity(o, n - 1, psi);
+  const int i = static_cast<int>(std::upper_bound(rs.begin(), rs.end(), r) - rs.begin()) - 1;
+  const double t = (r - rs[i]) / (rs[i + 1] - rs[i]);
+  return (1.0 - t) * induced_velocity(o, i, psi) + t * induced_velocity(o, i + 1, psi);
+}
+
+Eigen::Matrix3d RotorPlaneOperator::G_V(int i, int k) const {
+  return Eigen::Map<const Eigen::Matrix3d>(&main_[index(i, k) * 18]);
+}
+Eigen::Matrix3d RotorPlaneOperator::G_omega(int i, int k) const {
+  return Eigen::Map<const Eigen::Matrix3d>(&main_[index(i, k) * 18 + 9]);
+}
+Eigen::Vector3d RotorPlaneOperator::G_w(int i, int k, int s) const {
+  return Eigen::Map<const Eigen::Vector3d>(wake(s, index(i, k)));
+}
+
+std::size_t RotorPlaneOperator::memory_bytes() const {
+  return sizeof(*this) + (main_.capacity() + wake_.capacity() + grid_.radial_stations_m.capacity()) * sizeof(double);
+}
+
+}  // namespace rotorsim::panel

@@ -1,0 +1,163 @@
+// The precomputed rotor-plane operator against the direct panel sum (both methods), its azimuth
+// interpolation, the wake-column coverage, memory independent of the panel count, and an
+// allocation-free, deterministic run-time lookup.
+#include "alloc_counter.hpp"
+
+#include "rotorsim/panel/rotor_plane_operator.hpp"
+#include "rotorsim/panel/shapes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+using namespace rotorsim::panel;
+using Eigen::Vector3d;
+
+namespace {
+
+// A 4:1 spheroid fuselage (x forward) with a disc of radius 1.2 above it, tilted 5 deg forward.
+std::vector<Panel> body_panels(int na, int nr) {
+  SurfaceMesh m = make_ellipsoid(na, nr, 1.0, 0.25, 0.25);
+  MeshReport rep;
+  return build_panels(m, &rep);
+}
+
+RotorDiscGrid disc() {
+  RotorDiscGrid g;
+  g.rotor_radius_m = 1.2;
+  for (int i = 0; i < 6; ++i) g.radial_stations_m.push_back(0.2 + 0.18 * i);
+  g.n_azimuth = 24;
+  g.hub_position_m = {0.1, 0.0, -0.5};
+  g.shaft_tilt_forward_rad = 5.0 * M_PI / 180.0;
+  g.n_skew = 10;
+  return g;
+}
+
+// The direct sum: sigma from the onset (free stream, rotation, wake on the covered panels), then
+// the velocity summed over the panels at the disc point.
+Vector3d direct_sum(const SourceBody& body, const RotorDiscGrid& g, const FuselageOnset& o, double r, double psi) {
+  Eigen::VectorXd m = body.onset_normal(o.v_air_body, o.omega_body) +
+                      wake_onset_normal(body.panels(), g, o.wake_skew_rad, o.w_wake_m_s);
+  return body.induced_velocity(disc_point_body(g, r, psi), body.strengths(m));
+}
+
+}  // namespace
+
+TEST(RotorPlaneOperator, ReproducesTheDirectPanelSumForBothMethods) {
+  const auto panels = body_panels(12, 16);
+  const RotorDiscGrid g = disc();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (SourceMethod method : {SourceMethod::Direct, SourceMethod::Neumann}) {
+    const SourceBody body(panels, method);
+    const RotorPlaneOperator op(body, g);
+    double worst = 0.0;
+    for (int trial = 0; trial < 20; ++trial) {
+      FuselageOnset o;
+      o.v_air_body = Vector3d(-30.0 + 5 * u(rng), 5 * u(rng), 5 * u(rng));
+      o.omega_body = Vector3d(0.5 * u(rng), 0.5 * u(rng), 0.5 * u(rng));
+      o.w_wake_m_s = 10.0 + 5 * u(rng);
+      const int s = trial % g.n_skew;
+      o.wake_skew_rad = op.skew_table_rad(s);
+      op.prepare(o);
+      const int i = static_cast<int>(rng() % g.radial_stations_m.size()), k = static_cast<int>(rng() % g.n_azimuth);
+      const Vector3d ref = direct_sum(body, g, o, g.radial_stations_m[i], 2 * M_PI * k / g.n_azimuth);
+      const Vector3d got = op.induced_velocity_at_node(o, i, k);
+      const Vector3d got_psi = op.induced_velocity(o, i, 2 * M_PI * k / g.n_azimuth);
+      worst = std::max({worst, (got - ref).norm() / ref.norm(), (got_psi - ref).norm() / ref.norm()});
+    }
+    std::printf("operator vs direct panel sum (%s, %zu panels, 20 random nodes and onsets): worst relative "
+                "difference %.2e (tol 1e-10)\n", to_string(method), panels.size(), worst);
+    EXPECT_LT(worst, 1e-10);
+  }
+}
+
+TEST(RotorPlaneOperator, InterpolatesLinearlyInAzimuthAndSkew) {
+  const auto panels = body_panels(10, 12);
+  const RotorDiscGrid g = disc();
+  const SourceBody body(panels, SourceMethod::Neumann);
+  const RotorPlaneOperator op(body, g);
+  FuselageOnset o;
+  o.v_air_body = {-25.0, 2.0, 3.0};
+  o.omega_body = {0.1, -0.2, 0.05};
+  o.w_wake_m_s = 8.0;
+  const double dpsi = 2 * M_PI / g.n_azimuth, dchi = op.skew_table_rad(1);
+  o.wake_skew_rad = 3.3 * dchi;
+  op.prepare(o);
+  EXPECT_EQ(o.skew_index, 3);
+  EXPECT_NEAR(o.skew_weight, 0.3, 1e-12);
+  const double psi = 2 * M_PI - 0.4 * dpsi;  // between the last node and node 0 (wrap-around)
+  FuselageOnset a = o, b = o;
+  a.wake_skew_rad = 3 * dchi;
+  b.wake_skew_rad = 4 * dchi;
+  op.prepare(a);
+  op.prepare(b);
+  const auto at = [&](const FuselageOnset& x, int k) {
+    return direct_sum(body, g, x, g.radial_stations_m[2], k * dpsi);
+  };
+  const Vector3d ref = 0.7 * (0.4 * at(a, g.n_azimuth - 1) + 0.6 * at(a, 0)) + 0.3 * (0.4 * at(b, g.n_azimuth - 1) + 0.6 * at(b, 0));
+  const Vector3d got = op.induced_velocity(o, 2, psi);
+  const double err = (got - ref).norm() / ref.norm();
+  std::printf("azimuth wrap-around and skew interpolation: relative difference %.2e (tol 1e-10)\n", err);
+  EXPECT_LT(err, 1e-10);
+  // Radial interpolation halfway between stations 1 and 2.
+  const double rm = 0.5 * (g.radial_stations_m[1] + g.radial_stations_m[2]);
+  const Vector3d vr = op.induced_velocity_at(o, rm, psi), v1 = op.induced_velocity(o, 1, psi), v2 = op.induced_velocity(o, 2, psi);
+  EXPECT_LT((vr - 0.5 * (v1 + v2)).norm(), 1e-12 * v1.norm());
+}
+
+TEST(RotorPlaneOperator, WakeColumnCoversThePanelsBelowTheDiscAndMissesThemAtLargeSkew) {
+  const auto panels = body_panels(12, 16);
+  RotorDiscGrid g = disc();
+  g.shaft_tilt_forward_rad = 0.0;
+  const auto count = [&](double chi) {
+    const auto c = wake_covered_panels(panels, g, chi);
+    return std::count(c.begin(), c.end(), 1);
+  };
+  // Hover: the column (radius 1.2, centred 0.1 m ahead of the body centre) covers the whole 2 m body
+  // except what lies beyond the disc edge at x > 1.3 or x < -1.1: every panel here.
+  const std::size_t n0 = count(0.0), n45 = count(M_PI / 4), n89 = count(89.0 * M_PI / 180.0);
+  std::printf("wake column covers %zu (chi 0), %zu (chi 45 deg), %zu (chi 89 deg) of %zu panels\n", n0, n45, n89,
+              panels.size());
+  EXPECT_EQ(n0, panels.size());
+  EXPECT_LT(n45, n0);
+  EXPECT_EQ(n89, 0u);
+}
+
+TEST(RotorPlaneOperator, MemoryDoesNotGrowWithThePanelCount) {
+  const RotorDiscGrid g = disc();
+  const RotorPlaneOperator a(SourceBody(body_panels(8, 8), SourceMethod::Direct), g);
+  const RotorPlaneOperator b(SourceBody(body_panels(16, 24), SourceMethod::Direct), g);
+  std::printf("operator memory: %zu bytes (64 panels), %zu bytes (384 panels)\n", a.memory_bytes(), b.memory_bytes());
+  EXPECT_EQ(a.memory_bytes(), b.memory_bytes());
+  EXPECT_LT(a.memory_bytes(), 6u * 24u * 3u * (6u + 10u) * sizeof(double) + 1024u);
+}
+
+TEST(RotorPlaneOperator, LookupAllocatesNothingAndIsDeterministic) {
+  const RotorDiscGrid g = disc();
+  const RotorPlaneOperator op(SourceBody(body_panels(10, 12), SourceMethod::Neumann), g);
+  FuselageOnset o;
+  o.v_air_body = {-40.0, 1.0, 2.0};
+  o.omega_body = {0.2, 0.1, -0.1};
+  o.w_wake_m_s = 6.0;
+  o.wake_skew_rad = 1.0;
+  const auto sweep = [&] {
+    Vector3d acc = Vector3d::Zero();
+    FuselageOnset x = o;
+    op.prepare(x);
+    for (int step = 0; step < 500; ++step)
+      for (int i = 0; i < op.n_radial(); ++i) acc += op.induced_velocity(x, i, 0.0871 * step + 0.3 * i);
+    acc += op.induced_velocity_at(x, 0.77, 2.0);
+    return acc;
+  };
+  const Vector3d first = sweep();
+  Vector3d second;
+  {
+    rotorsim::test::AllocationCounter c;
+    second = sweep();
+    EXPECT_EQ(c.count(), 0u);
+  }
+  EXPECT_EQ(first, second);  // bit-identical
+}
