@@ -1,0 +1,104 @@
+// rotorsim-inject: publishes a control schedule (step, doublet, 3211, sweep, hold, csv) to a running
+// `rotorsim run` over LCM, in % of travel relative to the trim read from the state channel or absolute.
+#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/exec/injector.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <vector>
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop.store(true); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace rotorsim::exec;
+  CLI::App app{"rotorsim-inject: publish pilot-control schedules to a running `rotorsim run` over LCM.\n"
+               "Values are % of travel added to the trim read from the state channel (or to --base-pct).",
+               "rotorsim-inject"};
+  InjectorOptions o;
+  o.url = "udpm://239.255.76.67:7667?ttl=0";
+  std::string axis = "lateral";
+  std::vector<double> base;
+  bool absolute = false;
+  app.add_option("--lcm", o.url, "LCM URL of the running simulation (default udpm://239.255.76.67:7667?ttl=0)");
+  app.add_option("--channel", o.controls_channel, "Controls channel (default ROTORSIM_CONTROLS)");
+  app.add_option("--state-channel", o.state_channel, "State channel the trim is read from (default ROTORSIM_STATE)");
+  app.add_option("--rate-Hz", o.rate_Hz, "Publication rate, Hz (default 50)");
+  app.add_option("--duration-s", o.duration_s, "How long to publish, s (default: the schedule's end + 1 s)");
+  app.add_option("--source-id", o.source_id, "Source id put in every message (default 100)");
+  app.add_option("--base-pct", base, "Base controls collective,longitudinal,lateral,pedal in % of travel instead of the trim "
+                 "read from the state channel")->expected(4)->delimiter(',');
+  app.add_flag("--absolute", absolute, "csv: values are absolute % of travel; other schedules: base 50 % unless --base-pct");
+  app.add_option("--state-timeout-s", o.state_timeout_s, "How long to wait for the first state message, s (default 5)");
+  app.require_subcommand(1);
+  auto axis_opt = [&](CLI::App* c) {
+    c->add_option("--axis", axis, "Control: collective, longitudinal, lateral or pedal (default lateral)");
+    c->add_option("--amplitude-pct", o.schedule.amplitude_pct, "Amplitude in % of travel")->required();
+    c->add_option("--start-s", o.schedule.start_s, "Start time after the injector starts, s (default 0)");
+  };
+  auto* step = app.add_subcommand("step", "Step of --amplitude-pct at --start-s");
+  axis_opt(step);
+  auto* doublet = app.add_subcommand("doublet", "+A for --pulse-s then -A for --pulse-s");
+  axis_opt(doublet);
+  doublet->add_option("--pulse-s", o.schedule.pulse_s, "Duration of each half, s (default 0.5)");
+  auto* s3211 = app.add_subcommand("3211", "+A 3T, -A 2T, +A T, -A T with T = --pulse-s");
+  axis_opt(s3211);
+  s3211->add_option("--pulse-s", o.schedule.pulse_s, "Unit pulse T, s (default 0.5)");
+  auto* sweep = app.add_subcommand("sweep", "Linear frequency sweep A sin(2 pi (f0 t + (f1 - f0) t^2 / 2T))");
+  axis_opt(sweep);
+  sweep->add_option("--f0-Hz", o.schedule.f0_Hz, "Start frequency, Hz (default 0.1)");
+  sweep->add_option("--f1-Hz", o.schedule.f1_Hz, "End frequency, Hz (default 2)");
+  sweep->add_option("--sweep-s", o.schedule.sweep_s, "Sweep duration T, s (default 20)");
+  auto* hold = app.add_subcommand("hold", "Publish the base (trim) controls unchanged");
+  auto* csv = app.add_subcommand("csv", "Piecewise-constant schedule from a CSV file time_s,control,value_pct");
+  std::string csv_path;
+  csv->add_option("FILE", csv_path, "CSV file: time in s, control name, value in % of travel")->required();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  try {
+    o.schedule.absolute = absolute;
+    if (app.got_subcommand(step)) o.schedule.kind = ScheduleKind::Step;
+    else if (app.got_subcommand(doublet)) o.schedule.kind = ScheduleKind::Doublet;
+    else if (app.got_subcommand(s3211)) o.schedule.kind = ScheduleKind::ThreeTwoOneOne;
+    else if (app.got_subcommand(sweep)) o.schedule.kind = ScheduleKind::Sweep;
+    else if (app.got_subcommand(hold)) o.schedule.kind = ScheduleKind::Hold;
+    else {
+      o.schedule.kind = ScheduleKind::Csv;
+      o.schedule.csv = read_schedule_csv(csv_path);
+    }
+    if (o.schedule.kind != ScheduleKind::Csv && o.schedule.kind != ScheduleKind::Hold)
+      o.schedule.axis = parse_axis(axis, "--axis");
+    if (!(o.schedule.pulse_s > 0.0)) throw rotorsim::InputError(fmt::format("--pulse-s: expected > 0 s, got {:g}", o.schedule.pulse_s));
+    if (!(o.schedule.sweep_s > 0.0) || o.schedule.f0_Hz < 0.0 || o.schedule.f1_Hz < 0.0)
+      throw rotorsim::InputError("--sweep-s / --f0-Hz / --f1-Hz: expected a positive duration and non-negative frequencies");
+    if (!base.empty()) {
+      o.base = {base[0], base[1], base[2], base[3]};
+      o.base_from_state = false;
+    } else if (absolute) {
+      o.base_from_state = false;  // 50 % everywhere
+    }
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    const InjectorReport r = run_injector(o, &g_stop);
+    std::printf("rotorsim-inject: published %lld messages on %s (base %.3f, %.3f, %.3f, %.3f %%)\n",
+                static_cast<long long>(r.published), o.controls_channel.c_str(), r.base.collective_pct,
+                r.base.longitudinal_pct, r.base.lateral_pct, r.base.pedal_pct);
+    return 0;
+  } catch (const rotorsim::InputError& e) {
+    std::fprintf(stderr, "rotorsim-inject: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rotorsim-inject: failed: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,121 @@
+// `rotorsim run`: flies the model the configuration names (today the executive's demonstration
+// models; the trimmed Bo105 later) at a fixed frame in realtime, scaled or fast mode, with LCM state
+// out / controls in, scenario files, input recording and exact replay.
+#include "command_registry.hpp"
+
+#include "rotorsim/config/executive_config.hpp"
+#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/exec/run_session.hpp"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <csignal>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace rotorsim::cli {
+namespace {
+
+std::atomic<exec::Executive*> g_running{nullptr};
+std::atomic<bool> g_hold{false};
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void on_stop_signal(int sig) {
+  g_signal = sig;
+  if (exec::Executive* e = g_running.load()) e->request_stop();  // lock-free atomic store
+}
+extern "C" void on_hold_signal(int) {
+  const bool h = !g_hold.load();
+  g_hold.store(h);
+  if (exec::Executive* e = g_running.load()) e->set_hold(h);
+}
+
+struct RunArgs {
+  std::string config;
+  double duration_s = 0.0;
+  std::string mode = "realtime";
+  double rate = 1.0;
+  std::string lcm;
+  std::string scenario, record, replay, out;
+  int rt_priority = 0;
+  bool lock_memory = false;
+};
+
+const CommandRegistration kRun{"run", 40, [](CLI::App& app) {
+  auto a = std::make_shared<RunArgs>();
+  auto* run = app.add_subcommand(
+      "run",
+      "Fly the model the config names in real time (fixed frame, LCM state out / controls in). Today the models are\n"
+      "the executive's DEMONSTRATION models (executive.model: demo_rigid_body | demo_spring_mass), not the Bo105.\n"
+      "Ctrl-C / SIGTERM stop the run (records are flushed); SIGUSR1 toggles hold (simulated time frozen).");
+  run->add_option("--config", a->config, "Aircraft YAML file (its executive: section sets frame, rates, LCM)")->required();
+  auto* dur = run->add_option("--duration", a->duration_s,
+                              "Simulated time to run, s (default: the replay's or scenario's length, else until Ctrl-C)");
+  run->add_option("--mode", a->mode, "Pacing: realtime (wall clock), scaled (--rate x real time) or fast (no pacing)")
+      ->check(CLI::IsMember({"realtime", "scaled", "fast"}));
+  auto* rate = run->add_option("--rate", a->rate, "Scaled mode: simulated seconds per wall-clock second (dimensionless)");
+  auto* lcm = run->add_option("--lcm", a->lcm,
+                              "LCM URL (e.g. udpm://239.255.76.67:7667?ttl=0, memq://) or 'none'; default: executive.lcm_url");
+  run->add_option("--scenario", a->scenario, "Scenario YAML of timed control events (times in s, controls in %)");
+  run->add_option("--record", a->record, "Write the applied-input log (frame-stamped, exact) to this file");
+  run->add_option("--replay", a->replay,
+                  "Replay an applied-input log (--record file or lcm-logger file); live LCM controls are ignored");
+  run->add_option("--out", a->out, "Write the trajectory CSV (SI units, rad, % of travel) at executive.trajectory_rate_Hz");
+  run->add_option("--rt-priority", a->rt_priority, "SCHED_FIFO priority 1..99 of the frame thread (warns if not permitted)")
+      ->check(CLI::Range(1, 99));
+  run->add_flag("--lock-memory", a->lock_memory, "mlockall the process memory (warns if not permitted)");
+  run->callback([a, dur, rate, lcm] {
+    exec::RunOptions o;
+    o.config_path = a->config;
+    if (dur->count()) o.duration_s = a->duration_s;
+    o.mode = a->mode == "fast" ? exec::PacingMode::Fast
+             : a->mode == "scaled" ? exec::PacingMode::Scaled : exec::PacingMode::Realtime;
+    if (rate->count() && o.mode != exec::PacingMode::Scaled)
+      throw InputError(fmt::format("--rate: expected together with --mode scaled, got --mode {}", a->mode));
+    if (o.mode == exec::PacingMode::Scaled && !rate->count())
+      throw InputError("--mode scaled: expected --rate K (simulated seconds per wall second), got none");
+    o.rate = a->rate;
+    if (lcm->count()) {
+      if (a->lcm == "none") o.lcm_none = true;
+      else o.lcm_url = a->lcm;
+    }
+    o.scenario_path = a->scenario;
+    o.record_path = a->record;
+    o.replay_path = a->replay;
+    o.out_path = a->out;
+    o.rt_priority = a->rt_priority;
+    o.lock_memory = a->lock_memory;
+
+    exec::RunSession session(o);
+    const auto& ec = session.aircraft().executive;
+    fmt::print(stderr, "rotorsim run: {} (DEMONSTRATION model of the executive), frame {:g} ms, mode {}{}, {}\n",
+               ec.model == config::RunModel::DemoRigidBody ? "demo_rigid_body" : "demo_spring_mass",
+               ec.frame_period_s * 1e3, a->mode, o.mode == exec::PacingMode::Scaled ? fmt::format(" x{:g}", o.rate) : "",
+               session.bridge() ? fmt::format("LCM state on {} (controls in on {})", ec.channels.state, ec.channels.controls)
+                                : std::string("no LCM"));
+    g_running.store(&session.executive());
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+    struct sigaction sh {};
+    sh.sa_handler = on_hold_signal;
+    sigemptyset(&sh.sa_mask);
+    sigaction(SIGUSR1, &sh, nullptr);
+    const exec::RunReport r = session.run();
+    g_running.store(nullptr);
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+    signal(SIGUSR1, SIG_DFL);
+    fmt::print("{}", exec::format_summary(r, o.mode));
+    if (g_signal) fmt::print("  stopped by signal {}; records flushed\n", static_cast<int>(g_signal));
+    if (!o.record_path.empty()) fmt::print("  applied inputs: {} entries in {}\n", r.inputs_recorded, o.record_path);
+    set_exit_code(r.result.end == exec::RunEnd::Aborted ? kExitFailure : kExitOk);
+  });
+}};
+
+}  // namespace
+}  // namespace rotorsim::cli

@@ -1,0 +1,77 @@
+// One `rotorsim run`: loads the configuration, builds the model the config names, wires the input
+// latch, scenario or replay, LCM bridge and recorder around the executive, runs it and reports.
+// Options mirror the CLI; the aircraft's --from-trim / --speed-kt will join RunOptions with it.
+#pragma once
+
+#include "rotorsim/config/aircraft_config.hpp"
+
+#include <vector>
+#include "rotorsim/exec/executive.hpp"
+#include "rotorsim/exec/frame_model.hpp"
+#include "rotorsim/exec/input_latch.hpp"
+
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace rotorsim::exec {
+
+struct RunOptions {
+  std::string config_path;
+  std::optional<double> duration_s;   // default: the replay's length, else the scenario's, else until stopped
+  PacingMode mode = PacingMode::Realtime;
+  double rate = 1.0;                  // scaled mode: simulated / wall time
+  std::optional<std::string> lcm_url; // explicit URL (failure is an error); absent: the config's (failure warns)
+  bool lcm_none = false;
+  std::string scenario_path, record_path, replay_path, out_path;
+  int rt_priority = 0;                // SCHED_FIFO priority, 0 = leave the scheduler alone
+  bool lock_memory = false;
+  std::FILE* messages = stderr;       // warnings and the summary
+};
+
+struct RunReport {
+  RunResult result;
+  std::uint64_t config_fingerprint = 0;
+  std::uint64_t trajectory_hash = 0;
+  std::int64_t trajectory_rows = 0;
+  std::int64_t inputs_recorded = 0;
+  bool lcm_active = false;
+  std::int64_t lcm_malformed = 0, lcm_clamped = 0;
+};
+
+// Fingerprint of everything in the configuration that changes a simulated trajectory (all resolved
+// values except the executive's LCM, rate and overrun settings).
+std::uint64_t config_fingerprint(const std::vector<config::ConfigNode::Resolved>& resolved);
+
+class RunSession {
+ public:
+  // All start-up work; throws InputError on bad options, files or configuration.
+  explicit RunSession(const RunOptions& options);
+  ~RunSession();
+  RunReport run();
+  Executive& executive() { return *executive_; }
+  // The LCM bridge when LCM is active (in-process injection over memq:// in tests), else null.
+  class LcmBridge* bridge();
+  const config::AircraftConfig& aircraft() const { return aircraft_; }
+  std::int64_t frames_to_run() const { return n_frames_; }
+
+ private:
+  struct Impl;
+  RunOptions options_;
+  std::vector<config::ConfigNode::Resolved> resolved_;  // every configuration value read (fingerprint)
+  config::AircraftConfig aircraft_;
+  std::uint64_t fingerprint_ = 0;
+  std::int64_t n_frames_ = 0;
+  std::unique_ptr<FrameModel> model_;
+  std::unique_ptr<Clock> clock_;
+  std::unique_ptr<InputLatch> latch_;
+  std::unique_ptr<Executive> executive_;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Human-readable end-of-run summary (timing histogram figures, overruns, ratios, inputs).
+std::string format_summary(const RunReport& r, PacingMode mode);
+
+}  // namespace rotorsim::exec

@@ -1,0 +1,205 @@
+// `rotorsim run` orchestration (see run_session.hpp): set-up at the boundary, then the frame loop.
+#include "rotorsim/exec/run_session.hpp"
+
+#include "rotorsim/config/executive_config.hpp"
+#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/exec/demo_models.hpp"
+#include "rotorsim/exec/input_log.hpp"
+#include "rotorsim/exec/lcm_bridge.hpp"
+#include "rotorsim/exec/recorder.hpp"
+#include "rotorsim/exec/scenario.hpp"
+
+#include <fmt/format.h>
+
+#include <pthread.h>
+#include <sched.h>
+#include <sys/mman.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace rotorsim::exec {
+
+std::uint64_t config_fingerprint(const std::vector<config::ConfigNode::Resolved>& resolved) {
+  Fnv1a h;
+  for (const auto& r : resolved) {
+    const std::string& k = r.key_path;
+    const bool transport = k.rfind("executive.", 0) == 0 &&
+                           (k.rfind("executive.lcm", 0) == 0 || k.rfind("executive.channels", 0) == 0 ||
+                            k.rfind("executive.overrun", 0) == 0 || k.find("rate_Hz") != std::string::npos ||
+                            k == "executive.input_timeout_s");
+    if (transport) continue;
+    h.add(k);
+    h.add(r.value);
+  }
+  return h.h;
+}
+
+struct RunSession::Impl {
+  std::unique_ptr<LcmBridge> bridge;
+  std::unique_ptr<Recorder> recorder;
+};
+
+RunSession::RunSession(const RunOptions& o)
+    : options_(o),
+      aircraft_(config::load_aircraft_config(o.config_path, &resolved_)),
+      fingerprint_(config_fingerprint(resolved_)),
+      impl_(std::make_unique<Impl>()) {
+  const config::ExecutiveConfig& ec = aircraft_.executive;
+  if (o.mode == PacingMode::Scaled && !(o.rate > 0.0 && std::isfinite(o.rate)))
+    throw InputError(fmt::format("--rate: expected a positive factor of real time, got {:g}", o.rate));
+  if (!o.scenario_path.empty() && !o.replay_path.empty())
+    throw InputError("--scenario and --replay: expected one source of scripted inputs, got both");
+
+  model_ = make_configured_model(aircraft_);
+  latch_ = std::make_unique<InputLatch>(static_cast<std::size_t>(ec.lcm_queue_capacity), 256);
+  latch_->set_initial(model_->initial_controls());
+
+  // Scripted inputs and the run length.
+  std::optional<std::int64_t> frames;
+  const auto frames_of = [&](double s) { return static_cast<std::int64_t>(std::llround(s * 1e9 / static_cast<double>(ec.frame_period_ns))); };
+  if (o.duration_s) {
+    if (!(*o.duration_s > 0.0) || !std::isfinite(*o.duration_s))
+      throw InputError(fmt::format("--duration: expected a positive number of seconds, got {:g}", *o.duration_s));
+    frames = frames_of(*o.duration_s);
+  }
+  if (!o.replay_path.empty()) {
+    InputLog log = is_lcm_log_file(o.replay_path)
+                       ? read_lcm_input_log(o.replay_path, ec.channels.applied_controls, ec.channels.state, ec.channels.stats)
+                       : read_input_log(o.replay_path);
+    check_log_matches(log, o.replay_path, fingerprint_, ec.frame_period_ns);
+    std::vector<ControlCommand> cmds;
+    for (const AppliedInput& a : log.inputs) {
+      ControlCommand c;
+      c.sequence = a.sequence;
+      c.source_id = a.source_id;
+      c.values = a.values;
+      c.apply_frame = a.frame;
+      cmds.push_back(c);
+    }
+    latch_->set_schedule(std::move(cmds));
+    if (!frames) frames = log.end_frame;
+  } else if (!o.scenario_path.empty()) {
+    Scenario sc = load_scenario(o.scenario_path, model_->initial_controls(), ec.frame_period_ns);
+    latch_->set_schedule(std::move(sc.commands));
+    if (!frames && sc.duration_s > 0.0) frames = frames_of(sc.duration_s);
+  }
+  if (!frames && o.mode == PacingMode::Fast)
+    throw InputError("--mode fast: expected --duration S (or a --scenario with duration_s, or a --replay), got none");
+  n_frames_ = frames.value_or(std::numeric_limits<std::int64_t>::max());
+
+  ExecutiveSettings s;
+  s.pacing.mode = o.mode;
+  s.pacing.rate = o.mode == PacingMode::Scaled ? o.rate : 1.0;
+  s.pacing.frame_period_ns = ec.frame_period_ns;
+  s.pacing.overrun = ec.overrun;
+  s.state_every_frames = ec.state_every_frames;
+  s.blade_loads_every_frames = ec.blade_loads_every_frames;
+  s.stats_every_frames = ec.stats_every_frames;
+  s.trajectory_every_frames = ec.trajectory_every_frames;
+  s.input_timeout_s = ec.input_timeout_s;
+  s.record_inputs = !o.record_path.empty();
+  s.record_trajectory = !o.out_path.empty();
+  s.publish = false;
+  clock_ = std::make_unique<MonotonicClock>();
+
+  // LCM: an explicit URL must work; the configured default only warns (e.g. no multicast route).
+  std::string url = o.lcm_url.value_or(ec.lcm_url);
+  const bool want_lcm = !o.lcm_none && url != "none";
+  s.publish = want_lcm;
+  executive_ = std::make_unique<Executive>(*model_, *clock_, *latch_, s);
+  if (want_lcm) {
+    LcmBridgeSettings b;
+    b.url = url;
+    b.channels = ec.channels;
+    b.queue_capacity = ec.lcm_queue_capacity;
+    b.subscribe_controls = o.replay_path.empty();
+    b.config_fingerprint = fingerprint_;
+    b.input_timeout_s = ec.input_timeout_s;
+    try {
+      impl_->bridge = std::make_unique<LcmBridge>(b, *executive_, *latch_);
+    } catch (const LcmUnavailable& e) {
+      if (o.lcm_url) throw;
+      fmt::print(o.messages, "rotorsim: warning: {}; continuing without LCM (or pass --lcm none)\n", e.what());
+      // Rebuild the executive without publication so its queues do not fill for nobody.
+      s.publish = false;
+      executive_ = std::make_unique<Executive>(*model_, *clock_, *latch_, s);
+    }
+  }
+  if (impl_->bridge) executive_->set_input_counters(&impl_->bridge->malformed(), &impl_->bridge->clamped());
+  if (!o.record_path.empty() || !o.out_path.empty())
+    impl_->recorder = std::make_unique<Recorder>(*executive_, o.record_path,
+                                                 InputLogHeader{fingerprint_, ec.frame_period_ns, std::string(model_->name())},
+                                                 o.out_path);
+}
+
+RunSession::~RunSession() {
+  if (impl_->bridge) impl_->bridge->stop();
+}
+
+LcmBridge* RunSession::bridge() { return impl_->bridge.get(); }
+
+RunReport RunSession::run() {
+  RunReport rep;
+  rep.config_fingerprint = fingerprint_;
+  if (impl_->bridge) impl_->bridge->start();
+  if (impl_->recorder) impl_->recorder->start();
+  // Real-time settings apply to this (the frame) thread only, after the helper threads exist.
+  if (options_.lock_memory && mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
+    fmt::print(options_.messages, "rotorsim: warning: --lock-memory: mlockall failed ({}); running unlocked "
+               "(needs CAP_IPC_LOCK or a higher RLIMIT_MEMLOCK)\n", std::strerror(errno));
+  if (options_.rt_priority > 0) {
+    sched_param sp{};
+    sp.sched_priority = options_.rt_priority;
+    if (const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp); rc != 0)
+      fmt::print(options_.messages, "rotorsim: warning: --rt-priority {}: SCHED_FIFO refused ({}); running with the "
+                 "default scheduler (needs CAP_SYS_NICE or an rtprio limit)\n", options_.rt_priority, std::strerror(rc));
+  }
+  rep.result = executive_->run(n_frames_);
+  const char* reason = rep.result.end == RunEnd::Completed ? "completed"
+                       : rep.result.end == RunEnd::Stopped ? "stopped" : "aborted";
+  if (impl_->recorder) {
+    impl_->recorder->finish(rep.result.frames, reason);
+    rep.trajectory_hash = impl_->recorder->trajectory_hash();
+    rep.trajectory_rows = impl_->recorder->trajectory_rows();
+    rep.inputs_recorded = impl_->recorder->inputs_written();
+  }
+  if (impl_->bridge) {
+    impl_->bridge->stop();
+    rep.lcm_active = true;
+    rep.lcm_malformed = impl_->bridge->malformed().load();
+    rep.lcm_clamped = impl_->bridge->clamped().load();
+    rep.result.stats.inputs_malformed = rep.lcm_malformed;
+    rep.result.stats.inputs_clamped = rep.lcm_clamped;
+  }
+  return rep;
+}
+
+std::string format_summary(const RunReport& r, PacingMode mode) {
+  const StatsSnapshot& s = r.result.stats;
+  const auto us = [](double sec) { return sec * 1e6; };
+  std::string out = fmt::format(
+      "run: {} frames ({:.3f} s simulated, frame {:.3f} ms), {}\n", r.result.frames,
+      static_cast<double>(r.result.frames) * s.frame_period_s, s.frame_period_s * 1e3,
+      r.result.end == RunEnd::Completed ? "completed" : r.result.end == RunEnd::Stopped ? "stopped" : "ABORTED: " + r.result.abort_reason);
+  out += fmt::format("  compute per frame  p50 {:.1f} us  p99 {:.1f} us  p99.9 {:.1f} us  max {:.1f} us\n",
+                     us(s.compute_p50_s), us(s.compute_p99_s), us(s.compute_p999_s), us(s.compute_max_s));
+  if (mode != PacingMode::Fast)
+    out += fmt::format("  start lateness     p50 {:.1f} us  p99 {:.1f} us  p99.9 {:.1f} us  max {:.1f} us\n",
+                       us(s.lateness_p50_s), us(s.lateness_p99_s), us(s.lateness_p999_s), us(s.lateness_max_s));
+  out += fmt::format("  overruns {} (longest streak {}), skipped slots {}, debt clamps {}\n", s.overruns,
+                     s.longest_overrun_streak, s.skipped_slots, s.debt_clamps);
+  out += fmt::format("  time ratio (compute / simulated) {:.4f}   pacing ratio (wall / simulated) {:.4f}\n",
+                     s.time_ratio, s.pacing_ratio);
+  out += fmt::format("  inputs: received {}, applied-late {}, coalesced {}, malformed {}, clamped {}{}\n",
+                     s.inputs_received, s.inputs_late, s.inputs_coalesced, s.inputs_malformed, s.inputs_clamped,
+                     s.publish_drops ? fmt::format(", LCM publications dropped {}", s.publish_drops) : "");
+  if (r.trajectory_rows > 0)
+    out += fmt::format("  trajectory: {} rows, FNV-1a {:016x}\n", r.trajectory_rows, r.trajectory_hash);
+  out += fmt::format("  config fingerprint {:016x}\n", r.config_fingerprint);
+  return out;
+}
+
+}  // namespace rotorsim::exec

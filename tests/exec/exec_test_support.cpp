@@ -1,0 +1,87 @@
+// Shared helpers of the executive tests (see exec_test_support.hpp).
+#include "exec_test_support.hpp"
+
+#include "rotorsim/config/executive_config.hpp"
+#include "rotorsim/exec/input_log.hpp"
+#include "rotorsim/math/units.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace rotorsim::exec::test {
+
+std::string source_config() { return std::string(ROTORSIM_SOURCE_DIR) + "/config/bo105.yaml"; }
+
+std::string temp_path(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(ROTORSIM_BINARY_DIR) / "tests" / "exec_tmp";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::uint64_t file_hash(const std::string& path) {
+  const std::string s = read_file(path);
+  Fnv1a h;
+  h.add(s.data(), s.size());
+  return h.h;
+}
+
+std::string write_config(const std::string& name, const std::string& text) {
+  // Next to links to everything the aircraft file refers to by relative path (config/*, ../meshes).
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(temp_path("cfgroot"));
+  const fs::path dir = root / "config";
+  fs::create_directories(dir);
+  const fs::path src = fs::path(ROTORSIM_SOURCE_DIR);
+  for (const auto& e : fs::directory_iterator(src / "config")) {
+    const fs::path link = dir / e.path().filename();
+    std::error_code ec;  // another test process may have made the link a moment ago
+    if (e.path().extension() != ".yaml") fs::create_directory_symlink(e.path(), link, ec);
+  }
+  std::error_code ec;
+  fs::create_directory_symlink(src / "meshes", root / "meshes", ec);
+  const std::string path = (dir / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string config_variant(const std::string& name, const std::string& from, const std::string& to) {
+  std::string text = read_file(source_config());
+  const auto pos = text.find(from);
+  if (pos == std::string::npos || text.find(from, pos + 1) != std::string::npos)
+    throw std::runtime_error("config_variant: '" + from + "' must occur exactly once in bo105.yaml");
+  text.replace(pos, from.size(), to);
+  return write_config(name, text);
+}
+
+config::AircraftConfig load_config(const std::string& path) { return config::load_aircraft_config(path); }
+
+RigidBodyDemoModel rigid_body_model() {
+  const config::AircraftConfig a = load_config(source_config());
+  RigidBodyDemoModel m;
+  m.mass_kg = a.mass.mass_kg;
+  m.inertia_kg_m2 = a.mass.inertia_kg_m2();
+  m.inverse_inertia = m.inertia_kg_m2.inverse();
+  m.gravity_m_s2 = a.environment.gravity_m_s2;
+  m.thrust_N_per_pct = a.executive.rigid_body.thrust_N_per_pct;
+  m.roll_moment_N_m_per_pct = a.executive.rigid_body.roll_moment_N_m_per_pct;
+  m.pitch_moment_N_m_per_pct = a.executive.rigid_body.pitch_moment_N_m_per_pct;
+  m.yaw_moment_N_m_per_pct = a.executive.rigid_body.yaw_moment_N_m_per_pct;
+  return m;
+}
+
+SpringMassDemoModel spring_mass_model() {
+  const config::AircraftConfig a = load_config(source_config());
+  return {math::kTwoPi * a.executive.spring_mass.natural_frequency_Hz, a.executive.spring_mass.damping_ratio,
+          a.executive.spring_mass.acceleration_m_s2_per_pct};
+}
+
+}  // namespace rotorsim::exec::test
