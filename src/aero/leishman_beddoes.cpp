@@ -1,0 +1,364 @@
+// Leishman-Beddoes step (leishman_beddoes.md section 2: 2b shed wake, 2c impulsive, 2d trailing-edge
+// separation, 2e leading-edge vortex), written so that the steady limit is the static table exactly.
+#include "rotorsim/aero/leishman_beddoes.hpp"
+
+#include "rotorsim/aero/fast_math.hpp"
+
+#include "rotorsim/math/units.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace rotorsim::aero {
+
+using math::kPi;
+using math::kTwoPi;
+
+namespace {
+
+constexpr double kMaxMach = 0.95;                     // keeps beta > 0; the tables stop at 0.9
+constexpr double kCutoutBlendRad = kPi / 36.0;        // 5 deg: unsteady weight falls from 1 to 0 below the cut-out
+constexpr double kMaxEffectiveRad = 0.5 * kPi;  // static lookups of alpha_E stay on the forward half in transients
+
+// One first-order deficiency lag (section 1): E = exp(-x) and the weight (1 - E)/x that makes the
+// recursion exact for an input varying linearly within the step (the note's exp(-x/2) is its
+// mid-point approximation; they differ by < 2 % for x <= 1 and this one stays exact at the tip's x ~ 2).
+struct Lag {
+  double E, w;
+};
+inline Lag lag_of(double x, double E) noexcept { return {E, x > 1e-6 ? (1.0 - E) / x : 1.0 - 0.5 * x}; }
+
+// dt/T of the impulsive lags, whose time constants vanish as M -> 0 (then the factor is 0).
+inline double decay_arg(double dt, double T) noexcept { return T > 0.0 ? dt / T : 1e300; }
+
+// The angle the lags see: alpha reflected onto [-pi/2, pi/2] (a triangle wave, continuous over the
+// whole circle, so reversed flow through +-pi and flow through +-pi/2 make no jumps) and clamped at the
+// cut-out, beyond which the output is the static table and the lags only have to stay finite and quiet.
+inline double condition_alpha(double alpha, double cutout) noexcept {
+  double a = wrap_pi(alpha);
+  if (a > 0.5 * kPi) a = kPi - a;
+  else if (a < -0.5 * kPi) a = -kPi - a;
+  return std::clamp(a, -cutout, cutout);
+}
+
+
+struct Flow {  // speed-guarded conditions of one step
+  double V, M, beta2, beta, ds, c_over_V;
+};
+inline Flow flow(const LbParameters& P, const LbInput& in) noexcept {
+  Flow f;
+  f.V = std::max(in.speed_m_s, P.min_speed_m_s);
+  // Same speed of sound when the speed is raised to the guard; M = 0 stays incompressible.
+  f.M = in.speed_m_s > 0.0 ? std::min(in.mach * (f.V / in.speed_m_s), kMaxMach) : 0.0;
+  f.beta2 = 1.0 - f.M * f.M;
+  f.beta = std::sqrt(f.beta2);
+  f.ds = 2.0 * f.V * in.dt_s / in.chord_m;  // semichords travelled in the step
+  f.c_over_V = in.chord_m / f.V;
+  return f;
+}
+
+inline double moment_arm(const LbMachPoint& p, double f) noexcept { return lb_moment_arm(p, f); }
+
+}  // namespace
+
+double lb_moment_arm(const LbMachPoint& p, double f) noexcept {
+  return p.K0 + p.K1 * (1.0 - f) + p.K2 * detail::sin_pi_unit(f * f);
+}
+
+LbModel::LbModel(AirfoilTable table, LbParameters params, LbOptions options)
+    : table_(std::move(table)), params_(std::move(params)), options_(options) {
+  const auto& alpha = table_.alpha_rad();
+  const auto& mach = table_.mach_rows();
+  nodes_.reserve(alpha.size() * mach.size());
+  for (std::size_t j = 0; j < mach.size(); ++j) {
+    const LbMachPoint p = params_.at_mach(mach[j]);
+    for (std::size_t i = 0; i < alpha.size(); ++i) {
+      const StaticCoefficients s = table_.node(j, i);
+      const double a = alpha[i];
+      Node n;
+      n.cl = s.cl;
+      n.cd = s.cd;
+      n.cm = s.cm;
+      n.cn = s.cl * std::cos(a) + s.cd * std::sin(a);
+      n.cc = s.cl * std::sin(a) - s.cd * std::cos(a);
+      // Kirchhoff inversion (section 2d lookup): cn = C_Na (a - a0) ((1 + sqrt f)/2)^2, and the
+      // fully separated cn_fs that makes C_Na (a - a0) f + cn_fs (1 - f) = cn for the clipped f too.
+      const double lin = p.cn_alpha_per_rad * (a - p.alpha0_rad);
+      if (std::abs(a) > 0.5 * kPi) {
+        n.f = 0.0;
+        n.cn_fs = n.cn;
+      } else if (std::abs(lin) < 1e-9) {
+        n.f = 1.0;
+        n.cn_fs = 0.5 * lin;
+      } else {
+        const double r = n.cn / lin;
+        if (r >= 1.0) {
+          n.f = 1.0;
+          n.cn_fs = 0.5 * lin;  // the Kirchhoff limit as f -> 1
+        } else if (r <= 0.25) {
+          n.f = 0.0;
+          n.cn_fs = n.cn;
+        } else {
+          const double u = 2.0 * std::sqrt(r) - 1.0;
+          n.f = u * u;
+          n.cn_fs = lin * (1.0 + 3.0 * u) / (4.0 * (1.0 + u));  // = (cn - lin f)/(1 - f)
+        }
+      }
+      nodes_.push_back(n);
+      f_.push_back(n.f);
+    }
+    const StaticCoefficients at0 = table_.lookup(p.alpha0_rad, mach[j]);
+    rows_.push_back({at0.cd, at0.cm});
+  }
+}
+
+LbModel::Node LbModel::node_at(double alpha_rad, double mach) const noexcept {
+  return node_at(alpha_rad, bracket_clamped(table_.mach_rows(), mach));
+}
+
+LbModel::Node LbModel::node_at(double alpha_rad, const Bracket& m) const noexcept {
+  const Bracket a = table_.alpha_grid().bracket(alpha_rad);
+  const std::size_t na = table_.alpha_rad().size();
+  const Node& n00 = nodes_[m.i * na + a.i];
+  const Node& n01 = nodes_[m.i * na + a.i + 1];
+  const Node& n10 = nodes_[(m.i + 1) * na + a.i];
+  const Node& n11 = nodes_[(m.i + 1) * na + a.i + 1];
+  const double w00 = (1 - m.t) * (1 - a.t), w01 = (1 - m.t) * a.t, w10 = m.t * (1 - a.t), w11 = m.t * a.t;
+  auto mix = [&](double Node::*f) { return w00 * n00.*f + w01 * n01.*f + w10 * n10.*f + w11 * n11.*f; };
+  return {mix(&Node::cn), mix(&Node::cc), mix(&Node::cm), mix(&Node::cl), mix(&Node::cd), mix(&Node::f),
+          mix(&Node::cn_fs)};
+}
+
+double LbModel::f_static(double alpha_rad, double mach) const noexcept {
+  return f_static(alpha_rad, bracket_clamped(table_.mach_rows(), mach));
+}
+
+double LbModel::f_static(double alpha_rad, const Bracket& m) const noexcept {
+  const Bracket a = table_.alpha_grid().bracket(alpha_rad);
+  const std::size_t na = table_.alpha_rad().size();
+  const std::size_t k = m.i * na + a.i;
+  return (1 - m.t) * ((1 - a.t) * f_[k] + a.t * f_[k + 1]) + m.t * ((1 - a.t) * f_[k + na] + a.t * f_[k + na + 1]);
+}
+
+LbState lb_steady_state(const LbModel& m, const LbInput& in) noexcept {
+  const LbParameters& P = m.params_;
+  const Flow fl = flow(P, in);
+  const LbMachPoint p = P.at_mach(fl.M);
+  LbState s{};
+  s.alpha_rad = condition_alpha(in.alpha_rad, P.cutout_rad);
+  s.q = in.pitch_rate_rad_s * fl.c_over_V;
+  s.alpha34_rad = s.alpha_rad + 0.5 * s.q;
+  const double a_e = s.alpha34_rad - p.alpha0_rad;
+  const double cn_c = p.cn_alpha_per_rad * a_e;
+  s.cn_p = cn_c;  // no impulsive part at constant alpha and pitch rate
+  s.f_prime = m.f_static(s.alpha34_rad, fl.M);
+  s.f_pp = s.f_prime;
+  const double a_x = std::clamp(s.alpha34_rad, -kMaxEffectiveRad, kMaxEffectiveRad);
+  const LbModel::Node st = m.node_at(a_x, fl.M);
+  s.c_v = cn_c - (st.cn + (cn_c - st.cn_fs) * (s.f_pp - st.f));
+  return s;
+}
+
+LbOutput lb_step(const LbModel& m, LbState& s, const LbInput& in) noexcept {
+  const LbParameters& P = m.params_;
+  const Flow fl = flow(P, in);
+  const double M = fl.M;
+  const double sa = std::sin(in.alpha_rad), ca = std::cos(in.alpha_rad);
+  LbOutput out{};
+
+  // Unsteady weight: 1 inside the cut-out, 0 beyond it (static table), linear over 5 deg.
+  const double w_unsteady = std::clamp((P.cutout_rad - std::abs(wrap_pi(in.alpha_rad))) / kCutoutBlendRad, 0.0, 1.0);
+
+  if (m.options_.mode == LbMode::QuasiSteady) {
+    const StaticCoefficients st = m.table_.lookup(in.alpha_rad, M);
+    out.cl = st.cl;
+    out.cd = st.cd;
+    out.cm = st.cm;
+    out.cn = st.cl * ca + st.cd * sa;
+    out.cc = st.cl * sa - st.cd * ca;
+    out.cn_circulatory = out.cn;
+    s.alpha_rad = condition_alpha(in.alpha_rad, P.cutout_rad);
+    s.q = in.pitch_rate_rad_s * fl.c_over_V;
+    s.alpha34_rad = s.alpha_rad + 0.5 * s.q;
+    return out;
+  }
+
+  const LbMachPoint p = P.at_mach(M);
+  const Bracket mb = bracket_clamped(m.table_.mach_rows(), M);
+  const double a_g = condition_alpha(in.alpha_rad, P.cutout_rad);
+  const double q = in.pitch_rate_rad_s * fl.c_over_V;  // q = theta_dot c / U
+  const double a34 = a_g + 0.5 * q;                   // three-quarter-chord angle (Theodorsen, pivot c/4)
+  const double K_a = (a_g - s.alpha_rad) / in.dt_s;   // alpha rate, constant within the step
+  const double K_q = (q - s.q) / in.dt_s;
+
+  // Every exponential factor known before the separation logic, in one vectorisable batch.
+  const double AB = P.A1 * P.b1 + P.A2 * P.b2;
+  const double M2b = M * M * fl.beta;
+  const double k_a = 1.0 / ((1.0 - M) + 0.5 * p.cn_alpha_per_rad * M2b * AB);
+  const double k_q = 1.0 / ((1.0 - M) + p.cn_alpha_per_rad * M2b * AB);
+  const double k_mq = 7.0 / (15.0 * (1.0 - M) + 1.5 * p.cn_alpha_per_rad * P.A5 * P.b5 * M2b);
+  const double T_I = in.chord_m * M / fl.V;  // c / a
+  // [7]: quarter of the boundary-layer lag, raised below to the power 4 sigma1 (sigma1 is a multiple
+  // of 1/4); [8]: the vortex lag while the vortex is on the chord.
+  const double xs[9] = {P.b1 * fl.beta2 * fl.ds, P.b2 * fl.beta2 * fl.ds, P.b5 * fl.beta2 * fl.ds,
+                        decay_arg(in.dt_s, 0.75 * k_a * T_I), decay_arg(in.dt_s, 0.75 * k_q * T_I),
+                        decay_arg(in.dt_s, k_mq * k_mq * T_I), fl.ds / p.Tp, 0.25 * fl.ds / p.Tf, fl.ds / p.Tv};
+  double es[9];
+  detail::exp_neg(xs, es);
+
+  // LB-2b: shed-wake deficiencies X1, X2 (time constants b_i beta^2 per semichord) and C_N^C.
+  if (m.options_.shed_wake_lag) {
+    const Lag l1 = lag_of(xs[0], es[0]), l2 = lag_of(xs[1], es[1]);
+    const double da = a34 - s.alpha34_rad;
+    s.x1 = s.x1 * l1.E + P.A1 * da * l1.w;
+    s.x2 = s.x2 * l2.E + P.A2 * da * l2.w;
+  } else {
+    s.x1 = s.x2 = 0.0;
+  }
+  const double a_e = a34 - p.alpha0_rad - s.x1 - s.x2;
+  const double cn_c = p.cn_alpha_per_rad * a_e;
+
+  // LB-2c: impulsive parts. I = integral of exp(-(t-tau)/T) d/dtau, exact for alpha (and q) linear
+  // within the step; 4 T_a / M = 3 k_a c/V and T_q/M = 0.75 k_q c/V carry no 1/M (M -> 0 is finite).
+  const double E_a = es[3], E_q = es[4];
+  s.i_alpha = s.i_alpha * E_a + (1.0 - E_a) * K_a;
+  s.i_q = s.i_q * E_q + (1.0 - E_q) * K_q;
+  const double cn_ia = 3.0 * k_a * fl.c_over_V * s.i_alpha;
+  // Positive for a nose-up pitch acceleration: piston theory gives C_N = +q/M for a step in q about
+  // c/4, as does the incompressible apparent-mass term (pi b^2/2U^2) alpha_ddot (section 5b formula).
+  const double cn_iq = 0.75 * k_q * fl.c_over_V * s.i_q;
+  const double cn_i = cn_ia + cn_iq;
+  // Moments: C_M^I,a = -C_N^I,a/4 (uniform piston pressure acts at mid-chord); C_M^I,q with
+  // T = k_mq^2 T_I; C_M^C,q = -(C_Na/16)(q - K'''_q), thin-aerofoil -pi q/8 for C_Na = 2 pi.
+  const double E_mq = es[5];
+  s.i_mq = s.i_mq * E_mq + (1.0 - E_mq) * K_q;
+  const double cm_iq = -(7.0 / 12.0) * k_mq * k_mq * fl.c_over_V * s.i_mq;
+  const double cm_ia = -0.25 * cn_ia;
+  const Lag l5 = lag_of(xs[2], es[2]);
+  s.k3q = s.k3q * l5.E + P.A5 * (q - s.q) * l5.w;
+  const double cm_cq = -(p.cn_alpha_per_rad / 16.0) * (q - s.k3q);
+
+  s.alpha_rad = a_g;
+  s.alpha34_rad = a34;
+  s.q = q;
+  out.cn_circulatory = cn_c;
+  out.cn_impulsive = cn_i;
+
+  double cn, cc, cm;
+  const double a_x = std::clamp(a_e + p.alpha0_rad, -kMaxEffectiveRad, kMaxEffectiveRad);
+  if (m.options_.mode == LbMode::AttachedOnly) {
+    const auto& r0 = m.rows_[mb.i];
+    const auto& r1 = m.rows_[mb.i + 1];
+    const double cd0 = r0.cd0 + mb.t * (r1.cd0 - r0.cd0), cm0 = r0.cm0 + mb.t * (r1.cm0 - r0.cm0);
+    // Friction drag cd0 along the flow and the attached suction eta C_N^C alpha_E (L-B 1989, f = 1).
+    cn = cn_c + cn_i + cd0 * sa;
+    cc = p.eta * cn_c * a_e - cd0 * ca;
+    cm = cm0 + p.K0 * cn_c + cm_cq + cm_ia + cm_iq;
+  } else {
+    // LB-2d: leading-edge pressure lag, effective separation angle, boundary-layer lag.
+    const double cn_p = cn_c + cn_i;
+    const double cn_prime_prev = s.cn_p - s.d_p;
+    const Lag lp = lag_of(xs[6], es[6]);
+    s.d_p = s.d_p * lp.E + (cn_p - s.cn_p) * lp.w;
+    s.cn_p = cn_p;
+    const double cn_prime = cn_p - s.d_p;
+    const double a_f = cn_prime / p.cn_alpha_per_rad + p.alpha0_rad;
+    const double f_prime = m.f_static(a_f, mb);
+    const bool lesf = cn_prime > p.cn1 || cn_prime < p.cn2;
+    const bool away = K_a * (a_g - p.alpha0_rad) > 0.0;  // moving away from alpha0
+    const bool separating = f_prime < s.f_prime;
+    const bool vortex_on_chord = s.tau_v > 0.0 && s.tau_v <= p.Tvl;
+    // T_f = T_f0 / sigma1 (OpenFAST baseline rules, section 2e; [not confirmed] against L-B 1989).
+    // sigma1 in quarters: separating 1.75 / 1 / 2, reattaching 0.25 / 0.75 / 0.5.
+    const int sigma1_quarters = separating ? (away ? (lesf ? 7 : 4) : 8) : (vortex_on_chord ? 1 : (away ? 3 : 2));
+    // Vortex clock. Both events inside a step are located in it (C'_N linear within the step), so
+    // the clock measures semichords since onset and not since the first step end after it: at 2 ms
+    // near the tip a step is 1.5-3 semichords against T_VL = 7.
+    const double tau0 = s.tau_v;
+    if (tau0 > 0.0) {
+      s.tau_v += fl.ds;
+    } else if (lesf) {
+      const double edge = cn_prime > p.cn1 ? p.cn1 : p.cn2;
+      const double span = cn_prime - cn_prime_prev;
+      const double after = span != 0.0 ? std::clamp((cn_prime - edge) / span, 0.0, 1.0) : 1.0;
+      s.tau_v = after * fl.ds;
+    }
+    // Part of this step with the vortex still on the chord (the rest after it passed the trailing edge).
+    const double on_chord = s.tau_v > p.Tvl && fl.ds > 0.0
+                                ? std::clamp((p.Tvl - (s.tau_v - fl.ds)) / fl.ds, 0.0, 1.0)
+                                : 1.0;
+    // exp(-dS sigma1/T_f) = q^(4 sigma1) with q = exp(-dS/(4 T_f)): products instead of an exponential.
+    const double q1 = es[7], q2 = q1 * q1, q4 = q2 * q2;
+    const double E_f = (sigma1_quarters & 1 ? q1 : 1.0) * (sigma1_quarters & 2 ? q2 : 1.0) *
+                       (sigma1_quarters & 4 ? q4 : 1.0) * (sigma1_quarters & 8 ? q4 * q4 : 1.0);
+    const Lag lf = lag_of(xs[7] * sigma1_quarters, E_f);
+    s.d_f = s.d_f * lf.E + (f_prime - s.f_prime) * lf.w;
+    s.f_prime = f_prime;
+    const double fpp = std::clamp(f_prime - s.d_f, 0.0, 1.0);
+    const bool tesf = fpp < s.f_pp;
+
+    // Kirchhoff blend C_N^f = C_Na a_E f'' + cn_fs (1 - f''), rewritten about the static point at
+    // alpha_E: static + (C_N^C - cn_fs)(f'' - f_st). Identical algebra, but the steady limit is then
+    // the interpolated table itself (f'' = f_st, alpha_E = alpha), not a product of interpolants.
+    const LbModel::Node st = m.node_at(a_x, mb);
+    const double cn_f = st.cn + (cn_c - st.cn_fs) * (fpp - st.f);
+    // Chord force: the L-B 1989 suction eta C_Na alpha_E^2 sqrt(f) = eta C_N^C alpha_E sqrt(f) (section
+    // 2d), applied as the change from the static point so that the steady limit stays the table.
+    const double cc_f = st.cc + p.eta * cn_c * a_e * (std::sqrt(fpp) - std::sqrt(st.f));
+    const double cm_f = st.cm + moment_arm(p, fpp) * cn_f - moment_arm(p, st.f) * st.cn;
+
+    // LB-2e: vortex feed = circulatory lift not realised because of separation; vortex clock.
+    const double c_v = cn_c - cn_f;
+    // T_V halved once the vortex has passed the trailing edge ([not confirmed], section 2e sigma3).
+    // The vortex lag over the part of the step on the chord, and the decay over the rest (rare).
+    double E_off = 1.0;
+    Lag lv = lag_of(xs[8], es[8]);
+    if (on_chord < 1.0) {
+      const double xv[2] = {xs[8] * on_chord, xs[8] * (1.0 - on_chord) * 2.0};
+      double ev[2];
+      detail::exp_neg(xv, ev);
+      lv = lag_of(xv[0], ev[0]);
+      E_off = ev[1];
+    }
+    const double dcv = (c_v - s.c_v) * on_chord;  // C_V linear within the step
+    s.cn_v = s.cn_v * lv.E + dcv * lv.w;
+    // Once the vortex has left the chord it is no longer fed, whichever way alpha moves, until the
+    // clock resets for a new vortex (L-B 1989 as described in leishman_beddoes.md section 2e; OpenFAST
+    // feeds it again while alpha moves toward alpha0, which would attach lift to a vortex already shed).
+    s.cn_v *= E_off;
+    const double T_sh = 2.0 * (1.0 - fpp) / P.strouhal_shedding;
+    if (s.tau_v >= p.Tvl + T_sh && tesf) s.tau_v = 0.0;  // a new vortex may start
+    s.tau_v = std::min(s.tau_v, p.Tvl + 2.0 / P.strouhal_shedding + 1.0);  // bounded, above every reset threshold
+    if (s.cn_v * cn_c < 0.0) s.cn_v = 0.0;  // vortex lift has the sign of the attached lift (both signs of alpha)
+    s.c_v = c_v;
+    s.f_pp = fpp;
+    double cm_v = 0.0;
+    if (s.tau_v > 0.0 && s.cn_v != 0.0) {
+      const double travel = std::min(s.tau_v / p.Tvl, 1.0);
+      const double half = detail::sin_pi_unit(0.5 * travel);  // 1 - cos(pi t) = 2 sin^2(pi t / 2)
+      cm_v = -P.cp_travel_chord * 2.0 * half * half * s.cn_v;
+    }
+    cn = cn_f + cn_i + s.cn_v;
+    cc = cc_f;
+    cm = cm_f + cm_cq + cm_ia + cm_iq + cm_v;
+  }
+
+  out.cn = cn;
+  out.cc = cc;
+  out.cm = cm;
+  out.cl = cn * ca + cc * sa;
+  out.cd = cn * sa - cc * ca;
+  if (w_unsteady < 1.0) {
+    const LbModel::Node st = m.node_at(in.alpha_rad, mb);
+    const double w = w_unsteady, v = 1.0 - w_unsteady;
+    out.cn = w * out.cn + v * st.cn;
+    out.cc = w * out.cc + v * st.cc;
+    out.cm = w * out.cm + v * st.cm;
+    out.cl = w * out.cl + v * st.cl;
+    out.cd = w * out.cd + v * st.cd;
+  }
+  return out;
+}
+
+}  // namespace rotorsim::aero
