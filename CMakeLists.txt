@@ -38,6 +38,8 @@ configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/rotorsim
 add_subdirectory(src)
 add_subdirectory(apps)
 if(ROTORSIM_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)
   enable_testing()
   add_subdirectory(tests)
   add_subdirectory(bench)

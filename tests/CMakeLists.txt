@@ -1,8 +1,6 @@
 # ctest suite. Labels: unit (fast, per module), validation (physics against independent truth),
 # timing (wall-clock ratios, run serially), soak (long runs). tools/test runs unit + validation.
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
-include(GoogleTest)
+include(GoogleTest)  # GTest and benchmark are found at the top level (bench/ needs them too)
 
 # Counting allocator and other test helpers, linked into every test executable.
 add_library(rotorsim_test_support STATIC support/alloc_counter.cpp)
@@ -33,7 +31,7 @@ endfunction()
 function(rotorsim_benchmark name)
   cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${B_SOURCES})
-  target_link_libraries(${name} PRIVATE rotorsim rotorsim_test_support benchmark::benchmark ${B_LIBS})
+  target_link_libraries(${name} PRIVATE rotorsim rotorsim_test_support benchmark::benchmark lcmtypes ${B_LIBS})
   target_compile_definitions(${name} PRIVATE ROTORSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
   rotorsim_warnings(${name})

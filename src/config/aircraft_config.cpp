@@ -163,25 +163,30 @@ ControlsConfig parse_controls(const ConfigNode& n) {
 
 AircraftConfig load_aircraft_config(const std::string& path, std::vector<ConfigNode::Resolved>* resolved) {
   const ConfigNode root = ConfigNode::load_file(path);
-  // Top-level sections; a module adds its key here and its parse call below.
+  // Top-level sections; a new module section adds its key here and its parse call below.
   root.expect_keys({"schema_version", "name", "environment", "mass", "main_rotor", "tail_rotor",
                     "horizontal_stabiliser", "vertical_fin", "fuselage_polynomials", "controls",
-                    // [section keys]
-                    });
-  const int version = root.integer("schema_version", 1, 1);
-  (void)version;
-  AircraftConfig a;
-  a.source_file = path;
-  a.name = root.string("name");
-  a.environment = parse_environment(root.child("environment"));
-  a.mass = parse_mass(root.child("mass"));
-  a.main_rotor = parse_main_rotor(root.child("main_rotor"));
-  a.tail_rotor = parse_tail_rotor(root.child("tail_rotor"));
-  a.horizontal_stabiliser = parse_surface(root.child("horizontal_stabiliser"));
-  a.vertical_fin = parse_surface(root.child("vertical_fin"));
-  a.fuselage_polynomials = parse_fuselage_polynomials(root.child("fuselage_polynomials"));
-  a.controls = parse_controls(root.child("controls"));
-  // [section parsers]
+                    "blade", "executive", "inflow", "fuselage_mesh", "aero"});
+  root.integer("schema_version", 1, 1);  // the only schema so far; a future change bumps it
+  const MainRotorConfig main_rotor = parse_main_rotor(root.child("main_rotor"));
+  // Designated initialisers run in member order, so sections are read (and fail) top to bottom.
+  AircraftConfig a{
+      .name = root.string("name"),
+      .source_file = path,
+      .environment = parse_environment(root.child("environment")),
+      .mass = parse_mass(root.child("mass")),
+      .main_rotor = main_rotor,
+      .tail_rotor = parse_tail_rotor(root.child("tail_rotor")),
+      .horizontal_stabiliser = parse_surface(root.child("horizontal_stabiliser")),
+      .vertical_fin = parse_surface(root.child("vertical_fin")),
+      .fuselage_polynomials = parse_fuselage_polynomials(root.child("fuselage_polynomials")),
+      .controls = parse_controls(root.child("controls")),
+      .blade = parse_blade_section(root.child("blade"), main_rotor.radius_m, main_rotor.omega_rad_s),
+      .aero = parse_aero(root.child("aero")),
+      .inflow = parse_inflow(root.child("inflow")),
+      .fuselage_mesh = parse_fuselage_mesh(root.child("fuselage_mesh")),
+      .executive = parse_executive(root.child("executive")),
+  };
   if (resolved) *resolved = root.resolved();
   return a;
 }

@@ -2,7 +2,12 @@
 // Loaded once at start-up by load_aircraft_config; the physics receives these values, never files.
 #pragma once
 
+#include "rotorsim/config/aero_config.hpp"
+#include "rotorsim/config/blade_config.hpp"
 #include "rotorsim/config/config_node.hpp"
+#include "rotorsim/config/executive_config.hpp"
+#include "rotorsim/config/fuselage_mesh_config.hpp"
+#include "rotorsim/config/inflow_config.hpp"
 
 #include <Eigen/Core>
 
@@ -91,8 +96,12 @@ struct AircraftConfig {
   SurfaceConfig vertical_fin;
   FuselagePolynomialsConfig fuselage_polynomials;
   ControlsConfig controls;
-  // Module sections are added below, one member each (see load_aircraft_config).
-  // [section members]
+  // Module sections (each parsed by its module's config/<section>_config.cpp).
+  BladeConfig blade;                  // `blade:`          (config/blade_config.hpp)
+  AeroConfig aero;                    // `aero:`           (config/aero_config.hpp)
+  InflowConfig inflow;                // `inflow:`         (config/inflow_config.hpp)
+  FuselageMeshConfig fuselage_mesh;   // `fuselage_mesh:`  (config/fuselage_mesh_config.hpp)
+  ExecutiveConfig executive;          // `executive:`      (config/executive_config.hpp)
 };
 
 // Loads and validates an aircraft file; every error is an InputError "file:line:col: key: expected ...".
