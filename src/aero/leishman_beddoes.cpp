@@ -44,33 +44,86 @@ inline double condition_alpha(double alpha, double cutout) noexcept {
 
 
 struct Flow {  // speed-guarded conditions of one step
-  double V, M, beta2, beta, ds, c_over_V;
+  double V, M, beta2, beta, ds, c_over_V, dt_over_TI, inv_dt;
 };
 inline Flow flow(const LbParameters& P, const LbInput& in) noexcept {
   Flow f;
   f.V = std::max(in.speed_m_s, P.min_speed_m_s);
   // Same speed of sound when the speed is raised to the guard; M = 0 stays incompressible.
-  f.M = in.speed_m_s > 0.0 ? std::min(in.mach * (f.V / in.speed_m_s), kMaxMach) : 0.0;
+  const double mach = in.speed_m_s >= P.min_speed_m_s ? in.mach
+                      : in.speed_m_s > 0.0           ? in.mach * (f.V / in.speed_m_s)
+                                                     : 0.0;
+  f.M = std::min(mach, kMaxMach);
   f.beta2 = 1.0 - f.M * f.M;
   f.beta = std::sqrt(f.beta2);
-  f.ds = 2.0 * f.V * in.dt_s / in.chord_m;  // semichords travelled in the step
-  f.c_over_V = in.chord_m / f.V;
+  // One division for ds = 2 V dt / c, c / V, 1 / dt and dt / T_I = dt V / (c M). M = 0 makes dt / T_I
+  // about 1e190: the impulsive lag factors are then exactly 0, as for a vanishing T_I.
+  const double Mg = std::max(f.M, 1e-200);
+  const double cVM = in.chord_m * f.V * Mg;
+  const double inv = 1.0 / (cVM * in.dt_s);
+  f.ds = 2.0 * (in.dt_s * f.V) * (in.dt_s * f.V * Mg) * inv;  // semichords travelled in the step
+  f.c_over_V = in.chord_m * (in.chord_m * Mg * in.dt_s) * inv;
+  f.dt_over_TI = (in.dt_s * f.V) * (in.dt_s * f.V) * inv;
+  f.inv_dt = cVM * inv;
   return f;
 }
 
-inline double moment_arm(const LbMachPoint& p, double f) noexcept { return lb_moment_arm(p, f); }
+inline double moment_arm(const LbMachPoint& p, double f) noexcept {
+  return p.K0 + p.K1 * (1.0 - f) + p.K2 * detail::sin_pi_unit(f * f);
+}
+
+// Kirchhoff's law (L-B 1989): the normal force of a flat plate separated at f, relative to attached.
+inline double kirchhoff(double sqrt_f) noexcept {
+  const double r = 1.0 + sqrt_f;
+  return 0.25 * r * r;
+}
+
+// Bilinear lookups of the step, inline (the exported members would be called through the PLT):
+// the f array alone, and the 4-field hot record.
+inline double lookup_f(const std::vector<double>& f, const AlphaGrid& g, const Bracket& m, double alpha) noexcept {
+  const Bracket a = g.bracket(alpha);
+  const std::size_t na = g.nodes().size();
+  const std::size_t k = m.i * na + a.i;
+  return (1 - m.t) * ((1 - a.t) * f[k] + a.t * f[k + 1]) + m.t * ((1 - a.t) * f[k + na] + a.t * f[k + na + 1]);
+}
+template <class Hot>
+inline Hot lookup_hot(const std::vector<Hot>& h, const AlphaGrid& g, const Bracket& m, double alpha) noexcept {
+  const Bracket a = g.bracket(alpha);
+  const std::size_t na = g.nodes().size();
+  const Hot& n00 = h[m.i * na + a.i];
+  const Hot& n01 = h[m.i * na + a.i + 1];
+  const Hot& n10 = h[(m.i + 1) * na + a.i];
+  const Hot& n11 = h[(m.i + 1) * na + a.i + 1];
+  const double w00 = (1 - m.t) * (1 - a.t), w01 = (1 - m.t) * a.t, w10 = m.t * (1 - a.t), w11 = m.t * a.t;
+  return {w00 * n00.cn + w01 * n01.cn + w10 * n10.cn + w11 * n11.cn,
+          w00 * n00.cc + w01 * n01.cc + w10 * n10.cc + w11 * n11.cc,
+          w00 * n00.cm + w01 * n01.cm + w10 * n10.cm + w11 * n11.cm,
+          w00 * n00.f + w01 * n01.f + w10 * n10.f + w11 * n11.f};
+}
+
+// The parameter set on its Mach segment (LbModel::parameters_at, inline for the step).
+template <class Segment>
+inline LbMachPoint lerp_segment(const ClampedGrid& g, const std::vector<Segment>& segs, double mach) noexcept {
+  const Bracket b = g.bracket(mach);
+  const LbMachPoint& a = segs[b.i].at;
+  const LbMachPoint& d = segs[b.i].delta;
+  const double t = b.t;
+  return {a.mach + t * d.mach, a.cn_alpha_per_rad + t * d.cn_alpha_per_rad, a.alpha0_rad + t * d.alpha0_rad,
+          a.cn1 + t * d.cn1, a.cn2 + t * d.cn2, a.Tp + t * d.Tp, a.Tf + t * d.Tf, a.Tv + t * d.Tv, a.Tvl + t * d.Tvl,
+          a.eta + t * d.eta, a.K0 + t * d.K0, a.K1 + t * d.K1, a.K2 + t * d.K2};
+}
 
 }  // namespace
 
-double lb_moment_arm(const LbMachPoint& p, double f) noexcept {
-  return p.K0 + p.K1 * (1.0 - f) + p.K2 * detail::sin_pi_unit(f * f);
-}
+double lb_moment_arm(const LbMachPoint& p, double f) noexcept { return moment_arm(p, f); }
 
 LbModel::LbModel(AirfoilTable table, LbParameters params, LbOptions options)
     : table_(std::move(table)), params_(std::move(params)), options_(options) {
   const auto& alpha = table_.alpha_rad();
   const auto& mach = table_.mach_rows();
   nodes_.reserve(alpha.size() * mach.size());
+  hot_.reserve(alpha.size() * mach.size());
+  f_.reserve(alpha.size() * mach.size());
   for (std::size_t j = 0; j < mach.size(); ++j) {
     const LbMachPoint p = params_.at_mach(mach[j]);
     for (std::size_t i = 0; i < alpha.size(); ++i) {
@@ -82,39 +135,44 @@ LbModel::LbModel(AirfoilTable table, LbParameters params, LbOptions options)
       n.cm = s.cm;
       n.cn = s.cl * std::cos(a) + s.cd * std::sin(a);
       n.cc = s.cl * std::sin(a) - s.cd * std::cos(a);
-      // Kirchhoff inversion (section 2d lookup): cn = C_Na (a - a0) ((1 + sqrt f)/2)^2, and the
-      // fully separated cn_fs that makes C_Na (a - a0) f + cn_fs (1 - f) = cn for the clipped f too.
+      // Kirchhoff inversion (section 2d lookup): cn = C_Na (a - a0) ((1 + sqrt f)/2)^2, clipped to
+      // [0, 1]; where it clips, the step's form about the static point still returns the table.
       const double lin = p.cn_alpha_per_rad * (a - p.alpha0_rad);
       if (std::abs(a) > 0.5 * kPi) {
         n.f = 0.0;
-        n.cn_fs = n.cn;
       } else if (std::abs(lin) < 1e-9) {
         n.f = 1.0;
-        n.cn_fs = 0.5 * lin;
       } else {
         const double r = n.cn / lin;
-        if (r >= 1.0) {
-          n.f = 1.0;
-          n.cn_fs = 0.5 * lin;  // the Kirchhoff limit as f -> 1
-        } else if (r <= 0.25) {
-          n.f = 0.0;
-          n.cn_fs = n.cn;
-        } else {
-          const double u = 2.0 * std::sqrt(r) - 1.0;
-          n.f = u * u;
-          n.cn_fs = lin * (1.0 + 3.0 * u) / (4.0 * (1.0 + u));  // = (cn - lin f)/(1 - f)
-        }
+        const double u = r >= 1.0 ? 1.0 : r <= 0.25 ? 0.0 : 2.0 * std::sqrt(r) - 1.0;
+        n.f = u * u;
       }
       nodes_.push_back(n);
+      hot_.push_back({n.cn, n.cc, n.cm, n.f});
       f_.push_back(n.f);
     }
     const StaticCoefficients at0 = table_.lookup(p.alpha0_rad, mach[j]);
     rows_.push_back({at0.cd, at0.cm});
   }
+  table_mach_ = ClampedGrid(mach);
+  inv_strouhal_ = 1.0 / params_.strouhal_shedding;
+  std::vector<double> pm;
+  for (const LbMachPoint& q : params_.by_mach) pm.push_back(q.mach);
+  param_mach_ = ClampedGrid(pm);
+  const auto& bm = params_.by_mach;
+  for (std::size_t i = 0; i + 1 < std::max<std::size_t>(bm.size(), 2); ++i) {
+    const LbMachPoint& a = bm[i];
+    const LbMachPoint& b = bm.size() > 1 ? bm[i + 1] : bm[i];
+    segments_.push_back({a, {b.mach - a.mach, b.cn_alpha_per_rad - a.cn_alpha_per_rad, b.alpha0_rad - a.alpha0_rad,
+                             b.cn1 - a.cn1, b.cn2 - a.cn2, b.Tp - a.Tp, b.Tf - a.Tf, b.Tv - a.Tv, b.Tvl - a.Tvl,
+                             b.eta - a.eta, b.K0 - a.K0, b.K1 - a.K1, b.K2 - a.K2}});
+  }
 }
 
+LbMachPoint LbModel::parameters_at(double mach) const noexcept { return lerp_segment(param_mach_, segments_, mach); }
+
 LbModel::Node LbModel::node_at(double alpha_rad, double mach) const noexcept {
-  return node_at(alpha_rad, bracket_clamped(table_.mach_rows(), mach));
+  return node_at(alpha_rad, table_mach_.bracket(mach));
 }
 
 LbModel::Node LbModel::node_at(double alpha_rad, const Bracket& m) const noexcept {
@@ -126,12 +184,11 @@ LbModel::Node LbModel::node_at(double alpha_rad, const Bracket& m) const noexcep
   const Node& n11 = nodes_[(m.i + 1) * na + a.i + 1];
   const double w00 = (1 - m.t) * (1 - a.t), w01 = (1 - m.t) * a.t, w10 = m.t * (1 - a.t), w11 = m.t * a.t;
   auto mix = [&](double Node::*f) { return w00 * n00.*f + w01 * n01.*f + w10 * n10.*f + w11 * n11.*f; };
-  return {mix(&Node::cn), mix(&Node::cc), mix(&Node::cm), mix(&Node::cl), mix(&Node::cd), mix(&Node::f),
-          mix(&Node::cn_fs)};
+  return {mix(&Node::cn), mix(&Node::cc), mix(&Node::cm), mix(&Node::cl), mix(&Node::cd), mix(&Node::f)};
 }
 
 double LbModel::f_static(double alpha_rad, double mach) const noexcept {
-  return f_static(alpha_rad, bracket_clamped(table_.mach_rows(), mach));
+  return f_static(alpha_rad, table_mach_.bracket(mach));
 }
 
 double LbModel::f_static(double alpha_rad, const Bracket& m) const noexcept {
@@ -144,7 +201,9 @@ double LbModel::f_static(double alpha_rad, const Bracket& m) const noexcept {
 LbState lb_steady_state(const LbModel& m, const LbInput& in) noexcept {
   const LbParameters& P = m.params_;
   const Flow fl = flow(P, in);
-  const LbMachPoint p = P.at_mach(fl.M);
+  const LbMachPoint p = lerp_segment(m.param_mach_, m.segments_, fl.M);
+  const Bracket mb = m.table_mach_.bracket(fl.M);
+  const AlphaGrid& grid = m.table_.alpha_grid();
   LbState s{};
   s.alpha_rad = condition_alpha(in.alpha_rad, P.cutout_rad);
   s.q = in.pitch_rate_rad_s * fl.c_over_V;
@@ -152,25 +211,24 @@ LbState lb_steady_state(const LbModel& m, const LbInput& in) noexcept {
   const double a_e = s.alpha34_rad - p.alpha0_rad;
   const double cn_c = p.cn_alpha_per_rad * a_e;
   s.cn_p = cn_c;  // no impulsive part at constant alpha and pitch rate
-  s.f_prime = m.f_static(s.alpha34_rad, fl.M);
+  s.f_prime = lookup_f(m.f_, grid, mb, s.alpha34_rad);
   s.f_pp = s.f_prime;
   const double a_x = std::clamp(s.alpha34_rad, -kMaxEffectiveRad, kMaxEffectiveRad);
-  const LbModel::Node st = m.node_at(a_x, fl.M);
-  s.c_v = cn_c - (st.cn + (cn_c - st.cn_fs) * (s.f_pp - st.f));
+  const auto st = lookup_hot(m.hot_, grid, mb, a_x);
+  s.c_v = cn_c - (st.cn + cn_c * (kirchhoff(std::sqrt(s.f_pp)) - kirchhoff(std::sqrt(st.f))));
   return s;
 }
 
 LbOutput lb_step(const LbModel& m, LbState& s, const LbInput& in) noexcept {
   const LbParameters& P = m.params_;
-  const Flow fl = flow(P, in);
-  const double M = fl.M;
   const double sa = std::sin(in.alpha_rad), ca = std::cos(in.alpha_rad);
   LbOutput out{};
 
-  // Unsteady weight: 1 inside the cut-out, 0 beyond it (static table), linear over 5 deg.
-  const double w_unsteady = std::clamp((P.cutout_rad - std::abs(wrap_pi(in.alpha_rad))) / kCutoutBlendRad, 0.0, 1.0);
-
-  if (m.options_.mode == LbMode::QuasiSteady) {
+  if (m.options_.mode == LbMode::QuasiSteady) {  // only M and c/V of the flow conditions
+    const double V = std::max(in.speed_m_s, P.min_speed_m_s);
+    const double M = in.speed_m_s >= P.min_speed_m_s ? std::min(in.mach, kMaxMach)
+                     : in.speed_m_s > 0.0           ? std::min(in.mach * (V / in.speed_m_s), kMaxMach)
+                                                    : 0.0;
     const StaticCoefficients st = m.table_.lookup(in.alpha_rad, M);
     out.cl = st.cl;
     out.cd = st.cd;
@@ -179,40 +237,59 @@ LbOutput lb_step(const LbModel& m, LbState& s, const LbInput& in) noexcept {
     out.cc = st.cl * sa - st.cd * ca;
     out.cn_circulatory = out.cn;
     s.alpha_rad = condition_alpha(in.alpha_rad, P.cutout_rad);
-    s.q = in.pitch_rate_rad_s * fl.c_over_V;
+    s.q = in.pitch_rate_rad_s * (in.chord_m / V);
     s.alpha34_rad = s.alpha_rad + 0.5 * s.q;
     return out;
   }
 
-  const LbMachPoint p = P.at_mach(M);
-  const Bracket mb = bracket_clamped(m.table_.mach_rows(), M);
+  const Flow fl = flow(P, in);
+  const double M = fl.M;
+  // Unsteady weight: 1 inside the cut-out, 0 beyond it (static table), linear over 5 deg.
+  const double w_unsteady =
+      std::clamp((P.cutout_rad - std::abs(wrap_pi(in.alpha_rad))) * (1.0 / kCutoutBlendRad), 0.0, 1.0);
+
+  const LbMachPoint p = lerp_segment(m.param_mach_, m.segments_, M);
+  const Bracket mb = m.table_mach_.bracket(M);
+  const AlphaGrid& grid = m.table_.alpha_grid();
+  const double inv_dt = fl.inv_dt;
   const double a_g = condition_alpha(in.alpha_rad, P.cutout_rad);
   const double q = in.pitch_rate_rad_s * fl.c_over_V;  // q = theta_dot c / U
   const double a34 = a_g + 0.5 * q;                   // three-quarter-chord angle (Theodorsen, pivot c/4)
-  const double K_a = (a_g - s.alpha_rad) / in.dt_s;   // alpha rate, constant within the step
-  const double K_q = (q - s.q) / in.dt_s;
+  const double K_a = (a_g - s.alpha_rad) * inv_dt;    // alpha rate, constant within the step
+  const double K_q = (q - s.q) * inv_dt;
 
-  // Every exponential factor known before the separation logic, in one vectorisable batch.
+  // Every exponential factor known before the separation logic, in one batch. The impulsive time
+  // constants are T = 0.75 k T_I with k = 1/D, so dt/T = (dt/T_I) D/0.75 waits for no division.
   const double AB = P.A1 * P.b1 + P.A2 * P.b2;
   const double M2b = M * M * fl.beta;
-  const double k_a = 1.0 / ((1.0 - M) + 0.5 * p.cn_alpha_per_rad * M2b * AB);
-  const double k_q = 1.0 / ((1.0 - M) + p.cn_alpha_per_rad * M2b * AB);
-  const double k_mq = 7.0 / (15.0 * (1.0 - M) + 1.5 * p.cn_alpha_per_rad * P.A5 * P.b5 * M2b);
-  const double T_I = in.chord_m * M / fl.V;  // c / a
+  const double D_a = (1.0 - M) + 0.5 * p.cn_alpha_per_rad * M2b * AB;
+  const double D_q = (1.0 - M) + p.cn_alpha_per_rad * M2b * AB;
+  const double D_mq = 15.0 * (1.0 - M) + 1.5 * p.cn_alpha_per_rad * P.A5 * P.b5 * M2b;  // k_mq = 7 / D_mq
+  const double bds = fl.beta2 * fl.ds;
+  // The step's divisions in two batches of independent quotients (the compiler pairs them in vector
+  // divides; each quotient is the same as a lone division).
+  const double num[8] = {fl.ds, 0.25 * fl.ds, fl.ds, 1.0, 1.0, 7.0, 1.0, 1.0};
+  const double den[8] = {p.Tp, p.Tf, p.Tv, D_a, D_q, D_mq, p.cn_alpha_per_rad, p.Tvl};
+  double quo[8];
+  for (int j = 0; j < 8; ++j) quo[j] = num[j] / den[j];
+  const double k_a = quo[3], k_q = quo[4], k_mq = quo[5], inv_cna = quo[6], inv_Tvl = quo[7];
   // [7]: quarter of the boundary-layer lag, raised below to the power 4 sigma1 (sigma1 is a multiple
   // of 1/4); [8]: the vortex lag while the vortex is on the chord.
-  const double xs[9] = {P.b1 * fl.beta2 * fl.ds, P.b2 * fl.beta2 * fl.ds, P.b5 * fl.beta2 * fl.ds,
-                        decay_arg(in.dt_s, 0.75 * k_a * T_I), decay_arg(in.dt_s, 0.75 * k_q * T_I),
-                        decay_arg(in.dt_s, k_mq * k_mq * T_I), fl.ds / p.Tp, 0.25 * fl.ds / p.Tf, fl.ds / p.Tv};
+  const double xs[9] = {P.b1 * bds, P.b2 * bds, P.b5 * bds,
+                        fl.dt_over_TI * D_a * (4.0 / 3.0), fl.dt_over_TI * D_q * (4.0 / 3.0),
+                        fl.dt_over_TI * D_mq * D_mq * (1.0 / 49.0), quo[0], quo[1], quo[2]};
   double es[9];
   detail::exp_neg(xs, es);
+  // Lag weights (1 - E)/x of the lags whose x is known now (X1, X2, K'''_q, D_p, vortex), together.
+  constexpr int kLagged[5] = {0, 1, 2, 6, 8};
+  double ws[5];
+  for (int j = 0; j < 5; ++j) ws[j] = lag_of(xs[kLagged[j]], es[kLagged[j]]).w;
 
   // LB-2b: shed-wake deficiencies X1, X2 (time constants b_i beta^2 per semichord) and C_N^C.
   if (m.options_.shed_wake_lag) {
-    const Lag l1 = lag_of(xs[0], es[0]), l2 = lag_of(xs[1], es[1]);
     const double da = a34 - s.alpha34_rad;
-    s.x1 = s.x1 * l1.E + P.A1 * da * l1.w;
-    s.x2 = s.x2 * l2.E + P.A2 * da * l2.w;
+    s.x1 = s.x1 * es[0] + P.A1 * da * ws[0];
+    s.x2 = s.x2 * es[1] + P.A2 * da * ws[1];
   } else {
     s.x1 = s.x2 = 0.0;
   }
@@ -235,8 +312,7 @@ LbOutput lb_step(const LbModel& m, LbState& s, const LbInput& in) noexcept {
   s.i_mq = s.i_mq * E_mq + (1.0 - E_mq) * K_q;
   const double cm_iq = -(7.0 / 12.0) * k_mq * k_mq * fl.c_over_V * s.i_mq;
   const double cm_ia = -0.25 * cn_ia;
-  const Lag l5 = lag_of(xs[2], es[2]);
-  s.k3q = s.k3q * l5.E + P.A5 * (q - s.q) * l5.w;
+  s.k3q = s.k3q * es[2] + P.A5 * (q - s.q) * ws[2];
   const double cm_cq = -(p.cn_alpha_per_rad / 16.0) * (q - s.k3q);
 
   s.alpha_rad = a_g;
@@ -256,15 +332,19 @@ LbOutput lb_step(const LbModel& m, LbState& s, const LbInput& in) noexcept {
     cc = p.eta * cn_c * a_e - cd0 * ca;
     cm = cm0 + p.K0 * cn_c + cm_cq + cm_ia + cm_iq;
   } else {
+    // The static point at alpha_E does not depend on the separation logic: looked up first so that
+    // its loads overlap the lag chain below.
+    const auto st = lookup_hot(m.hot_, grid, mb, a_x);
+    const double sqrt_fst = std::sqrt(st.f);
+    const double arm_st = moment_arm(p, st.f);
     // LB-2d: leading-edge pressure lag, effective separation angle, boundary-layer lag.
     const double cn_p = cn_c + cn_i;
     const double cn_prime_prev = s.cn_p - s.d_p;
-    const Lag lp = lag_of(xs[6], es[6]);
-    s.d_p = s.d_p * lp.E + (cn_p - s.cn_p) * lp.w;
+    s.d_p = s.d_p * es[6] + (cn_p - s.cn_p) * ws[3];
     s.cn_p = cn_p;
     const double cn_prime = cn_p - s.d_p;
-    const double a_f = cn_prime / p.cn_alpha_per_rad + p.alpha0_rad;
-    const double f_prime = m.f_static(a_f, mb);
+    const double a_f = cn_prime * inv_cna + p.alpha0_rad;
+    const double f_prime = lookup_f(m.f_, grid, mb, a_f);
     const bool lesf = cn_prime > p.cn1 || cn_prime < p.cn2;
     const bool away = K_a * (a_g - p.alpha0_rad) > 0.0;  // moving away from alpha0
     const bool separating = f_prime < s.f_prime;
@@ -296,25 +376,32 @@ LbOutput lb_step(const LbModel& m, LbState& s, const LbInput& in) noexcept {
     s.d_f = s.d_f * lf.E + (f_prime - s.f_prime) * lf.w;
     s.f_prime = f_prime;
     const double fpp = std::clamp(f_prime - s.d_f, 0.0, 1.0);
+    const double sqrt_fpp = std::sqrt(fpp);
     const bool tesf = fpp < s.f_pp;
 
-    // Kirchhoff blend C_N^f = C_Na a_E f'' + cn_fs (1 - f''), rewritten about the static point at
-    // alpha_E: static + (C_N^C - cn_fs)(f'' - f_st). Identical algebra, but the steady limit is then
-    // the interpolated table itself (f'' = f_st, alpha_E = alpha), not a product of interpolants.
-    const LbModel::Node st = m.node_at(a_x, mb);
-    const double cn_f = st.cn + (cn_c - st.cn_fs) * (fpp - st.f);
+    // Kirchhoff's law in the lagged separation point (L-B 1989): C_N^f = C_N^C ((1 + sqrt f'')/2)^2,
+    // written about the static point at alpha_E as static + C_N^C (K(f'') - K(f_st)) so that the
+    // steady limit is the interpolated table itself, also where the table's inversion clips f. Not
+    // the linear blend C_N^C f'' + cn_fs (1 - f'') (OpenFAST UAMod 1): that is the chord of the
+    // concave Kirchhoff curve between f_st and 1, so it under-predicts the attached lift kept while
+    // separation lags (f'' > f_st on the upstroke) and hands the difference to the vortex feed.
+    const double cn_f = st.cn + cn_c * (kirchhoff(sqrt_fpp) - kirchhoff(sqrt_fst));
     // Chord force: the L-B 1989 suction eta C_Na alpha_E^2 sqrt(f) = eta C_N^C alpha_E sqrt(f) (section
     // 2d), applied as the change from the static point so that the steady limit stays the table.
-    const double cc_f = st.cc + p.eta * cn_c * a_e * (std::sqrt(fpp) - std::sqrt(st.f));
-    const double cm_f = st.cm + moment_arm(p, fpp) * cn_f - moment_arm(p, st.f) * st.cn;
+    const double cc_f = st.cc + p.eta * cn_c * a_e * (sqrt_fpp - sqrt_fst);
+    const double cm_f = st.cm + moment_arm(p, fpp) * cn_f - arm_st * st.cn;
 
-    // LB-2e: vortex feed = circulatory lift not realised because of separation; vortex clock.
+    // LB-2e: vortex feed C_V = C_N^C - C_N^f = C_N^C (1 - K_N(f'')), the circulatory lift not
+    // realised because of separation.
     const double c_v = cn_c - cn_f;
     // T_V halved once the vortex has passed the trailing edge ([not confirmed], section 2e sigma3).
     // The vortex lag over the part of the step on the chord, and the decay over the rest (rare).
     double E_off = 1.0;
-    Lag lv = lag_of(xs[8], es[8]);
-    if (on_chord < 1.0) {
+    Lag lv{es[8], ws[4]};
+    if (on_chord == 0.0) {  // the whole step after the passage (most of them): decay only, e^{-2x} = (e^{-x})^2
+      lv = {1.0, 1.0};
+      E_off = es[8] * es[8];
+    } else if (on_chord < 1.0) {
       const double xv[2] = {xs[8] * on_chord, xs[8] * (1.0 - on_chord) * 2.0};
       double ev[2];
       detail::exp_neg(xv, ev);
@@ -327,15 +414,15 @@ LbOutput lb_step(const LbModel& m, LbState& s, const LbInput& in) noexcept {
     // clock resets for a new vortex (L-B 1989 as described in leishman_beddoes.md section 2e; OpenFAST
     // feeds it again while alpha moves toward alpha0, which would attach lift to a vortex already shed).
     s.cn_v *= E_off;
-    const double T_sh = 2.0 * (1.0 - fpp) / P.strouhal_shedding;
+    const double T_sh = 2.0 * (1.0 - fpp) * m.inv_strouhal_;
     if (s.tau_v >= p.Tvl + T_sh && tesf) s.tau_v = 0.0;  // a new vortex may start
-    s.tau_v = std::min(s.tau_v, p.Tvl + 2.0 / P.strouhal_shedding + 1.0);  // bounded, above every reset threshold
+    s.tau_v = std::min(s.tau_v, p.Tvl + 2.0 * m.inv_strouhal_ + 1.0);  // bounded, above every reset threshold
     if (s.cn_v * cn_c < 0.0) s.cn_v = 0.0;  // vortex lift has the sign of the attached lift (both signs of alpha)
     s.c_v = c_v;
     s.f_pp = fpp;
     double cm_v = 0.0;
     if (s.tau_v > 0.0 && s.cn_v != 0.0) {
-      const double travel = std::min(s.tau_v / p.Tvl, 1.0);
+      const double travel = std::min(s.tau_v * inv_Tvl, 1.0);
       const double half = detail::sin_pi_unit(0.5 * travel);  // 1 - cos(pi t) = 2 sin^2(pi t / 2)
       cm_v = -P.cp_travel_chord * 2.0 * half * half * s.cn_v;
     }

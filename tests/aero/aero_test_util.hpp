@@ -54,4 +54,40 @@ inline PitchRun run_pitch(const LbModel& m, double mean_rad, double amp_rad, dou
   return r;
 }
 
+// The dynamic-stall case of issue 5 (NACA 0012, alpha = 10 + 10 sin wt deg, k = 0.1, M = 0.3, 2 ms):
+// extremes and loop integrals over the last of 4 cycles, and the static extremes over 0..20 deg.
+struct StallLoop {
+  double cn_max = -1e9, cm_min = 1e9, loop_cn = 0, loop_cm = 0, alpha_at_cn_max = 0, alpha_at_cm_min = 0;
+  bool cm_min_on_downstroke = false;
+  double st_cn_max = -1e9, st_cm_min = 1e9;
+};
+
+inline StallLoop naca0012_stall_loop() {
+  constexpr double kChord = 0.27, kMach = 0.3, kSpeed = 0.3 * 340.29, kK = 0.1, kDt = 0.002;
+  const LbModel m = load_model("naca0012_lb.yaml");
+  const double mean = 10.0 * M_PI / 180.0, amp = 10.0 * M_PI / 180.0;
+  const PitchRun r = run_pitch(m, mean, amp, kK, kMach, kSpeed, kChord, kDt, 4);
+  const double omega = 2 * kK * kSpeed / kChord;
+  const std::size_t per = static_cast<std::size_t>(std::lround(2 * M_PI / omega / kDt));
+  StallLoop l;
+  for (std::size_t i = r.t.size() - per; i < r.t.size(); ++i) {
+    if (r.cn[i] > l.cn_max) l.cn_max = r.cn[i], l.alpha_at_cn_max = r.alpha[i];
+    if (r.cm[i] < l.cm_min) {
+      l.cm_min = r.cm[i], l.alpha_at_cm_min = r.alpha[i];
+      l.cm_min_on_downstroke = r.alpha[i] < r.alpha[i - 1];
+    }
+    // Loop integrals (trapezoid): > 0 for a clockwise loop in the (alpha, coefficient) plane.
+    const double da = r.alpha[i] - r.alpha[i - 1];
+    l.loop_cn += 0.5 * (r.cn[i] + r.cn[i - 1]) * da;
+    l.loop_cm += 0.5 * (r.cm[i] + r.cm[i - 1]) * da;
+  }
+  for (double a_deg = 0.0; a_deg <= 20.0; a_deg += 0.01) {
+    const double a = a_deg * M_PI / 180.0;
+    const auto st = m.table().lookup(a, kMach);
+    l.st_cn_max = std::max(l.st_cn_max, st.cl * std::cos(a) + st.cd * std::sin(a));
+    l.st_cm_min = std::min(l.st_cm_min, st.cm);
+  }
+  return l;
+}
+
 }  // namespace rotorsim::aero::test

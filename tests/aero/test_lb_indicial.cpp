@@ -131,5 +131,32 @@ TEST(LbIndicial, ImpulsivePartsStartAtThePistonTheoryValues) {
   }
 }
 
+TEST(LbIndicial, ImpulsivePartDecaysWithTheTimeConstantKalphaTimesChordOverSoundSpeed) {
+  // Section 2c: after an alpha step C_N^I decays as exp(-t/T_a), T_a = 0.75 k_a c/a with
+  // k_a = 1/[(1 - M) + (C_Na/2) M^2 beta (A1 b1 + A2 b2)]. A chord other than 1 m and a step much
+  // shorter than T_a: a slip in how c, V and M enter dt/T_a shows as a wrong decay ratio.
+  const LbModel m = test::flat_plate_model(IndicialForm::Compressible, LbMode::AttachedOnly);
+  const double M = 0.5, a_snd = 340.0, V = M * a_snd, c = 0.27;
+  const LbMachPoint p = m.parameters().at_mach(M);
+  const LbParameters& P = m.parameters();
+  const double beta = std::sqrt(1 - M * M);
+  const double k_a = 1.0 / ((1 - M) + 0.5 * p.cn_alpha_per_rad * M * M * beta * (P.A1 * P.b1 + P.A2 * P.b2));
+  const double T_a = 0.75 * k_a * c / a_snd;
+  const double dt = T_a / 200.0;
+  LbInput in{0.0, 0.0, M, V, c, dt};
+  LbState s = lb_steady_state(m, in);
+  in.alpha_rad = deg_to_rad(0.5);
+  double at_half = 0.0, at_one_and_half = 0.0;
+  for (int i = 1; i <= 300; ++i) {
+    const LbOutput o = lb_step(m, s, in);
+    if (i == 100) at_half = o.cn_impulsive;
+    if (i == 300) at_one_and_half = o.cn_impulsive;
+  }
+  const double ratio = at_one_and_half / at_half;
+  std::printf("C_N^I(1.5 T_a) / C_N^I(0.5 T_a) = %.6f vs exp(-1) = %.6f (T_a = %.3e s, c = %.2f m, M = %.1f; tol 1e-6)\n",
+              ratio, std::exp(-1.0), T_a, c, M);
+  EXPECT_NEAR(ratio, std::exp(-1.0), 1e-6);
+}
+
 }  // namespace
 }  // namespace rotorsim::aero

@@ -44,21 +44,16 @@ inline void exp_neg(const double (&x)[N], double (&out)[N]) noexcept {
 }
 
 // sin(pi u) for u in [0, 1]: folded onto [0, 1/2], odd Taylor series of sin to degree 19 in pi u
-// (truncation < 3e-16 at pi/2).
+// (truncation < 3e-16 at pi/2), evaluated by Estrin's scheme in y = (pi u)^2: four levels of
+// multiply-adds instead of a chain of ten (the step evaluates it on its critical path).
 inline double sin_pi_unit(double u) noexcept {
   const double v = u < 0.5 ? u : 1.0 - u;
-  const double x = 3.141592653589793 * v, x2 = x * x;
-  double p = 1.0 / 121645100408832000.0;  // 1/19!
-  p = -p * x2 + 1.0 / 355687428096000.0;
-  p = -p * x2 + 1.0 / 1307674368000.0;
-  p = -p * x2 + 1.0 / 6227020800.0;
-  p = -p * x2 + 1.0 / 39916800.0;
-  p = -p * x2 + 1.0 / 362880.0;
-  p = -p * x2 + 1.0 / 5040.0;
-  p = -p * x2 + 1.0 / 120.0;
-  p = -p * x2 + 1.0 / 6.0;
-  p = -p * x2 + 1.0;
-  return p * x;
+  const double x = 3.141592653589793 * v, y = x * x, y2 = y * y, y4 = y2 * y2, y8 = y4 * y4;
+  const double p01 = 1.0 - y * (1.0 / 6.0), p23 = 1.0 / 120.0 - y * (1.0 / 5040.0);
+  const double p45 = 1.0 / 362880.0 - y * (1.0 / 39916800.0), p67 = 1.0 / 6227020800.0 - y * (1.0 / 1307674368000.0);
+  const double p89 = 1.0 / 355687428096000.0 - y * (1.0 / 121645100408832000.0);
+  const double p03 = p01 + y2 * p23, p47 = p45 + y2 * p67;
+  return x * ((p03 + y4 * p47) + y8 * p89);
 }
 
 }  // namespace rotorsim::aero::detail

@@ -65,16 +65,19 @@ class LbModel {
   // Static separation point inverted from the table (Kirchhoff), at any alpha and Mach.
   double f_static(double alpha_rad, double mach) const noexcept;
 
-  // Node data: static cn, cc, cm, cl, cd plus the Kirchhoff separation point f and the
-  // fully-separated normal force cn_fs of the blend C_N = C_Na a_E f + cn_fs (1 - f).
+  // Node data: static cn, cc, cm, cl, cd plus the Kirchhoff separation point f.
   struct Node {
-    double cn, cc, cm, cl, cd, f, cn_fs;
+    double cn, cc, cm, cl, cd, f;
   };
   Node node_at(double alpha_rad, double mach) const noexcept;
 
   // The same with the Mach bracket already found (one per step).
   double f_static(double alpha_rad, const Bracket& mach) const noexcept;
   Node node_at(double alpha_rad, const Bracket& mach) const noexcept;
+
+  // The parameter set at a Mach number: LbParameters::at_mach (same values up to rounding) without
+  // its scan and division, for the step.
+  LbMachPoint parameters_at(double mach) const noexcept;
 
   struct Derived {  // per Mach row
     double cd0, cm0;  // static table at alpha0
@@ -84,12 +87,24 @@ class LbModel {
   friend LbOutput lb_step(const LbModel&, LbState&, const LbInput&) noexcept;
   friend LbState lb_steady_state(const LbModel&, const LbInput&) noexcept;
 
+  struct Hot {  // what a step reads at alpha_E: one 32-byte record per node
+    double cn, cc, cm, f;
+  };
+  struct ParamSegment {  // by_mach point i and the difference to point i + 1
+    LbMachPoint at, delta;
+  };
+
   AirfoilTable table_;
   LbParameters params_;
   LbOptions options_;
   std::vector<Node> nodes_;     // n_mach x n_alpha, row-major like the table
-  std::vector<double> f_;       // the f of nodes_ alone: the second lookup of a step touches 8x less memory
+  std::vector<Hot> hot_;        // cn, cc, cm, f of nodes_
+  std::vector<double> f_;       // the f of nodes_ alone: the second lookup of a step touches 4x less memory
   std::vector<Derived> rows_;   // per Mach row
+  ClampedGrid table_mach_;      // brackets on the table's Mach rows
+  ClampedGrid param_mach_;      // brackets on the parameter set's Mach points
+  std::vector<ParamSegment> segments_;
+  double inv_strouhal_ = 0.0;  // 1 / St_sh
 };
 
 // Moment arm of the separated normal force (LB-2d, L-B 1989 form with m = 2):

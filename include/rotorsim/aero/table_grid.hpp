@@ -41,6 +41,8 @@ class AlphaGrid {
       while (i + 2 < x_.size() && x_[i + 1] <= start) ++i;
       cell_[k] = static_cast<std::uint32_t>(i);
     }
+    inv_dx_.resize(x_.size() - 1);
+    for (std::size_t j = 0; j + 1 < x_.size(); ++j) inv_dx_[j] = 1.0 / (x_[j + 1] - x_[j]);
   }
 
   // alpha wrapped into [-pi, pi) (any finite input).
@@ -51,7 +53,7 @@ class AlphaGrid {
     if (k >= cell_.size()) k = cell_.size() - 1;
     std::size_t i = cell_[k];
     while (i + 2 < x_.size() && x_[i + 1] <= a) ++i;
-    const double t = (a - x_[i]) / (x_[i + 1] - x_[i]);
+    const double t = (a - x_[i]) * inv_dx_[i];  // a multiply: the division is done once per cell at set-up
     return {i, std::min(t, 1.0)};
   }
 
@@ -59,6 +61,51 @@ class AlphaGrid {
 
  private:
   std::vector<double> x_;
+  std::vector<double> inv_dx_;  // 1 / (x[i + 1] - x[i])
+  std::vector<std::uint32_t> cell_;
+  double inv_h_ = 0.0;
+};
+
+// The same O(1) bracket for a short increasing grid held at its end values outside (Mach rows, the
+// Mach points of a parameter set): cells over [front, back] no wider than the smallest spacing store the
+// node at or below each cell start, so a step finds its Mach interval without a scan or a division.
+// Same values as bracket_clamped up to the rounding of t.
+class ClampedGrid {
+ public:
+  ClampedGrid() = default;
+  explicit ClampedGrid(const std::vector<double>& nodes) : x_(nodes) {
+    if (x_.size() < 2) {  // a single point: every value maps onto it
+      x_.assign(2, x_.empty() ? 0.0 : x_.front());
+      x_.back() += 1.0;
+    }
+    double h = x_.back() - x_.front();
+    for (std::size_t i = 1; i < x_.size(); ++i) h = std::min(h, x_[i] - x_[i - 1]);
+    const double span = x_.back() - x_.front();
+    const std::size_t n_cells = std::min<std::size_t>(4096, static_cast<std::size_t>(std::ceil(span / h)) + 1);
+    inv_h_ = static_cast<double>(n_cells) / span;
+    cell_.resize(n_cells);
+    std::size_t i = 0;
+    for (std::size_t k = 0; k < n_cells; ++k) {
+      const double start = x_.front() + static_cast<double>(k) / inv_h_;
+      while (i + 2 < x_.size() && x_[i + 1] <= start) ++i;
+      cell_[k] = static_cast<std::uint32_t>(i);
+    }
+    inv_dx_.resize(x_.size() - 1);
+    for (std::size_t j = 0; j + 1 < x_.size(); ++j) inv_dx_[j] = 1.0 / (x_[j + 1] - x_[j]);
+  }
+
+  Bracket bracket(double v) const noexcept {
+    if (!(v > x_.front())) return {0, 0.0};
+    if (v >= x_.back()) return {x_.size() - 2, 1.0};
+    std::size_t k = static_cast<std::size_t>((v - x_.front()) * inv_h_);
+    if (k >= cell_.size()) k = cell_.size() - 1;
+    std::size_t i = cell_[k];
+    while (i + 2 < x_.size() && x_[i + 1] <= v) ++i;
+    return {i, std::min((v - x_[i]) * inv_dx_[i], 1.0)};
+  }
+
+ private:
+  std::vector<double> x_, inv_dx_;
   std::vector<std::uint32_t> cell_;
   double inv_h_ = 0.0;
 };
