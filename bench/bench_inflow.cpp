@@ -63,7 +63,7 @@ void refresh(benchmark::State& st, int m, int p) {
   for (auto _ : st) {
     x = (x > 0.9) ? 0.3 : x + 0.01;
     refresh_gain(model, x, ws);
-    benchmark::DoNotOptimize(ws.lu_c.matrixLU().data());
+    benchmark::DoNotOptimize(ws.inv_c.data());
   }
   st.counters["states"] = model.set.total();
 }

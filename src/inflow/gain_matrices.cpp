@@ -5,6 +5,7 @@
 #include "rotorsim/math/legendre.hpp"
 #include "rotorsim/math/units.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -41,28 +42,26 @@ void fill_gain_matrices(const StateSet& set, const Eigen::MatrixXd& gamma_c, con
   for (Eigen::Index k = 1; k < x_powers.size(); ++k) x_powers(k) = x_powers(k - 1) * x;
   const auto nc = static_cast<Eigen::Index>(set.cosine.size());
   const auto ns = static_cast<Eigen::Index>(set.sine.size());
+  // The X factor depends only on the harmonics (r, m) of the row and column: evaluate it once per
+  // harmonic pair, then scale the contiguous Gamma column segments (rows are grouped by r).
+  double fc[kMaxHarmonic + 1], fs[kMaxHarmonic + 1];
   for (Eigen::Index b = 0; b < nc; ++b) {  // column-major fill
     const int m = set.cosine[b].r;
-    for (Eigen::Index a = 0; a < nc; ++a) {
-      const int r = set.cosine[a].r;
-      double f;
-      if (r == 0) {
-        f = x_powers(m);
-      } else {
-        const int l = std::min(r, m);
-        f = x_powers(std::abs(m - r)) + ((l % 2 == 0) ? 1.0 : -1.0) * x_powers(m + r);
+    if (b == 0 || set.cosine[b - 1].r != m) {
+      for (int r = 0; r <= set.max_harmonic; ++r) {
+        const double sign = (std::min(r, m) % 2 == 0) ? 1.0 : -1.0;
+        fc[r] = (r == 0) ? x_powers(m) : x_powers(std::abs(m - r)) + sign * x_powers(m + r);
+        fs[r] = x_powers(std::abs(m - r)) - sign * x_powers(m + r);
       }
-      lc(a, b) = f * gamma_c(a, b);
     }
-  }
-  for (Eigen::Index b = 0; b < ns; ++b) {
-    const int m = set.sine[b].r;
-    for (Eigen::Index a = 0; a < ns; ++a) {
-      const int r = set.sine[a].r;
-      const int l = std::min(r, m);
-      const double f = x_powers(std::abs(m - r)) - ((l % 2 == 0) ? 1.0 : -1.0) * x_powers(m + r);
-      ls(a, b) = f * gamma_s(a, b);
-    }
+    const double* g = gamma_c.col(b).data();
+    double* out = lc.col(b).data();
+    for (Eigen::Index a = 0; a < nc; ++a) out[a] = fc[set.cosine[a].r] * g[a];
+    if (m == 0) continue;
+    const Eigen::Index bs = b - set.n_mean;  // sine column with the same (m, n)
+    const double* gs = gamma_s.col(bs).data();
+    double* outs = ls.col(bs).data();
+    for (Eigen::Index a = 0; a < ns; ++a) outs[a] = fs[set.sine[a].r] * gs[a];
   }
 }
 

@@ -4,12 +4,16 @@
 
 #include "rotorsim/config/input_error.hpp"
 #include "rotorsim/inflow/gain_matrices.hpp"
+#include "dense_kernels.hpp"
 #include "rotorsim/math/legendre.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 #include <string>
 
 namespace rotorsim::inflow {
@@ -106,10 +110,10 @@ PetersHeState make_state(const PetersHeModel& model) {
 PetersHeWorkspace::PetersHeWorkspace(const PetersHeModel& m)
     : lc(m.n_cos(), m.n_cos()),
       ls(m.n_sin(), m.n_sin()),
-      lu_c(m.n_cos()),
-      lu_s(m.n_sin()),
       inv_c(m.n_cos(), m.n_cos()),
       inv_s(m.n_sin(), m.n_sin()),
+      pivot(m.n_cos()),
+      column(m.n_cos()),
       z_c(Eigen::MatrixXd::Zero(m.n_cos(), 2)),
       z_s(Eigen::VectorXd::Zero(m.n_sin())),
       g(Eigen::Matrix3d::Zero()),
@@ -118,7 +122,10 @@ PetersHeWorkspace::PetersHeWorkspace(const PetersHeModel& m)
       tau_s(Eigen::VectorXd::Zero(m.n_sin())),
       coeff(m.n_cos()),
       cos_m(m.set.max_harmonic + 1),
-      sin_m(m.set.max_harmonic + 1) {
+      sin_m(m.set.max_harmonic + 1),
+      blade_cos(m.set.max_harmonic + 1, m.n_blades),
+      blade_sin(m.set.max_harmonic + 1, m.n_blades),
+      blade_azimuth_rad(Eigen::VectorXd::Constant(m.n_blades, std::numeric_limits<double>::quiet_NaN())) {
   const int nc = m.n_cos(), ns = m.n_sin();
   for (Eigen::VectorXd* v : {&a, &a_stage, &ta, &ya}) v->setZero(nc);
   for (Eigen::VectorXd* v : {&b, &b_stage, &tb, &yb}) v->setZero(ns);
@@ -154,12 +161,15 @@ MassFlow mass_flow(const PetersHeModel& model, double mu, double lambda_f, doubl
 
 void refresh_gain(const PetersHeModel& model, double skew_x, PetersHeWorkspace& ws) {
   fill_gain_matrices(model.set, model.gamma_c, model.gamma_s, skew_x, ws.x_powers, ws.lc, ws.ls);
-  ws.lu_c.compute(ws.lc);
-  ws.inv_c = ws.lu_c.inverse();
+  // L^c(X), L^s(X) are non-singular for every X in [0, 1] (item 9 of the validation: all modes decay);
+  // an exactly zero pivot would mean a corrupted model, reported rather than propagated as inf/NaN.
+  ws.inv_c = ws.lc;
+  bool ok = invert_in_place(ws.inv_c, ws.pivot, ws.column);
   if (model.n_sin() > 0) {
-    ws.lu_s.compute(ws.ls);
-    ws.inv_s = ws.lu_s.inverse();
+    ws.inv_s = ws.ls;
+    ok = invert_in_place(ws.inv_s, ws.pivot, ws.column) && ok;
   }
+  if (!ok) throw std::runtime_error("inflow gain refresh: L(X) is singular at X = " + std::to_string(skew_x));
   // Columns of L^-1 at the curvature-coupled states (0,1)c, (1,2)c, (1,2)s for the Woodbury update.
   if (model.set.max_harmonic >= 1) {
     ws.z_c.col(0) = ws.inv_c.col(0);

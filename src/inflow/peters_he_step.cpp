@@ -5,6 +5,9 @@
 #include "rotorsim/config/input_error.hpp"
 #include "rotorsim/math/legendre.hpp"
 #include "rotorsim/math/units.hpp"
+#include "dense_kernels.hpp"
+
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
@@ -14,14 +17,23 @@ namespace rotorsim::inflow {
 namespace {
 
 // cos(m x), sin(m x) for m = 0..M by the angle-addition recurrence (one sincos per call).
-void harmonics(double x, Eigen::VectorXd& c, Eigen::VectorXd& s) {
+void harmonics(double x, Eigen::Index n, double* c, double* s) {
   const double c1 = std::cos(x), s1 = std::sin(x);
-  c(0) = 1.0;
-  s(0) = 0.0;
-  for (Eigen::Index m = 1; m < c.size(); ++m) {
-    c(m) = c(m - 1) * c1 - s(m - 1) * s1;
-    s(m) = s(m - 1) * c1 + c(m - 1) * s1;
+  c[0] = 1.0;
+  s[0] = 0.0;
+  for (Eigen::Index m = 1; m < n; ++m) {
+    c[m] = c[m - 1] * c1 - s[m - 1] * s1;
+    s[m] = s[m - 1] * c1 + c[m - 1] * s1;
   }
+}
+void harmonics(double x, Eigen::VectorXd& c, Eigen::VectorXd& s) { harmonics(x, c.size(), c.data(), s.data()); }
+
+// Harmonic tables of blade q at azimuth x, kept in the workspace: the forcing and the element inflow of a
+// frame are usually evaluated at the same azimuths, and the tables are a pure function of x.
+void blade_harmonics(double x, int q, PetersHeWorkspace& ws) {
+  if (ws.blade_azimuth_rad(q) == x) return;
+  harmonics(x, ws.blade_cos.rows(), ws.blade_cos.col(q).data(), ws.blade_sin.col(q).data());
+  ws.blade_azimuth_rad(q) = x;
 }
 
 // Shaft-frame pair (alpha, beta) of harmonic m -> wind-axis pair (a, b) with psi_w = psi - beta_w:
@@ -61,11 +73,13 @@ void generalized_forcing(const PetersHeModel& model, const Eigen::Ref<const Eige
   ws.tau_s.setZero();
   const int n0 = model.set.n_mean;
   for (int q = 0; q < model.n_blades; ++q) {
-    // sum_k L_qk dr_k phi_n^m(r_k), one matrix-vector product per blade (cheaper than a GEMM here).
-    ws.coeff.noalias() = model.phi_weighted_t * lift_N_m.col(q);
-    harmonics(azimuth_rad(q), ws.cos_m, ws.sin_m);
-    for (int i = 0; i < model.n_cos(); ++i) ws.tau_c(i) += ws.coeff(i) * ws.cos_m(model.harmonic_c(i));
-    for (int s = 0; s < model.n_sin(); ++s) ws.tau_s(s) += ws.coeff(s + n0) * ws.sin_m(model.harmonic_s(s));
+    // sum_k L_qk dr_k phi_n^m(r_k), one matrix-vector product per blade.
+    matvec(model.phi_weighted_t, lift_N_m.col(q).data(), ws.coeff.data());
+    blade_harmonics(azimuth_rad(q), q, ws);
+    const double* cm = ws.blade_cos.col(q).data();
+    const double* sm = ws.blade_sin.col(q).data();
+    for (int i = 0; i < model.n_cos(); ++i) ws.tau_c(i) += ws.coeff(i) * cm[model.harmonic_c(i)];
+    for (int s = 0; s < model.n_sin(); ++s) ws.tau_s(s) += ws.coeff(s + n0) * sm[model.harmonic_s(s)];
   }
   ws.tau_c *= scale;
   ws.tau_c.head(n0) *= 0.5;
@@ -141,8 +155,22 @@ StepReport advance(const PetersHeModel& model, const InflowInputs& in, double dt
     curvature = curvature_increment(rep.k_re, kwc, kws, state.skew_factored);
   }
 
-  rotate_pairs(model, ws.cos_m, ws.sin_m, 1.0, state.alpha, state.beta, ws.a, ws.b);
-  rotate_pairs(model, ws.cos_m, ws.sin_m, 1.0, ws.tau_c, ws.tau_s, ws.ta, ws.tb);
+  // Wind along the shaft reference (the usual case): the rotation of §4.3 is the identity (cos = 1,
+  // sin = 0 exactly), so plain copies give the same numbers without the per-harmonic work.
+  const bool rotated = in.wind_azimuth_rad != 0.0;
+  if (rotated) {
+    rotate_pairs(model, ws.cos_m, ws.sin_m, 1.0, state.alpha, state.beta, ws.a, ws.b);
+    rotate_pairs(model, ws.cos_m, ws.sin_m, 1.0, ws.tau_c, ws.tau_s, ws.ta, ws.tb);
+  } else {
+    ws.a = state.alpha;
+    ws.b = state.beta;
+    ws.ta = ws.tau_c;
+    ws.tb = ws.tau_s;
+  }
+  // (L + K_Re C)^-1 by the Woodbury identity: the 3x3 capacitance matrix I + K_Re C G is frozen over the
+  // step, so it is factored once here instead of at every RK4 stage.
+  const bool curved = model.set.max_harmonic >= 1 && !curvature.isZero(0.0);
+  const Eigen::PartialPivLU<Eigen::Matrix3d> capacitance(Eigen::Matrix3d::Identity() + curvature * ws.g);
 
   // RK4 on M a' + V (L + K_Re C)^-1 a = tau/2 (eqs 14–16); L, C and tau frozen over the step.
   // Sub-steps keep h_sub * rho(M^-1 V L^-1) <= 2 with V at the step start (RK4's stability region reaches
@@ -156,7 +184,14 @@ StepReport advance(const PetersHeModel& model, const InflowInputs& in, double dt
   // nonlinear mass-flow coupling; floors as in mass_flow (counted once per step above).
   const double mu2 = in.mu * in.mu, v_floor = model.min_mass_flow;
   auto rhs = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::VectorXd& da, Eigen::VectorXd& db) {
-    solve_gain(model, curvature, a, b, ws.ya, ws.yb, ws);
+    matvec(ws.inv_c, a.data(), ws.ya.data());
+    if (model.n_sin() > 0) matvec(ws.inv_s, b.data(), ws.yb.data());
+    if (curved) {  // kappa = 0 (or K_Re = 0) skips the update, so the plain model is reproduced bit for bit
+      const Eigen::Vector3d p(ws.ya(0), ws.ya(model.index_1c), ws.yb(0));
+      const Eigen::Vector3d u = capacitance.solve(Eigen::Vector3d(curvature * p));
+      ws.ya.noalias() -= ws.z_c * u.head<2>();
+      ws.yb.noalias() -= ws.z_s * u(2);
+    }
     const double lm = (2.0 / std::sqrt(3.0)) * ws.ya(0), lambda = in.lambda_f + lm;
     const double vt_raw = std::sqrt(mu2 + lambda * lambda);
     const double v = std::max((mu2 + lambda * (lambda + lm)) / std::max(vt_raw, v_floor), v_floor);
@@ -184,14 +219,18 @@ StepReport advance(const PetersHeModel& model, const InflowInputs& in, double dt
   // lambda_m = (2/sqrt3) (L^-1 a)_1 (§4.2): makes the steady state satisfy momentum exactly.
   // Only y_1 is needed: rows of L^-1 instead of the full product (and the 3 rows the curvature couples).
   double y0 = ws.inv_c.row(0).dot(ws.a);
-  if (model.set.max_harmonic >= 1 && !curvature.isZero(0.0)) {
+  if (curved) {
     const Eigen::Vector3d p(y0, ws.inv_c.row(model.index_1c).dot(ws.a), ws.inv_s.row(0).dot(ws.b));
-    const Eigen::Vector3d u =
-        (Eigen::Matrix3d::Identity() + curvature * ws.g).partialPivLu().solve(Eigen::Vector3d(curvature * p));
+    const Eigen::Vector3d u = capacitance.solve(Eigen::Vector3d(curvature * p));
     y0 -= ws.z_c.row(0).dot(u.head<2>()) + ws.z_s(0) * u(2);
   }
   state.lambda_m = (2.0 / std::sqrt(3.0)) * y0;
-  rotate_pairs(model, ws.cos_m, ws.sin_m, -1.0, ws.a, ws.b, state.alpha, state.beta);
+  if (rotated) {
+    rotate_pairs(model, ws.cos_m, ws.sin_m, -1.0, ws.a, ws.b, state.alpha, state.beta);
+  } else {
+    state.alpha = ws.a;
+    state.beta = ws.b;
+  }
   return rep;
 }
 
@@ -207,13 +246,15 @@ void inflow_at_elements(const PetersHeModel& model, const PetersHeState& state,
                         PetersHeWorkspace& ws) {
   const int n0 = model.set.n_mean;
   for (int q = 0; q < model.n_blades; ++q) {
-    harmonics(azimuth_rad(q), ws.cos_m, ws.sin_m);
+    blade_harmonics(azimuth_rad(q), q, ws);
+    const double* cm = ws.blade_cos.col(q).data();
+    const double* sm = ws.blade_sin.col(q).data();
     for (int i = 0; i < n0; ++i) ws.coeff(i) = state.alpha(i);
     for (int s = 0; s < model.n_sin(); ++s) {
       const int m = model.harmonic_s(s);
-      ws.coeff(s + n0) = state.alpha(s + n0) * ws.cos_m(m) + state.beta(s) * ws.sin_m(m);
+      ws.coeff(s + n0) = state.alpha(s + n0) * cm[m] + state.beta(s) * sm[m];
     }
-    out.col(q).noalias() = model.phi_elements * ws.coeff;  // eq. 13
+    matvec(model.phi_elements, ws.coeff.data(), out.col(q).data());  // eq. 13
   }
 }
 

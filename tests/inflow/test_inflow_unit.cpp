@@ -165,6 +165,46 @@ TEST(InflowUnit, CopiedStateReplaysBitIdenticallyInAFreshWorkspace) {
   EXPECT_TRUE(same);
 }
 
+TEST(InflowUnit, RefreshedGainInverseIsTheInverseOfLAtEveryPresetAndSkew) {
+  // The in-place Gauss–Jordan inverse of the refresh against L itself: || L^-1 L - I ||_max.
+  double worst = 0.0;
+  for (const StatePreset& p : kStatePresets) {
+    const PetersHeModel m = make_peters_he_model(gauss_options(p.max_harmonic, p.max_power, 4, 10));
+    PetersHeWorkspace ws(m);
+    for (double x : {0.0, 0.3, 0.7, 0.95, 1.0}) {
+      refresh_gain(m, x, ws);
+      const double ec = (ws.inv_c * ws.lc - Eigen::MatrixXd::Identity(m.n_cos(), m.n_cos())).cwiseAbs().maxCoeff();
+      const double es = (ws.inv_s * ws.ls - Eigen::MatrixXd::Identity(m.n_sin(), m.n_sin())).cwiseAbs().maxCoeff();
+      worst = std::fmax(worst, std::fmax(ec, es));
+    }
+  }
+  std::printf("refreshed L^-1 L - I over 5 presets x 5 skews: max |entry| = %.2e (tol 1e-11)\n", worst);
+  EXPECT_LT(worst, 1e-11);
+}
+
+TEST(InflowUnit, ElementInflowAtNewAzimuthsMatchesThePointwiseSum) {
+  // The blade harmonic tables are shared between forcing and element inflow; at azimuths other than the
+  // forcing's they must be recomputed, so the element inflow equals eq. 13 summed point by point.
+  const PetersHeModel m = make_peters_he_model(gauss_options(8, 10, 4, 20));
+  PetersHeWorkspace ws(m);
+  PetersHeState s = make_state(m);
+  s.lambda_m = 0.05;
+  const Eigen::VectorXd az1 = blade_azimuths(4, 0.1), az2 = blade_azimuths(4, 0.9);
+  const Eigen::MatrixXd lift = loads_from_pressure(m, az1, [](double r, double p) { return 800 * r * (1 + 0.3 * std::sin(p)); });
+  for (int n = 0; n < 20; ++n) step(m, condition(0.15, 0.01), lift, az1, 0.002, s, ws);
+  Eigen::MatrixXd out(m.n_elements, 4);
+  double worst = 0.0;
+  for (const Eigen::VectorXd* az : {&az2, &az1}) {
+    inflow_at_elements(m, s, *az, out, ws);
+    for (int q = 0; q < 4; ++q)
+      for (int k = 0; k < m.n_elements; ++k)
+        worst = std::fmax(worst, std::abs(out(k, q) - inflow_at(m, s, m.element_rbar(k), (*az)(q))));
+  }
+  std::printf("element inflow at new and at forcing azimuths vs pointwise eq. 13: max |diff| = %.2e (tol 1e-14)\n",
+              worst);
+  EXPECT_LT(worst, 1e-14);
+}
+
 const char* kInflowYaml = R"(inflow:
   %s
   wake_distortion: %s

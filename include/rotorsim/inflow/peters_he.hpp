@@ -6,7 +6,6 @@
 #include "rotorsim/inflow/wake_distortion.hpp"
 
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 #include <cstdint>
 #include <vector>
@@ -88,10 +87,11 @@ struct InflowInputs {
 struct PetersHeWorkspace {
   explicit PetersHeWorkspace(const PetersHeModel& model);
   Eigen::MatrixXd lc, ls;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu_c, lu_s;
-  // Explicit L^-1 blocks, formed at refresh: each RK4 stage is then one matrix-vector product per block,
-  // several times faster than two triangular solves at these sizes.
+  // Explicit L^-1 blocks, formed at refresh (in-place Gauss–Jordan, src/inflow/dense_kernels.hpp): each
+  // RK4 stage is then one matrix-vector product per block, faster than two triangular solves at these sizes.
   Eigen::MatrixXd inv_c, inv_s;
+  Eigen::VectorXi pivot;   // row interchanges of the inverse (scratch, n_cos)
+  Eigen::VectorXd column;  // multiplier column of the inverse (scratch, n_cos)
   Eigen::MatrixXd z_c;  // L^c^-1 [e_(0,1), e_(1,2)]
   Eigen::VectorXd z_s;  // L^s^-1 e_(1,2)
   Eigen::Matrix3d g;    // P^T L^-1 P
@@ -103,6 +103,10 @@ struct PetersHeWorkspace {
   Eigen::VectorXd a, b, a_stage, b_stage, ka[4], kb[4], ta, tb, ya, yb;  // wind-axis vectors
   Eigen::VectorXd coeff;           // n_cos
   Eigen::VectorXd cos_m, sin_m;    // cos(m x), sin(m x), m = 0..M
+  // cos(m psi_q), sin(m psi_q) of each blade (M+1 x n_blades) at the azimuths in blade_azimuth_rad (NaN
+  // until first use): shared by the forcing and the element inflow of a frame.
+  Eigen::MatrixXd blade_cos, blade_sin;
+  Eigen::VectorXd blade_azimuth_rad;
 };
 
 // Mass-flow parameters of §4.2 for a given lambda_m (floored at min_mass_flow and counted).
@@ -153,7 +157,7 @@ double inflow_at(const PetersHeModel& model, const PetersHeState& state, double 
 // distortion states at their quasi-steady targets, alpha = L (V^-1 tau/2). Returns Newton iterations.
 int solve_steady(const PetersHeModel& model, const InflowInputs& in, PetersHeState& state, PetersHeWorkspace& ws);
 
-// Refactors L(X) into the workspace (build + LU + inverse + the curvature columns). Exposed for benchmarks.
+// Refactors L(X) into the workspace (build + inverse + the curvature columns). Exposed for benchmarks.
 void refresh_gain(const PetersHeModel& model, double skew_x, PetersHeWorkspace& ws);
 
 // y = (L + K_Re C)^-1 a for the wind-axis cosine/sine vectors (the inverse in ws must be current).
