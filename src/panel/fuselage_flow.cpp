@@ -3,12 +3,29 @@
 
 namespace rotorsim::panel {
 
-FuselageFlowModel build_fuselage_flow(const config::FuselageMeshConfig& c, const config::MainRotorConfig& rotor) {
+MeshTransform mesh_transform(const config::FuselageMeshConfig& c) {
   MeshTransform T;
   T.scale = c.scale;
   T.rotation_rad = c.rotation_rad;
   T.translation_m = c.translation_m;
-  SurfaceMesh mesh = load_mesh(c.mesh_path, T);
+  return T;
+}
+
+RotorPlaneCase rotor_plane_case(const config::RotorPlaneCaseConfig& rc, const config::FuselageMeshConfig& fm) {
+  RotorPlaneCase c;
+  c.free_stream_m_s = rc.free_stream_m_s;
+  c.fuselage_incidence_rad = rc.fuselage_incidence_rad;
+  c.tip_path_plane_incidence_rad = rc.tip_path_plane_incidence_rad;
+  c.rotor_radius_m = rc.rotor_radius_m;
+  c.hub_paper_m = rc.rotor_radius_m * rc.hub_position_over_R;
+  c.root_m = rc.root_m;
+  c.n_radial = fm.n_radial;
+  c.n_azimuth = fm.n_azimuth;
+  return c;
+}
+
+FuselageFlowModel build_fuselage_flow(const config::FuselageMeshConfig& c, const config::MainRotorConfig& rotor) {
+  SurfaceMesh mesh = load_mesh(c.mesh_path, mesh_transform(c));
   FuselageFlowModel m;
   MeshCheckOptions opt;
   opt.warp_split_threshold = c.warp_split_threshold;

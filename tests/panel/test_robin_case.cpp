@@ -3,6 +3,7 @@
 // ubar over the rotor head (paper §3.1 on Figs 2 and 4); and the eqs 51-53 normalisation.
 #include "rotorsim/config/fuselage_mesh_config.hpp"
 #include "rotorsim/panel/mesh.hpp"
+#include "rotorsim/panel/fuselage_flow.hpp"
 #include "rotorsim/panel/rotor_plane_case.hpp"
 
 #include <gtest/gtest.h>
@@ -46,21 +47,10 @@ TEST(RobinRotorPlaneCase, SymmetricWithUpwashAheadDownwashBehindAndUbarPeakOverT
   const auto root = rotorsim::config::ConfigNode::load_file(file);
   const auto fm = rotorsim::config::parse_fuselage_mesh(root.child("fuselage_mesh"));
   const auto rc = rotorsim::config::parse_rotor_plane_case(root.child("rotor_plane_case"));
-  MeshTransform T;
-  T.scale = fm.scale;
-  T.rotation_rad = fm.rotation_rad;
-  T.translation_m = fm.translation_m;
-  SurfaceMesh mesh = load_mesh(fm.mesh_path, T);
+  SurfaceMesh mesh = load_mesh(fm.mesh_path, mesh_transform(fm));
   MeshReport rep;
   const auto panels = build_panels(mesh, &rep);
-  RotorPlaneCase c;
-  c.free_stream_m_s = rc.free_stream_m_s;
-  c.fuselage_incidence_rad = rc.fuselage_incidence_rad;
-  c.tip_path_plane_incidence_rad = rc.tip_path_plane_incidence_rad;
-  c.rotor_radius_m = rc.rotor_radius_m;
-  c.hub_paper_m = rc.rotor_radius_m * rc.hub_position_over_R;
-  c.n_radial = fm.n_radial;
-  c.n_azimuth = fm.n_azimuth;
+  const RotorPlaneCase c = rotor_plane_case(rc, fm);
   const RotorDiscGrid grid = case_disc_grid(c);
   for (SourceMethod method : {SourceMethod::Direct, SourceMethod::Neumann}) {
     const SourceBody body(panels, method);

@@ -6,6 +6,7 @@
 #include "rotorsim/config/aircraft_config.hpp"
 #include "rotorsim/config/fuselage_mesh_config.hpp"
 #include "rotorsim/panel/mesh.hpp"
+#include "rotorsim/panel/rotor_plane_case.hpp"
 #include "rotorsim/panel/rotor_plane_operator.hpp"
 
 namespace rotorsim::panel {
@@ -16,6 +17,13 @@ struct FuselageFlowModel {
   std::size_t n_panels = 0;
   std::size_t setup_bytes = 0;  // peak held during the build (panels + LU for neumann), released after
 };
+
+// The mesh -> body transform of a `fuselage_mesh:` section.
+MeshTransform mesh_transform(const config::FuselageMeshConfig& mesh_config);
+
+// The paper's §3.1 rotor-plane case of a case file (config/cases/*.yaml) on the section's disc grid.
+RotorPlaneCase rotor_plane_case(const config::RotorPlaneCaseConfig& case_config,
+                                const config::FuselageMeshConfig& mesh_config);
 
 // Reads the mesh (InputError for bad files) and builds the operator.
 FuselageFlowModel build_fuselage_flow(const config::FuselageMeshConfig& mesh_config,
