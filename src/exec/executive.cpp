@@ -114,15 +114,21 @@ RunResult Executive::run(std::int64_t n_frames) {
       result.end = RunEnd::Stopped;
       break;
     }
+    // 1. Wait for the frame's start on the absolute schedule.
+    std::int64_t lateness = scheduler_.wait_for(k, clock_);
+    // A hold starts at a frame boundary (after the previous frame's whole slot) and re-anchors the
+    // schedule when it ends, so held wall time is neither paced nor caught up.
     if (hold_request_.load(std::memory_order_relaxed)) {
-      const std::int64_t t0 = clock_.now_ns();
-      stats_.add_wall_ns(t0 - wall_start_ns_);
+      stats_.add_wall_ns(clock_.now_ns() - wall_start_ns_);
       hold_loop();
       wall_start_ns_ = clock_.now_ns();
       scheduler_.anchor(k, wall_start_ns_);
+      lateness = 0;
+      if (stop_.load(std::memory_order_relaxed)) {
+        result.end = RunEnd::Stopped;
+        break;
+      }
     }
-    // 1. Wait for the frame's start on the absolute schedule.
-    const std::int64_t lateness = scheduler_.wait_for(k, clock_);
     const std::int64_t t_start = clock_.now_ns();
     // 2. Controls due at this frame (frame 0 was latched at start-up).
     if (!first && latch_.latch(k, applied)) {
@@ -153,6 +159,9 @@ RunResult Executive::run(std::int64_t n_frames) {
       break;
     }
   }
+  // The last frame's slot lasts one period too: wait for its end, so that a paced run of N frames takes
+  // N periods of wall time (pacing ratio 1) and simulated time never runs ahead of the clock.
+  if (k == n_frames) scheduler_.wait_for(k, clock_);
   stats_.add_wall_ns(clock_.now_ns() - wall_start_ns_);
   result.frames = k;
   snapshot(result.stats, false);

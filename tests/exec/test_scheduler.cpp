@@ -236,16 +236,16 @@ TEST(Hold, FreezesSimulatedTimeAndResumesWithoutCatchUp) {
     if (exec.frame() == 10 && ++hold_sleeps == 500) exec.set_hold(false);  // ~1 s of wall time held
   };
   const RunResult r = exec.run(20);
-  // Frames 0-9 at k * 2 ms; hold from 18 ms for 500 periods; frame 10 starts when the hold ends.
+  // Frames 0-9 at k * 2 ms; hold from 20 ms (frame 10's slot) for 500 sleeps; frame 10 starts when it ends.
   const std::int64_t resume = model.starts[10];
   EXPECT_GE(resume, 18 * kMs + 500 * 2 * kMs);
   for (int k = 11; k < 20; ++k) EXPECT_EQ(model.starts[k], resume + (k - 10) * 2 * kMs) << k;
   std::printf("hold: %d wall periods held at frame 10; overruns after resume %lld (expected 0); pacing ratio %.4f "
               "(holds excluded, expected 1)\n", hold_sleeps, static_cast<long long>(r.stats.overruns), r.stats.pacing_ratio);
   EXPECT_EQ(r.stats.overruns, 0);
-  // Wall time outside the hold: 18 ms before it and 18 ms after (frame 19 ends as it starts, cost 0)
-  // for 40 ms simulated.
-  EXPECT_NEAR(r.stats.pacing_ratio, 36.0 / 40.0, 1e-12);
+  // Wall time outside the hold: frames 0-9 fill 20 ms before it (the hold starts at frame 10's slot)
+  // and frames 10-19 the 20 ms after it (the run ends with the last slot), for 40 ms simulated.
+  EXPECT_NEAR(r.stats.pacing_ratio, 40.0 / 40.0, 1e-12);
   EXPECT_DOUBLE_EQ(model.last_t_s, 19 * 0.002);
 }
 
