@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -34,6 +36,7 @@ class GatedModel final : public FrameModel {
   void reset() override { inner_.reset(); steps_ = 0; }
   void step(const ControlInputs& u, double t, double dt) override {
     if (steps_++ == 0) {
+      entered.store(true);  // frame 0 is latched: inputs published from now on take effect at frame 1
       const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
       while (latch_.offered() < expected_ && std::chrono::steady_clock::now() < until) std::this_thread::yield();
       // Then give the bridge a moment to count the malformed messages published after the valid ones.
@@ -42,6 +45,7 @@ class GatedModel final : public FrameModel {
     inner_.step(u, t, dt);
   }
   void outputs(VehicleOutputs& y) const override { inner_.outputs(y); }
+  std::atomic<bool> entered{false};
 
  private:
   FrameModel& inner_;
@@ -103,6 +107,11 @@ TEST(LcmMemq, ControlsInStateOutMalformedCountedOutOfRangeClamped) {
   bridge.lcm().subscribe(ec.channels.state, &Collector::on_state, &col);
   bridge.lcm().subscribe(ec.channels.applied_controls, &Collector::on_applied, &col);
   bridge.start();
+  // Run the frames on their own thread and publish only once frame 0 has been latched, so the commands
+  // deterministically take effect at frame 1 (published earlier, they could all coalesce into frame 0).
+  RunResult r;
+  std::thread runner([&] { r = exec.run(100); });
+  while (!model.entered.load()) std::this_thread::yield();
 
   auto c1 = controls(1, 150.0);  // out of range: clamped to 100
   bridge.lcm().publish(ec.channels.controls, &c1);
@@ -115,7 +124,7 @@ TEST(LcmMemq, ControlsInStateOutMalformedCountedOutOfRangeClamped) {
   auto c3 = controls(3, std::nan(""));
   bridge.lcm().publish(ec.channels.controls, &c3);
 
-  const RunResult r = exec.run(100);
+  runner.join();
   bridge.stop();
   std::printf("memq: received %lld valid, malformed %lld (expected 3), clamped %lld (expected 1), state messages %zu "
               "(expected 21), applied %zu (expected 2)\n", static_cast<long long>(latch.offered()),
