@@ -109,13 +109,16 @@ void run_inflow(const InflowOptions& o) {
 
   // 16 virtual blades: sums over blades then equal the continuous disc up to harmonic 15 (> M <= 12).
   const int blades = 16, elements = 40;
-  const math::GaussLegendreRule g = math::gauss_legendre(elements, 0.0, 1.0);
-  po.max_harmonic = m;
-  po.max_power = p;
-  po.n_blades = blades;
-  po.radius_m = radius_m;
-  po.element_rbar.assign(g.nodes.data(), g.nodes.data() + elements);
-  po.element_width_rbar.assign(g.weights.data(), g.weights.data() + elements);
+  const math::GaussLegendreRule g = math::gauss_legendre(elements, 0.0, 1.0);  // the stations' rule
+  {
+    const inflow::PetersHeOptions stations = inflow::gauss_station_options(m, p, blades, elements, radius_m);
+    po.max_harmonic = stations.max_harmonic;
+    po.max_power = stations.max_power;
+    po.n_blades = stations.n_blades;
+    po.radius_m = stations.radius_m;
+    po.element_rbar = stations.element_rbar;
+    po.element_width_rbar = stations.element_width_rbar;
+  }
   const inflow::PetersHeModel model = inflow::make_peters_he_model(po);
   inflow::PetersHeWorkspace ws(model);
   inflow::PetersHeState state = inflow::make_state(model);

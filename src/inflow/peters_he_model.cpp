@@ -1,6 +1,7 @@
 // Peters–He model construction, workspace, mass-flow parameters (§4.2), skew (§4.3) and the refreshed
 // factorisation of the gain matrix L + K_Re C of paper eq. 16 (Woodbury update for the curvature block).
 #include "rotorsim/inflow/peters_he.hpp"
+#include "rotorsim/math/gauss_legendre.hpp"
 
 #include "rotorsim/config/input_error.hpp"
 #include "rotorsim/inflow/gain_matrices.hpp"
@@ -24,6 +25,19 @@ namespace {
 }
 
 }  // namespace
+
+PetersHeOptions gauss_station_options(int max_harmonic, int max_power, int n_blades, int elements,
+                                      double radius_m) {
+  const math::GaussLegendreRule g = math::gauss_legendre(elements, 0.0, 1.0);
+  PetersHeOptions o;
+  o.max_harmonic = max_harmonic;
+  o.max_power = max_power;
+  o.n_blades = n_blades;
+  o.radius_m = radius_m;
+  o.element_rbar.assign(g.nodes.data(), g.nodes.data() + elements);
+  o.element_width_rbar.assign(g.weights.data(), g.weights.data() + elements);
+  return o;
+}
 
 PetersHeModel make_peters_he_model(const PetersHeOptions& o) {
   PetersHeModel m;

@@ -2,9 +2,13 @@
 #include "exec_test_support.hpp"
 
 #include "rotorsim/config/executive_config.hpp"
+#include "rotorsim/config/input_error.hpp"
 #include "rotorsim/exec/input_log.hpp"
 #include "rotorsim/math/units.hpp"
 
+#include <gtest/gtest.h>
+
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -82,6 +86,17 @@ SpringMassDemoModel spring_mass_model() {
   const config::AircraftConfig a = load_config(source_config());
   return {math::kTwoPi * a.executive.spring_mass.natural_frequency_Hz, a.executive.spring_mass.damping_ratio,
           a.executive.spring_mass.acceleration_m_s2_per_pct};
+}
+
+std::string input_error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    std::printf("  error: %s\n", e.what());
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError";
+  return "";
 }
 
 }  // namespace rotorsim::exec::test

@@ -5,6 +5,7 @@
 #include "rotorsim/exec/demo_models.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 namespace rotorsim::exec::test {
@@ -16,6 +17,8 @@ std::string config_variant(const std::string& name, const std::string& from, con
 std::string write_config(const std::string& name, const std::string& text);
 std::string temp_path(const std::string& name);  // in <build>/tests/exec_tmp/
 std::string read_file(const std::string& path);
+// Runs f; returns the message of the InputError it throws (and prints it), or records a failure.
+std::string input_error_of(const std::function<void()>& f);
 std::uint64_t file_hash(const std::string& path);
 config::AircraftConfig load_config(const std::string& path);
 // The demo models with the executive section's parameters of config/bo105.yaml.

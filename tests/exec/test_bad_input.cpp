@@ -18,16 +18,7 @@ using namespace rotorsim::exec;
 using rotorsim::InputError;
 
 namespace {
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    std::printf("  error: %s\n", e.what());
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError";
-  return "";
-}
+std::string error_of(const std::function<void()>& f) { return test::input_error_of(f); }
 RunOptions fast(double seconds) {
   RunOptions o;
   o.config_path = test::source_config();

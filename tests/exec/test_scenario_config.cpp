@@ -21,16 +21,7 @@ std::string write(const std::string& name, const std::string& text) {
   std::ofstream(p) << text;
   return p;
 }
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    std::printf("  error: %s\n", e.what());
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError";
-  return "";
-}
+std::string error_of(const std::function<void()>& f) { return test::input_error_of(f); }
 }  // namespace
 
 TEST(ExecutiveConfig, Bo105SectionLoadsWithTheDesignCardValues) {

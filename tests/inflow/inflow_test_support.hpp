@@ -17,15 +17,7 @@ inline constexpr double kRho = 1.225;    // kg/m^3
 // Element stations at Gauss–Legendre nodes on [0, 1] with their weights as widths: blade sums are then
 // exact quadratures of the continuous integrals for polynomial loads.
 inline PetersHeOptions gauss_options(int m, int p, int blades, int elements) {
-  const math::GaussLegendreRule g = math::gauss_legendre(elements, 0.0, 1.0);
-  PetersHeOptions o;
-  o.max_harmonic = m;
-  o.max_power = p;
-  o.n_blades = blades;
-  o.radius_m = kRadius;
-  o.element_rbar.assign(g.nodes.data(), g.nodes.data() + elements);
-  o.element_width_rbar.assign(g.weights.data(), g.weights.data() + elements);
-  return o;
+  return gauss_station_options(m, p, blades, elements, kRadius);
 }
 
 // Equally spaced blades, blade 0 at psi0.

@@ -50,6 +50,11 @@ struct PetersHeModel {
 // Throws rotorsim::InputError for an unsupported truncation or inconsistent element stations.
 PetersHeModel make_peters_he_model(const PetersHeOptions& options);
 
+// Options with `elements` stations at the Gauss–Legendre nodes on r/R in [0, 1] and their weights as
+// widths: blade sums are then exact quadratures of the disc integrals for polynomial loadings.
+PetersHeOptions gauss_station_options(int max_harmonic, int max_power, int n_blades, int elements,
+                                      double radius_m);
+
 // A flight's inflow state, a value type. States are kept in the shaft frame (psi from the shaft's
 // reference azimuth); the wind-axis rotation of §4.3 is applied inside the step.
 struct PetersHeState {
