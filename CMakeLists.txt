@@ -16,6 +16,8 @@ option(ROTORSIM_BUILD_TESTS "Build the ctest suite and benchmarks" ON)
 option(ROTORSIM_WERROR "Treat warnings in project code as errors" ON)
 
 include(GNUInstallDirs)
+# Installed executables find the installed librotorsim next to them (prefix/bin -> prefix/lib).
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 

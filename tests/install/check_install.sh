@@ -12,3 +12,5 @@ cmake -S "$here/consumer" -B "$scratch/consumer" -G Ninja -DCMAKE_PREFIX_PATH="$
       -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" >/dev/null
 cmake --build "$scratch/consumer" >/dev/null
 LD_LIBRARY_PATH="$scratch/prefix/lib:${LD_LIBRARY_PATH:-}" "$scratch/consumer/consumer"
+# The installed command line runs from the prefix on its own (no LD_LIBRARY_PATH: the install RPATH).
+env -u LD_LIBRARY_PATH "$scratch/prefix/bin/rotorsim" --help >/dev/null
