@@ -2,6 +2,7 @@
 // chord (or an alpha step) with the Leishman-Beddoes model (src/aero); CSV out, optional loop plot
 // through tools/plot_aero_loops.py.
 #include "command_registry.hpp"
+#include "data_paths.hpp"
 #include "python_tools.hpp"
 
 #include "rotorsim/aero/airfoil_library.hpp"
@@ -22,7 +23,7 @@ namespace rotorsim::cli {
 namespace {
 
 struct AeroOptions {
-  std::string airfoil, airfoil_dir = std::string(ROTORSIM_SOURCE_DIR) + "/config/airfoils";
+  std::string airfoil, airfoil_dir = shipped_data("config/airfoils").string();
   std::string alpha, alpha_step, mode = "full", out, plot;
   double k = std::nan(""), mach = std::nan(""), dt_s = 0.002, chord_m = 0.27, speed_of_sound_m_s = 340.294;
   double semichords = 100.0;
@@ -163,7 +164,7 @@ const CommandRegistration kAero{"aero", 40, [](CLI::App& app) {
   auto o = std::make_shared<AeroOptions>();
   auto* c = app.add_subcommand("aero", "Leishman-Beddoes section response to a harmonic pitch about c/4 or an alpha step (CSV, loop plot)");
   c->add_option("--airfoil", o->airfoil, "naca0012 | naca23012 | flat_plate | flat_plate_jones, or a *_lb.yaml parameter file")->required();
-  c->add_option("--airfoil-dir", o->airfoil_dir, "Directory of <name>_lb.yaml files (default: the source tree's config/airfoils)");
+  c->add_option("--airfoil-dir", o->airfoil_dir, "Directory of <name>_lb.yaml files (default: config/airfoils of the source tree, else of the install's share/rotorsim)");
   c->add_option("--alpha", o->alpha, "Angle of attack \"MEAN+AMP*sin\" in deg, e.g. \"10+10*sin\" (pitch about the quarter chord)");
   c->add_option("--alpha-step", o->alpha_step, "Instead of --alpha: step FROM:TO in deg at t = 0, then held");
   c->add_option("--k", o->k, "Reduced frequency omega c / (2 V), non-dimensional (with --alpha)");

@@ -1,6 +1,8 @@
 // Runs tools/*.py scripts for plots: locates the interpreter and the tools directory, forks and waits.
 #include "python_tools.hpp"
 
+#include "data_paths.hpp"
+
 #include <fmt/format.h>
 
 #include <cstdlib>
@@ -17,11 +19,7 @@ std::string python_interpreter() {
 }
 
 namespace {
-std::filesystem::path tools_dir() {
-  const std::filesystem::path source = std::filesystem::path(ROTORSIM_SOURCE_DIR) / "tools";
-  if (std::filesystem::exists(source)) return source;
-  return std::filesystem::path(ROTORSIM_DATA_DIR) / "tools";
-}
+std::filesystem::path tools_dir() { return shipped_data("tools"); }
 }  // namespace
 
 int run_python_tool(const std::string& script, const std::vector<std::string>& args) {
