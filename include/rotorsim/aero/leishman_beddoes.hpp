@@ -86,6 +86,7 @@ class LbModel {
  private:
   friend LbOutput lb_step(const LbModel&, LbState&, const LbInput&) noexcept;
   friend LbState lb_steady_state(const LbModel&, const LbInput&) noexcept;
+  friend class LbBatch;
 
   struct Hot {  // what a step reads at alpha_E: one 32-byte record per node
     double cn, cc, cm, f;
