@@ -1,7 +1,8 @@
 // Batched Leishman-Beddoes step (leishman_beddoes.md section 2: 2b shed wake, 2c impulsive, 2d
 // trailing-edge separation, 2e leading-edge vortex): lb_step of leishman_beddoes.cpp written over
-// vectors of elements. Every branch of lb_step is a select here, every table lookup a gather, and every
-// floating-point operation is the same operation in the same order, so each lane gives lb_step's bits.
+// vectors of elements. Every branch of lb_step is a select here, every table lookup a gather (a
+// broadcast when the whole block is in one Mach segment), and every floating-point operation is the
+// same operation in the same order, so each lane gives lb_step's bits.
 // Keep the kernel parallel to lb_step (same names, same comments): a change there is mirrored here.
 //
 // One kernel source, two instantiations: 4-wide (AVX2, run-time selected) and 2-wide (SSE2, every
@@ -113,6 +114,19 @@ LB_INLINE bool any(I m) {
   std::int64_t r = 0;
   for (int l = 0; l < static_cast<int>(sizeof(I) / 8); ++l) r |= lane(m, l);
   return r != 0;
+}
+// Every lane the same (a block in one table cell or segment).
+template <class I>
+LB_INLINE bool all_set(I m) {
+  std::int64_t r = -1;
+  for (int l = 0; l < static_cast<int>(sizeof(I) / 8); ++l) r &= lane(m, l);
+  return r == -1;
+}
+template <class I>
+LB_INLINE bool all_equal(I m) {
+  std::int64_t r = 0;
+  for (int l = 1; l < static_cast<int>(sizeof(I) / 8); ++l) r |= lane(m, l) ^ lane(m, 0);
+  return r == 0;
 }
 // std::max(a, b) = a < b ? b : a; std::min(a, b) = b < a ? b : a; std::clamp(v, lo, hi).
 template <class V>
@@ -282,10 +296,37 @@ LB_INLINE V sin_pi_unit_v(V u) {
   return x * ((p03 + y4 * p47) + y8 * p89);
 }
 
+// detail::sin_cos, one lane per element.
+template <class V>
+LB_INLINE void sin_cos_v(V x, V& sin_x, V& cos_x) {
+  using K = detail::SinCosCoefficients;
+  using I = MaskOf<V>;
+  const V shifted = x * K::kTwoOverPi + K::kRound;
+  const V kd = shifted - K::kRound;
+  const I k = std::bit_cast<I>(shifted) - std::bit_cast<std::int64_t>(K::kRound);
+  const V r = ((x - kd * K::kPio2_1) - kd * K::kPio2_2) - kd * K::kPio2_2t;
+  const V z = r * r, w = z * z;
+  const V rs = K::S2 + z * (K::S3 + z * K::S4) + z * w * (K::S5 + z * K::S6);
+  const V s = r + z * r * (K::S1 + z * rs);
+  const V rc = z * (K::C1 + z * (K::C2 + z * K::C3)) + w * w * (K::C4 + z * (K::C5 + z * K::C6));
+  const V hz = 0.5 * z, wc = 1.0 - hz;
+  const V c = wc + (((1.0 - wc) - hz) + z * rc);
+  const I odd = (k & 1) != 0, neg = (k & 2) != 0;
+  const V s1 = sel(odd, c, s), c1 = sel(odd, -s, c);
+  sin_x = sel(neg, -s1, s1);
+  cos_x = sel(neg, -c1, c1);
+}
+
 // lag_of(x, E).w
 template <class V>
 LB_INLINE V lag_w(V x, V E) {
   return sel(x > 1e-6, (1.0 - E) / x, 1.0 - 0.5 * x);
+}
+
+// lag_w_inv(x, inv_x, E)
+template <class V>
+LB_INLINE V lag_w_inv(V x, V inv_x, V E) {
+  return sel(x > 1e-6, (1.0 - E) * inv_x, 1.0 - 0.5 * x);
 }
 
 // kirchhoff(sqrt_f)
@@ -312,9 +353,15 @@ LB_INLINE Params<V> lerp_segment_v(const LbBatch::Context& c, V mach) {
   const BracketV<V> b = clamped_bracket(*c.param_mach, mach);
   const MaskOf<V> k = b.i * static_cast<std::int64_t>(LbBatch::kSegmentStride);
   const double* s = c.segments;
+  const V t = b.t;
+  if (all_equal(k)) {  // one segment for the whole block (adjacent elements, the usual case): broadcasts
+    const double* g = s + lane(k, 0);
+    return {g[0] + t * g[12], g[1] + t * g[13], g[2] + t * g[14],  g[3] + t * g[15],
+            g[4] + t * g[16], g[5] + t * g[17], g[6] + t * g[18],  g[7] + t * g[19],
+            g[8] + t * g[20], g[9] + t * g[21], g[10] + t * g[22], g[11] + t * g[23]};
+  }
   const std::array<V, 4> a0 = gather4<V>(s, k), a1 = gather4<V>(s + 4, k), a2 = gather4<V>(s + 8, k);
   const std::array<V, 4> d0 = gather4<V>(s + 12, k), d1 = gather4<V>(s + 16, k), d2 = gather4<V>(s + 20, k);
-  const V t = b.t;
   return {a0[0] + t * d0[0], a0[1] + t * d0[1], a0[2] + t * d0[2], a0[3] + t * d0[3],
           a1[0] + t * d1[0], a1[1] + t * d1[1], a1[2] + t * d1[2], a1[3] + t * d1[3],
           a2[0] + t * d2[0], a2[1] + t * d2[1], a2[2] + t * d2[2], a2[3] + t * d2[3]};
@@ -351,19 +398,19 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
   constexpr int W = Lanes<V>::W;
 
   const V alpha = load<V>(in.alpha_rad);
-  // sin, cos: libm per lane, as lb_step (first, before the vector registers fill: calls clobber them).
-  V sa = splat<V>(0.0), ca = splat<V>(0.0);
-  for (int l = 0; l < W; ++l) {
-    set_lane(sa, l, std::sin(lane(alpha, l)));
-    set_lane(ca, l, std::cos(lane(alpha, l)));
-  }
+  // sin, cos of alpha wrapped first, as lb_step.
+  const V alpha_w = wrap_pi_v(alpha);
+  V sa, ca;
+  sin_cos_v(alpha_w, sa, ca);
   const V speed = load<V>(in.speed_m_s), mach = load<V>(in.mach), chord = load<V>(in.chord_m);
   const V pitch_rate = load<V>(in.pitch_rate_rad_s);
 
   // flow(): speed-guarded conditions of the step.
   const V Vf = vmax(speed, c.min_speed_m_s);
   // Same speed of sound when the speed is raised to the guard; M = 0 stays incompressible.
-  const V mach_g = sel(speed >= c.min_speed_m_s, mach, sel(speed > 0.0, mach * (Vf / speed), 0.0));
+  const MaskOf<V> fast = speed >= c.min_speed_m_s;
+  V mach_g = mach;
+  if (!all_set(fast)) mach_g = sel(fast, mach, sel(speed > 0.0, mach * (Vf / speed), 0.0));  // rare: no division else
   const V M = vmin(mach_g, kMaxMach);
   const V beta2 = 1.0 - M * M;
   const V beta = vsqrt(beta2);
@@ -376,7 +423,6 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
   const V inv_dt = cVM * inv;
 
   // Unsteady weight: 1 inside the cut-out, 0 beyond it (static table), linear over 5 deg.
-  const V alpha_w = wrap_pi_v(alpha);
   const V w_unsteady = vclamp((c.cutout_rad - vabs(alpha_w)) * (1.0 / kCutoutBlendRad), 0.0, 1.0);
 
   const Params<V> p = lerp_segment_v(c, M);
@@ -397,12 +443,17 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
   const V D_mq = 15.0 * (1.0 - M) + 1.5 * p.cn_alpha_per_rad * c.A5 * c.b5 * M2b;  // k_mq = 7 / D_mq
   const V bds = beta2 * ds;
   const V k_a = 1.0 / D_a, k_q = 1.0 / D_q, k_mq = 7.0 / D_mq;
+  const V inv_bds = 1.0 / bds;
+  // 1/dS = (c/V) (1/dt) / 2 (no division): the weights of D_p, the vortex and the boundary-layer lag.
+  const V inv_ds = 0.5 * c_over_V * inv_dt;
   const V xs0 = c.b1 * bds, xs1 = c.b2 * bds, xs2 = c.b5 * bds;
   const V xs3 = dt_over_TI * D_a * (4.0 / 3.0), xs4 = dt_over_TI * D_q * (4.0 / 3.0);
   const V xs5 = dt_over_TI * D_mq * D_mq * (1.0 / 49.0);
   const V es0 = exp_neg_v(xs0), es1 = exp_neg_v(xs1), es2 = exp_neg_v(xs2);
   const V es3 = exp_neg_v(xs3), es4 = exp_neg_v(xs4), es5 = exp_neg_v(xs5);
-  const V ws0 = lag_w(xs0, es0), ws1 = lag_w(xs1, es1), ws2 = lag_w(xs2, es2);
+  // Lag weights (1 - E)/x = (1 - E) (1/x), 1/x = (1/b_i) (1/(beta^2 dS)).
+  const V ws0 = lag_w_inv(xs0, c.inv_b1 * inv_bds, es0), ws1 = lag_w_inv(xs1, c.inv_b2 * inv_bds, es1);
+  const V ws2 = lag_w_inv(xs2, c.inv_b5 * inv_bds, es2);
 
   // LB-2b: shed-wake deficiencies X1, X2 (time constants b_i beta^2 per semichord) and C_N^C.
   V x1 = splat<V>(0.0), x2 = splat<V>(0.0);
@@ -458,7 +509,7 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
     // xs[8]: the vortex lag while the vortex is on the chord.
     const V xs6 = quo0, xs7 = quo1, xs8 = quo2;
     const V es6 = exp_neg_v(xs6), es7 = exp_neg_v(xs7), es8 = exp_neg_v(xs8);
-    const V ws3 = lag_w(xs6, es6), ws4 = lag_w(xs8, es8);
+    const V ws3 = lag_w_inv(xs6, p.Tp * inv_ds, es6), ws4 = lag_w_inv(xs8, p.Tv * inv_ds, es8);
 
     // The static point at alpha_E (lookup_hot: bilinear in the 4-field node records).
     const BracketV<V> ab = alpha_bracket(*c.alpha, a_x);
@@ -501,10 +552,14 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
     const V tau0 = s_tau;
     const V edge = sel(cn_prime > p.cn1, p.cn1, p.cn2);
     const V span = cn_prime - cn_prime_prev;
-    const V after = sel(span != 0.0, vclamp((cn_prime - edge) / span, 0.0, 1.0), 1.0);
+    const I onset = ~(tau0 > 0.0) & lesf;
+    V after = splat<V>(1.0);  // read only in the onset lanes (rare): the division only then
+    if (any(onset)) after = sel(span != 0.0, vclamp((cn_prime - edge) / span, 0.0, 1.0), 1.0);
     V tau = sel(tau0 > 0.0, tau0 + ds, sel(lesf, after * ds, tau0));
     // Part of this step with the vortex still on the chord (the rest after it passed the trailing edge).
-    const V on_chord = sel((tau > p.Tvl) & (ds > 0.0), vclamp((p.Tvl - (tau - ds)) / ds, 0.0, 1.0), 1.0);
+    const I past = (tau > p.Tvl) & (ds > 0.0);
+    V on_chord = splat<V>(1.0);
+    if (any(past)) on_chord = sel(past, vclamp((p.Tvl - (tau - ds)) / ds, 0.0, 1.0), 1.0);
     // exp(-dS sigma1/T_f) = q^(4 sigma1) with q = exp(-dS/(4 T_f)): products instead of an exponential.
     const V q1 = es7, q2 = q1 * q1, q4 = q2 * q2;
     const V E_f = sel((sigma1_quarters & 1) != 0, q1, 1.0) * sel((sigma1_quarters & 2) != 0, q2, 1.0) *
@@ -513,7 +568,10 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
     const V sigma1_quarters_d = sel(separating, sel(away, sel(lesf, 7.0, splat<V>(4.0)), 8.0),
                                     sel(vortex_on_chord, 1.0, sel(away, 3.0, splat<V>(2.0))));
     const V xf = xs7 * sigma1_quarters_d;
-    const V lf_w = lag_w(xf, E_f);
+    // 1/x = 4 T_f (1/dS) / sigma1_quarters, the reciprocal from the same choice (kInvQuarters of lb_step).
+    const V inv_sq = sel(separating, sel(away, sel(lesf, 1.0 / 7.0, splat<V>(1.0 / 4.0)), 1.0 / 8.0),
+                         sel(vortex_on_chord, 1.0, sel(away, 1.0 / 3.0, splat<V>(1.0 / 2.0))));
+    const V lf_w = lag_w_inv(xf, 4.0 * p.Tf * inv_ds * inv_sq, E_f);
     const V d_f = get_row<V>(s, n_pad, kDF) * E_f + (f_prime - s_f_prime) * lf_w;
     put_row(s, n_pad, kDF, d_f);
     put_row(s, n_pad, kFPrime, f_prime);
@@ -725,6 +783,9 @@ LbBatch::LbBatch(const LbModel& model, std::size_t n_elements)
   ctx_.A5 = P.A5;
   ctx_.b5 = P.b5;
   ctx_.AB = P.A1 * P.b1 + P.A2 * P.b2;
+  ctx_.inv_b1 = 1.0 / P.b1;
+  ctx_.inv_b2 = 1.0 / P.b2;
+  ctx_.inv_b5 = 1.0 / P.b5;
   ctx_.inv_strouhal = m.inv_strouhal_;
   ctx_.neg2_cp_travel = -P.cp_travel_chord * 2.0;
   ctx_.n_alpha = m.table_.alpha_rad().size();

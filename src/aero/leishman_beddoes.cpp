@@ -28,6 +28,11 @@ struct Lag {
   double E, w;
 };
 inline Lag lag_of(double x, double E) noexcept { return {E, x > 1e-6 ? (1.0 - E) / x : 1.0 - 0.5 * x}; }
+// The same weight with 1/x known (a product of reciprocals already at hand: no division).
+inline double lag_w_inv(double x, double inv_x, double E) noexcept { return x > 1e-6 ? (1.0 - E) * inv_x : 1.0 - 0.5 * x; }
+
+// 1/sigma1 in quarters for sigma1_quarters = 1..8 (the values it takes: 1, 2, 3, 4, 7, 8).
+constexpr double kInvQuarters[9] = {0.0, 1.0, 1.0 / 2.0, 1.0 / 3.0, 1.0 / 4.0, 1.0 / 5.0, 1.0 / 6.0, 1.0 / 7.0, 1.0 / 8.0};
 
 // dt/T of the impulsive lags, whose time constants vanish as M -> 0 (then the factor is 0).
 inline double decay_arg(double dt, double T) noexcept { return T > 0.0 ? dt / T : 1e300; }
@@ -221,7 +226,10 @@ LbState lb_steady_state(const LbModel& m, const LbInput& in) noexcept {
 
 LbOutput lb_step(const LbModel& m, LbState& s, const LbInput& in) noexcept {
   const LbParameters& P = m.params_;
-  const double sa = std::sin(in.alpha_rad), ca = std::cos(in.alpha_rad);
+  // sin, cos of alpha wrapped first (the branch-free detail::sin_cos, the batch kernel's per lane).
+  const double alpha_w = wrap_pi(in.alpha_rad);
+  double sa, ca;
+  detail::sin_cos(alpha_w, sa, ca);
   LbOutput out{};
 
   if (m.options_.mode == LbMode::QuasiSteady) {  // only M and c/V of the flow conditions
@@ -246,7 +254,7 @@ LbOutput lb_step(const LbModel& m, LbState& s, const LbInput& in) noexcept {
   const double M = fl.M;
   // Unsteady weight: 1 inside the cut-out, 0 beyond it (static table), linear over 5 deg.
   const double w_unsteady =
-      std::clamp((P.cutout_rad - std::abs(wrap_pi(in.alpha_rad))) * (1.0 / kCutoutBlendRad), 0.0, 1.0);
+      std::clamp((P.cutout_rad - std::abs(alpha_w)) * (1.0 / kCutoutBlendRad), 0.0, 1.0);
 
   const LbMachPoint p = lerp_segment(m.param_mach_, m.segments_, M);
   const Bracket mb = m.table_mach_.bracket(M);
@@ -268,11 +276,15 @@ LbOutput lb_step(const LbModel& m, LbState& s, const LbInput& in) noexcept {
   const double bds = fl.beta2 * fl.ds;
   // The step's divisions in two batches of independent quotients (the compiler pairs them in vector
   // divides; each quotient is the same as a lone division).
-  const double num[8] = {fl.ds, 0.25 * fl.ds, fl.ds, 1.0, 1.0, 7.0, 1.0, 1.0};
-  const double den[8] = {p.Tp, p.Tf, p.Tv, D_a, D_q, D_mq, p.cn_alpha_per_rad, p.Tvl};
-  double quo[8];
-  for (int j = 0; j < 8; ++j) quo[j] = num[j] / den[j];
+  // [8..11]: 1/b_i and 1/(beta^2 dS) for the weights of X1, X2, K'''_q (their x = b_i beta^2 dS).
+  const double num[12] = {fl.ds, 0.25 * fl.ds, fl.ds, 1.0, 1.0, 7.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
+  const double den[12] = {p.Tp, p.Tf, p.Tv, D_a, D_q, D_mq, p.cn_alpha_per_rad, p.Tvl, P.b1, P.b2, P.b5, bds};
+  double quo[12];
+  for (int j = 0; j < 12; ++j) quo[j] = num[j] / den[j];
   const double k_a = quo[3], k_q = quo[4], k_mq = quo[5], inv_cna = quo[6], inv_Tvl = quo[7];
+  // 1/dS = (c/V) (1/dt) / 2 (no division): the weights of D_p (x = dS/T_P), the vortex (dS/T_V) and
+  // the boundary-layer lag (dS sigma1/T_f) as products.
+  const double inv_ds = 0.5 * fl.c_over_V * fl.inv_dt;
   // [7]: quarter of the boundary-layer lag, raised below to the power 4 sigma1 (sigma1 is a multiple
   // of 1/4); [8]: the vortex lag while the vortex is on the chord.
   const double xs[9] = {P.b1 * bds, P.b2 * bds, P.b5 * bds,
@@ -280,10 +292,11 @@ LbOutput lb_step(const LbModel& m, LbState& s, const LbInput& in) noexcept {
                         fl.dt_over_TI * D_mq * D_mq * (1.0 / 49.0), quo[0], quo[1], quo[2]};
   double es[9];
   detail::exp_neg(xs, es);
-  // Lag weights (1 - E)/x of the lags whose x is known now (X1, X2, K'''_q, D_p, vortex), together.
+  // Lag weights (1 - E)/x = (1 - E) (1/x) of the lags whose x is known now (X1, X2, K'''_q, D_p, vortex).
+  const double inv_xs[5] = {quo[8] * quo[11], quo[9] * quo[11], quo[10] * quo[11], p.Tp * inv_ds, p.Tv * inv_ds};
   constexpr int kLagged[5] = {0, 1, 2, 6, 8};
   double ws[5];
-  for (int j = 0; j < 5; ++j) ws[j] = lag_of(xs[kLagged[j]], es[kLagged[j]]).w;
+  for (int j = 0; j < 5; ++j) ws[j] = lag_w_inv(xs[kLagged[j]], inv_xs[j], es[kLagged[j]]);
 
   // LB-2b: shed-wake deficiencies X1, X2 (time constants b_i beta^2 per semichord) and C_N^C.
   if (m.options_.shed_wake_lag) {
@@ -372,7 +385,8 @@ LbOutput lb_step(const LbModel& m, LbState& s, const LbInput& in) noexcept {
     const double q1 = es[7], q2 = q1 * q1, q4 = q2 * q2;
     const double E_f = (sigma1_quarters & 1 ? q1 : 1.0) * (sigma1_quarters & 2 ? q2 : 1.0) *
                        (sigma1_quarters & 4 ? q4 : 1.0) * (sigma1_quarters & 8 ? q4 * q4 : 1.0);
-    const Lag lf = lag_of(xs[7] * sigma1_quarters, E_f);
+    // x = xs[7] sigma1_quarters, 1/x = 4 T_f (1/dS) / sigma1_quarters.
+    const Lag lf{E_f, lag_w_inv(xs[7] * sigma1_quarters, 4.0 * p.Tf * inv_ds * kInvQuarters[sigma1_quarters], E_f)};
     s.d_f = s.d_f * lf.E + (f_prime - s.f_prime) * lf.w;
     s.f_prime = f_prime;
     const double fpp = std::clamp(f_prime - s.d_f, 0.0, 1.0);

@@ -143,6 +143,10 @@ TEST(LbStep, SeparationPointFromTheTableIsOneWhenAttachedAndFallsThroughStall) {
 
 #include "rotorsim/aero/fast_math.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 namespace rotorsim::aero {
 namespace {
 
@@ -167,6 +171,38 @@ TEST(AeroFastMath, BatchExpAndSinPiMatchTheLibraryToFewUlps) {
   EXPECT_EQ(out[0], 0.0);
   EXPECT_EQ(out[1], 0.0);
   EXPECT_EQ(one[0], 1.0);
+}
+
+TEST(AeroFastMath, SinCosMatchTheLibraryToFewUlps) {
+  // detail::sin_cos against libm's correctly rounded-in-practice std::sin / std::cos: the error in
+  // units of the last place of the library value (ulp of max(|ref|, 2^-1022)), over a dense grid of
+  // [-pi, pi] (the step's wrapped alpha, both ends and the multiples of pi/2 included) and beyond it.
+  auto ulp_err = [](double got, double ref) {
+    const double ulp = std::nextafter(std::max(std::abs(ref), 2.2250738585072014e-308), INFINITY) -
+                       std::max(std::abs(ref), 2.2250738585072014e-308);
+    return std::abs(got - ref) / ulp;
+  };
+  double worst_in = 0.0, worst_out = 0.0;
+  const int n = 400000;
+  for (int i = -n; i <= n; ++i) {
+    const double x = math::kPi * i / n;
+    double s, c;
+    detail::sin_cos(x, s, c);
+    worst_in = std::max({worst_in, ulp_err(s, std::sin(x)), ulp_err(c, std::cos(x))});
+    const double y = 4.0 * math::kPi * i / n + 1e-7;  // [-4 pi, 4 pi], off the grid above
+    detail::sin_cos(y, s, c);
+    worst_out = std::max({worst_out, ulp_err(s, std::sin(y)), ulp_err(c, std::cos(y))});
+  }
+  // The doubles nearest the zeros of sin and cos, where only an accurate reduction keeps the ulps.
+  for (double z : {math::kPi / 2, -math::kPi / 2, math::kPi, -math::kPi, 1e-300, -0.0}) {
+    double s, c;
+    detail::sin_cos(z, s, c);
+    worst_in = std::max({worst_in, ulp_err(s, std::sin(z)), ulp_err(c, std::cos(z))});
+  }
+  std::printf("sin, cos: max error %.2f ulp on [-pi, pi], %.2f ulp on [-4 pi, 4 pi] (tol 2 ulp)\n", worst_in,
+              worst_out);
+  EXPECT_LE(worst_in, 2.0);
+  EXPECT_LE(worst_out, 2.0);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// Inline exp(-x) for a batch of the step's lag factors and sin(pi u) on [0, 1] for the moment arm:
-// branch-free so the compiler can vectorise them, accurate to a few 1e-15 (the lags need far less).
+// Inline exp(-x) for a batch of the step's lag factors, sin(pi u) on [0, 1] for the moment arm and
+// sin, cos of alpha: branch-free so the compiler (and the batch kernel) can vectorise them, accurate to
+// a few 1e-15 (the lags need far less; sin, cos to about an ulp).
 // Local to the aero module (the math layer has no batch exponential).
 #pragma once
 
@@ -54,6 +55,43 @@ inline double sin_pi_unit(double u) noexcept {
   const double p89 = 1.0 / 355687428096000.0 - y * (1.0 / 121645100408832000.0);
   const double p03 = p01 + y2 * p23, p47 = p45 + y2 * p67;
   return x * ((p03 + y4 * p47) + y8 * p89);
+}
+
+// sin x and cos x for |x| <= 4 pi (the step passes alpha wrapped to [-pi, pi)), branch-free so the
+// batch kernel evaluates the same operations lane by lane. x = k pi/2 + r, |r| <= pi/4, with pi/2 in
+// three parts of 33 bits (fdlibm's pio2_1, pio2_2, pio2_2t: k pio2_i is exact for small k, and x - k
+// pio2_1 is exact by Sterbenz), then fdlibm's (musl's) kernels __sin / __cos on |r| <= pi/4, each
+// < 1 ulp; the quadrant k mod 4 swaps and negates them. Without FMA (the default SSE2 build).
+struct SinCosCoefficients {
+  static constexpr double kTwoOverPi = 6.36619772367581382433e-01, kRound = 6755399441055744.0;
+  static constexpr double kPio2_1 = 1.57079632673412561417e+00, kPio2_2 = 6.07710050630396597660e-11,
+                          kPio2_2t = 2.02226624879595063154e-21;
+  static constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
+                          S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
+                          S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
+  static constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
+                          C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
+                          C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
+};
+
+inline void sin_cos(double x, double& sin_x, double& cos_x) noexcept {
+  using K = SinCosCoefficients;
+  const double shifted = x * K::kTwoOverPi + K::kRound;  // nearest integer k in the mantissa
+  const double kd = shifted - K::kRound;
+  const std::int64_t k = std::bit_cast<std::int64_t>(shifted) - std::bit_cast<std::int64_t>(K::kRound);
+  const double r = ((x - kd * K::kPio2_1) - kd * K::kPio2_2) - kd * K::kPio2_2t;
+  const double z = r * r, w = z * z;
+  // __sin(r, 0)
+  const double rs = K::S2 + z * (K::S3 + z * K::S4) + z * w * (K::S5 + z * K::S6);
+  const double s = r + z * r * (K::S1 + z * rs);
+  // __cos(r, 0): 1 - z/2 with its rounding error carried into the correction
+  const double rc = z * (K::C1 + z * (K::C2 + z * K::C3)) + w * w * (K::C4 + z * (K::C5 + z * K::C6));
+  const double hz = 0.5 * z, wc = 1.0 - hz;
+  const double c = wc + (((1.0 - wc) - hz) + z * rc);
+  // quadrant: 1 -> (c, -s), 2 -> (-s, -c), 3 -> (-c, s)
+  const double s1 = (k & 1) ? c : s, c1 = (k & 1) ? -s : c;
+  sin_x = (k & 2) ? -s1 : s1;
+  cos_x = (k & 2) ? -c1 : c1;
 }
 
 }  // namespace rotorsim::aero::detail

@@ -81,6 +81,7 @@ class LbBatch {
     bool shed_wake_lag;
     double min_speed_m_s, cutout_rad;
     double A1, A2, b1, b2, A5, b5, AB;  // AB = A1 b1 + A2 b2
+    double inv_b1, inv_b2, inv_b5;      // 1 / b_i (the same quotients as lb_step's)
     double inv_strouhal;                // 1 / St_sh
     double neg2_cp_travel;              // -x_cp bar * 2
     std::size_t n_alpha;                // nodes per Mach row
