@@ -99,7 +99,7 @@ LB_INLINE void store(double* p, V v) {
 // m ? a : b lane by lane (m all ones or all zeros).
 template <class V, class I>
 LB_INLINE V sel(I m, V a, V b) {
-  return std::bit_cast<V>((std::bit_cast<I>(a) & m) | (std::bit_cast<I>(b) & ~m));
+  return m ? a : b;  // GCC's vector select: a blend (vblendvpd) under AVX, and/andnot/or under SSE2
 }
 template <class V>
 LB_INLINE V sel(MaskOf<V> m, double a, V b) {
@@ -508,8 +508,8 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
     // xs[6]: pressure lag; xs[7]: quarter of the boundary-layer lag (raised to the power 4 sigma1);
     // xs[8]: the vortex lag while the vortex is on the chord.
     const V xs6 = quo0, xs7 = quo1, xs8 = quo2;
-    const V es6 = exp_neg_v(xs6), es7 = exp_neg_v(xs7), es8 = exp_neg_v(xs8);
-    const V ws3 = lag_w_inv(xs6, p.Tp * inv_ds, es6), ws4 = lag_w_inv(xs8, p.Tv * inv_ds, es8);
+    const V es6 = exp_neg_v(xs6), es7 = exp_neg_v(xs7);
+    const V ws3 = lag_w_inv(xs6, p.Tp * inv_ds, es6);
 
     // The static point at alpha_E (lookup_hot: bilinear in the 4-field node records).
     const BracketV<V> ab = alpha_bracket(*c.alpha, a_x);
@@ -590,6 +590,9 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
     // T_V halved once the vortex has passed the trailing edge ([not confirmed], section 2e sigma3).
     // Three cases of lb_step: whole step on the chord (lag es8, ws4), whole step after the passage
     // (decay only, e^{-2x} = (e^{-x})^2), and the step of the passage (two exponentials, rare).
+    // es8, ws4 computed here, where first used, not with es6, es7: a shorter live range (measured ~1 ns).
+    const V es8 = exp_neg_v(xs8);
+    const V ws4 = lag_w_inv(xs8, p.Tv * inv_ds, es8);
     const I off = on_chord == 0.0;
     V lv_E = sel(off, 1.0, es8), lv_w = sel(off, 1.0, ws4), E_off = sel(off, es8 * es8, 1.0);
     const I passing = ~off & (on_chord < 1.0);
