@@ -338,33 +338,74 @@ LB_INLINE V kirchhoff_v(V sqrt_f) {
 
 // ---- the step ----
 
+// lerp_segment: the fields of LbMachPoint the step reads.
+// 2-wide (SSE2): each field is re-derived where it is used, a + t d (the same operations as computing it
+// once), instead of 12 vectors live, and spilled, across the whole block (Zen 1 bench: 176 -> 162
+// ns/element, on top of run's single call site).
+// `rec` is the segment record with every double repeated 4 times (segments_wide) when the block is in
+// one segment (the usual case), else a scratch holding each lane's own at and delta: a vector load
+// either way, no branch at the uses.
+// 4-wide (AVX2): the fields are computed once, at the start. Re-deriving them (all, or only the late
+// ones) measured 2-6 ns/element slower: on Zen 1 every 256-bit load, multiply and add is two
+// micro-ops, and the FP pipes, not only the store port, are the limit there.
 template <class V>
-struct Params {  // lerp_segment: the fields of LbMachPoint the step reads
-  V cn_alpha_per_rad, alpha0_rad, cn1, cn2, Tp, Tf, Tv, Tvl, eta, K0, K1, K2;
+struct Params {
+  static constexpr bool kLazy = Lanes<V>::W == 2;
+  const double* rec;  // kLazy: field j at rec + 4 j, its delta at rec + 4 (j + 12)
+  V t;
+  std::array<V, 12> v;  // !kLazy: the fields
+  LB_INLINE V get(int j) const {
+    if constexpr (kLazy) return load<V>(rec + 4 * j) + t * load<V>(rec + 4 * (j + 12));
+    else return v[j];
+  }
+  LB_INLINE V cn_alpha_per_rad() const { return get(0); }
+  LB_INLINE V alpha0_rad() const { return get(1); }
+  LB_INLINE V cn1() const { return get(2); }
+  LB_INLINE V cn2() const { return get(3); }
+  LB_INLINE V Tp() const { return get(4); }
+  LB_INLINE V Tf() const { return get(5); }
+  LB_INLINE V Tv() const { return get(6); }
+  LB_INLINE V Tvl() const { return get(7); }
+  LB_INLINE V eta() const { return get(8); }
+  LB_INLINE V K0() const { return get(9); }
+  LB_INLINE V K1() const { return get(10); }
+  LB_INLINE V K2() const { return get(11); }
 };
 
 template <class V>
 LB_INLINE V moment_arm_v(const Params<V>& p, V f) {
-  return p.K0 + p.K1 * (1.0 - f) + p.K2 * sin_pi_unit_v(f * f);
+  return p.K0() + p.K1() * (1.0 - f) + p.K2() * sin_pi_unit_v(f * f);
 }
 
+// scratch: 24 x 4 doubles, written when the lanes are in different segments (2-wide only).
 template <class V>
-LB_INLINE Params<V> lerp_segment_v(const LbBatch::Context& c, V mach) {
+LB_INLINE Params<V> lerp_segment_v(const LbBatch::Context& c, V mach, double* scratch) {
   const BracketV<V> b = clamped_bracket(*c.param_mach, mach);
   const MaskOf<V> k = b.i * static_cast<std::int64_t>(LbBatch::kSegmentStride);
   const double* s = c.segments;
   const V t = b.t;
-  if (all_equal(k)) {  // one segment for the whole block (adjacent elements, the usual case): broadcasts
-    const double* g = s + lane(k, 0);
-    return {g[0] + t * g[12], g[1] + t * g[13], g[2] + t * g[14],  g[3] + t * g[15],
-            g[4] + t * g[16], g[5] + t * g[17], g[6] + t * g[18],  g[7] + t * g[19],
-            g[8] + t * g[20], g[9] + t * g[21], g[10] + t * g[22], g[11] + t * g[23]};
+  if constexpr (Params<V>::kLazy) {
+    if (all_equal(k)) return {c.segments_wide + 4 * lane(k, 0), t, {}};  // one segment for the whole block
+    for (int j = 0; j < 24; j += 4) {
+      const std::array<V, 4> a = gather4<V>(s + j, k);
+      for (int f = 0; f < 4; ++f) store(scratch + 4 * (j + f), a[f]);
+    }
+    return {scratch, t, {}};
+  } else {
+    if (all_equal(k)) {  // one segment for the whole block (adjacent elements, the usual case): broadcasts
+      const double* g = s + lane(k, 0);
+      return {nullptr, t,
+              {g[0] + t * g[12], g[1] + t * g[13], g[2] + t * g[14],  g[3] + t * g[15],
+               g[4] + t * g[16], g[5] + t * g[17], g[6] + t * g[18],  g[7] + t * g[19],
+               g[8] + t * g[20], g[9] + t * g[21], g[10] + t * g[22], g[11] + t * g[23]}};
+    }
+    const std::array<V, 4> a0 = gather4<V>(s, k), a1 = gather4<V>(s + 4, k), a2 = gather4<V>(s + 8, k);
+    const std::array<V, 4> d0 = gather4<V>(s + 12, k), d1 = gather4<V>(s + 16, k), d2 = gather4<V>(s + 20, k);
+    return {nullptr, t,
+            {a0[0] + t * d0[0], a0[1] + t * d0[1], a0[2] + t * d0[2], a0[3] + t * d0[3],
+             a1[0] + t * d1[0], a1[1] + t * d1[1], a1[2] + t * d1[2], a1[3] + t * d1[3],
+             a2[0] + t * d2[0], a2[1] + t * d2[1], a2[2] + t * d2[2], a2[3] + t * d2[3]}};
   }
-  const std::array<V, 4> a0 = gather4<V>(s, k), a1 = gather4<V>(s + 4, k), a2 = gather4<V>(s + 8, k);
-  const std::array<V, 4> d0 = gather4<V>(s + 12, k), d1 = gather4<V>(s + 16, k), d2 = gather4<V>(s + 20, k);
-  return {a0[0] + t * d0[0], a0[1] + t * d0[1], a0[2] + t * d0[2], a0[3] + t * d0[3],
-          a1[0] + t * d1[0], a1[1] + t * d1[1], a1[2] + t * d1[2], a1[3] + t * d1[3],
-          a2[0] + t * d2[0], a2[1] + t * d2[1], a2[2] + t * d2[2], a2[3] + t * d2[3]};
 }
 
 // W elements: inputs and outputs at these pointers (W values each), state rows at `s` (stride n_pad).
@@ -425,7 +466,8 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
   // Unsteady weight: 1 inside the cut-out, 0 beyond it (static table), linear over 5 deg.
   const V w_unsteady = vclamp((c.cutout_rad - vabs(alpha_w)) * (1.0 / kCutoutBlendRad), 0.0, 1.0);
 
-  const Params<V> p = lerp_segment_v(c, M);
+  alignas(32) double seg_scratch[24 * 4];
+  const Params<V> p = lerp_segment_v(c, M, seg_scratch);
   const BracketV<V> mb = clamped_bracket(*c.table_mach, M);
   // condition_alpha
   V a_c = sel(alpha_w > 0.5 * kPi, kPi - alpha_w, sel(alpha_w < -0.5 * kPi, -kPi - alpha_w, alpha_w));
@@ -438,9 +480,9 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
 
   // Every exponential factor known before the separation logic (see lb_step).
   const V M2b = M * M * beta;
-  const V D_a = (1.0 - M) + 0.5 * p.cn_alpha_per_rad * M2b * c.AB;
-  const V D_q = (1.0 - M) + p.cn_alpha_per_rad * M2b * c.AB;
-  const V D_mq = 15.0 * (1.0 - M) + 1.5 * p.cn_alpha_per_rad * c.A5 * c.b5 * M2b;  // k_mq = 7 / D_mq
+  const V D_a = (1.0 - M) + 0.5 * p.cn_alpha_per_rad() * M2b * c.AB;
+  const V D_q = (1.0 - M) + p.cn_alpha_per_rad() * M2b * c.AB;
+  const V D_mq = 15.0 * (1.0 - M) + 1.5 * p.cn_alpha_per_rad() * c.A5 * c.b5 * M2b;  // k_mq = 7 / D_mq
   const V bds = beta2 * ds;
   const V k_a = 1.0 / D_a, k_q = 1.0 / D_q, k_mq = 7.0 / D_mq;
   const V inv_bds = 1.0 / bds;
@@ -464,8 +506,8 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
   }
   put_row(s, n_pad, kX1, x1);
   put_row(s, n_pad, kX2, x2);
-  const V a_e = a34 - p.alpha0_rad - x1 - x2;
-  const V cn_c = p.cn_alpha_per_rad * a_e;
+  const V a_e = a34 - p.alpha0_rad() - x1 - x2;
+  const V cn_c = p.cn_alpha_per_rad() * a_e;
 
   // LB-2c: impulsive parts, exact for alpha (and q) linear within the step.
   const V E_a = es3, E_q = es4;
@@ -484,14 +526,14 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
   const V cm_ia = -0.25 * cn_ia;
   const V k3q = get_row<V>(s, n_pad, kK3q) * es2 + c.A5 * (q - s_q) * ws2;
   put_row(s, n_pad, kK3q, k3q);
-  const V cm_cq = -(p.cn_alpha_per_rad / 16.0) * (q - k3q);
+  const V cm_cq = -(p.cn_alpha_per_rad() / 16.0) * (q - k3q);
 
   put_row(s, n_pad, kAlpha, a_g);
   put_row(s, n_pad, kAlpha34, a34);
   put_row(s, n_pad, kQ, q);
 
   V cn, cc, cm;
-  const V a_x = vclamp(a_e + p.alpha0_rad, -kMaxEffectiveRad, kMaxEffectiveRad);
+  const V a_x = vclamp(a_e + p.alpha0_rad(), -kMaxEffectiveRad, kMaxEffectiveRad);
   const I row0 = mb.i * static_cast<std::int64_t>(c.n_alpha);  // first node of the lower Mach row
   if constexpr (!kFull) {  // LbMode::AttachedOnly
     const I r0 = mb.i * 2;
@@ -500,16 +542,16 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
     const V cd0 = cd0_0 + mb.t * (cd0_1 - cd0_0), cm0 = cm0_0 + mb.t * (cm0_1 - cm0_0);
     // Friction drag cd0 along the flow and the attached suction eta C_N^C alpha_E (L-B 1989, f = 1).
     cn = cn_c + cn_i + cd0 * sa;
-    cc = p.eta * cn_c * a_e - cd0 * ca;
-    cm = cm0 + p.K0 * cn_c + cm_cq + cm_ia + cm_iq;
+    cc = p.eta() * cn_c * a_e - cd0 * ca;
+    cm = cm0 + p.K0() * cn_c + cm_cq + cm_ia + cm_iq;
   } else {
-    const V quo0 = ds / p.Tp, quo1 = (0.25 * ds) / p.Tf, quo2 = ds / p.Tv;
-    const V inv_cna = 1.0 / p.cn_alpha_per_rad, inv_Tvl = 1.0 / p.Tvl;
+    const V quo0 = ds / p.Tp(), quo1 = (0.25 * ds) / p.Tf(), quo2 = ds / p.Tv();
+    const V inv_cna = 1.0 / p.cn_alpha_per_rad(), inv_Tvl = 1.0 / p.Tvl();
     // xs[6]: pressure lag; xs[7]: quarter of the boundary-layer lag (raised to the power 4 sigma1);
     // xs[8]: the vortex lag while the vortex is on the chord.
     const V xs6 = quo0, xs7 = quo1, xs8 = quo2;
     const V es6 = exp_neg_v(xs6), es7 = exp_neg_v(xs7);
-    const V ws3 = lag_w_inv(xs6, p.Tp * inv_ds, es6);
+    const V ws3 = lag_w_inv(xs6, p.Tp() * inv_ds, es6);
 
     // The static point at alpha_E (lookup_hot: bilinear in the 4-field node records).
     const BracketV<V> ab = alpha_bracket(*c.alpha, a_x);
@@ -531,17 +573,17 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
     put_row(s, n_pad, kDP, d_p);
     put_row(s, n_pad, kCnP, cn_p);
     const V cn_prime = cn_p - d_p;
-    const V a_f = cn_prime * inv_cna + p.alpha0_rad;
+    const V a_f = cn_prime * inv_cna + p.alpha0_rad();
     // lookup_f
     const BracketV<V> fb = alpha_bracket(*c.alpha, a_f);
     const I kf = row0 + fb.i, kf1 = kf + static_cast<std::int64_t>(c.n_alpha);
     const V f_prime = (1.0 - mb.t) * ((1.0 - fb.t) * gather<V>(c.f, kf) + fb.t * gather<V>(c.f + 1, kf)) +
                       mb.t * ((1.0 - fb.t) * gather<V>(c.f, kf1) + fb.t * gather<V>(c.f + 1, kf1));
     const V s_f_prime = get_row<V>(s, n_pad, kFPrime), s_tau = get_row<V>(s, n_pad, kTauV);
-    const I lesf = (cn_prime > p.cn1) | (cn_prime < p.cn2);
-    const I away = K_a * (a_g - p.alpha0_rad) > 0.0;  // moving away from alpha0
+    const I lesf = (cn_prime > p.cn1()) | (cn_prime < p.cn2());
+    const I away = K_a * (a_g - p.alpha0_rad()) > 0.0;  // moving away from alpha0
     const I separating = f_prime < s_f_prime;
-    const I vortex_on_chord = (s_tau > 0.0) & (s_tau <= p.Tvl);
+    const I vortex_on_chord = (s_tau > 0.0) & (s_tau <= p.Tvl());
     // T_f = T_f0 / sigma1 (OpenFAST baseline rules, section 2e; [not confirmed] against L-B 1989).
     // sigma1 in quarters: separating 1.75 / 1 / 2, reattaching 0.25 / 0.75 / 0.5.
     const I n7 = splat_i<I>(7), n4 = splat_i<I>(4), n8 = splat_i<I>(8), n1 = splat_i<I>(1), n3 = splat_i<I>(3),
@@ -550,16 +592,16 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
                                    pick(vortex_on_chord, n1, pick(away, n3, n2)));
     // Vortex clock. Both events inside a step are located in it (C'_N linear within the step).
     const V tau0 = s_tau;
-    const V edge = sel(cn_prime > p.cn1, p.cn1, p.cn2);
+    const V edge = sel(cn_prime > p.cn1(), p.cn1(), p.cn2());
     const V span = cn_prime - cn_prime_prev;
     const I onset = ~(tau0 > 0.0) & lesf;
     V after = splat<V>(1.0);  // read only in the onset lanes (rare): the division only then
     if (any(onset)) after = sel(span != 0.0, vclamp((cn_prime - edge) / span, 0.0, 1.0), 1.0);
     V tau = sel(tau0 > 0.0, tau0 + ds, sel(lesf, after * ds, tau0));
     // Part of this step with the vortex still on the chord (the rest after it passed the trailing edge).
-    const I past = (tau > p.Tvl) & (ds > 0.0);
+    const I past = (tau > p.Tvl()) & (ds > 0.0);
     V on_chord = splat<V>(1.0);
-    if (any(past)) on_chord = sel(past, vclamp((p.Tvl - (tau - ds)) / ds, 0.0, 1.0), 1.0);
+    if (any(past)) on_chord = sel(past, vclamp((p.Tvl() - (tau - ds)) / ds, 0.0, 1.0), 1.0);
     // exp(-dS sigma1/T_f) = q^(4 sigma1) with q = exp(-dS/(4 T_f)): products instead of an exponential.
     const V q1 = es7, q2 = q1 * q1, q4 = q2 * q2;
     const V E_f = sel((sigma1_quarters & 1) != 0, q1, 1.0) * sel((sigma1_quarters & 2) != 0, q2, 1.0) *
@@ -571,7 +613,7 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
     // 1/x = 4 T_f (1/dS) / sigma1_quarters, the reciprocal from the same choice (kInvQuarters of lb_step).
     const V inv_sq = sel(separating, sel(away, sel(lesf, 1.0 / 7.0, splat<V>(1.0 / 4.0)), 1.0 / 8.0),
                          sel(vortex_on_chord, 1.0, sel(away, 1.0 / 3.0, splat<V>(1.0 / 2.0))));
-    const V lf_w = lag_w_inv(xf, 4.0 * p.Tf * inv_ds * inv_sq, E_f);
+    const V lf_w = lag_w_inv(xf, 4.0 * p.Tf() * inv_ds * inv_sq, E_f);
     const V d_f = get_row<V>(s, n_pad, kDF) * E_f + (f_prime - s_f_prime) * lf_w;
     put_row(s, n_pad, kDF, d_f);
     put_row(s, n_pad, kFPrime, f_prime);
@@ -582,7 +624,7 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
     // Kirchhoff's law in the lagged separation point about the static point at alpha_E (see lb_step).
     const V cn_f = st_cn + cn_c * (kirchhoff_v(sqrt_fpp) - kirchhoff_v(sqrt_fst));
     // Chord force: the L-B 1989 suction eta C_N^C alpha_E sqrt(f), as the change from the static point.
-    const V cc_f = st_cc + p.eta * cn_c * a_e * (sqrt_fpp - sqrt_fst);
+    const V cc_f = st_cc + p.eta() * cn_c * a_e * (sqrt_fpp - sqrt_fst);
     const V cm_f = st_cm + moment_arm_v(p, fpp) * cn_f - arm_st * st_cn;
 
     // LB-2e: vortex feed C_V = C_N^C - C_N^f.
@@ -592,7 +634,7 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
     // (decay only, e^{-2x} = (e^{-x})^2), and the step of the passage (two exponentials, rare).
     // es8, ws4 computed here, where first used, not with es6, es7: a shorter live range (measured ~1 ns).
     const V es8 = exp_neg_v(xs8);
-    const V ws4 = lag_w_inv(xs8, p.Tv * inv_ds, es8);
+    const V ws4 = lag_w_inv(xs8, p.Tv() * inv_ds, es8);
     const I off = on_chord == 0.0;
     V lv_E = sel(off, 1.0, es8), lv_w = sel(off, 1.0, ws4), E_off = sel(off, es8 * es8, 1.0);
     const I passing = ~off & (on_chord < 1.0);
@@ -608,8 +650,8 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
     // Once the vortex has left the chord it is no longer fed until the clock resets (see lb_step).
     cn_v = cn_v * E_off;
     const V T_sh = 2.0 * (1.0 - fpp) * c.inv_strouhal;
-    tau = sel((tau >= p.Tvl + T_sh) & tesf, 0.0, tau);               // a new vortex may start
-    tau = vmin(tau, p.Tvl + 2.0 * c.inv_strouhal + 1.0);           // bounded, above every reset threshold
+    tau = sel((tau >= p.Tvl() + T_sh) & tesf, 0.0, tau);               // a new vortex may start
+    tau = vmin(tau, p.Tvl() + 2.0 * c.inv_strouhal + 1.0);           // bounded, above every reset threshold
     cn_v = sel(cn_v * cn_c < 0.0, 0.0, cn_v);  // vortex lift has the sign of the attached lift
     put_row(s, n_pad, kTauV, tau);
     put_row(s, n_pad, kCnV, cn_v);
@@ -655,29 +697,35 @@ template <class V, bool kFull>
 LB_INLINE void run(const LbBatch::Context& c, double* state, std::size_t n, std::size_t n_pad,
                    const LbBatchInput& in, double dt, const LbBatchOutput& out) {
   constexpr std::size_t W = Lanes<V>::W;
-  std::size_t i = 0;
-  for (; i + W <= n; i += W)
-    step_block<V, kFull>(c, state + i, n_pad,
-                         {in.alpha_rad + i, in.pitch_rate_rad_s + i, in.mach + i, in.speed_m_s + i, in.chord_m + i},
-                         dt,
-                         {out.cn + i, out.cc + i, out.cm + i, out.cl + i, out.cd + i, out.cn_circulatory + i,
-                          out.cn_impulsive + i});
-  if (i == n) return;
-  const std::size_t m = n - i;
+  // One call site of step_block per mode: the partial last block goes through the same call with its
+  // inputs copied into a padded scratch (one inlined copy of the kernel, not two).
   double bi[5][W], bo[7][W];
-  for (std::size_t l = 0; l < W; ++l) {
-    const bool real = l < m;
-    bi[0][l] = real ? in.alpha_rad[i + l] : kPadInput.alpha_rad;
-    bi[1][l] = real ? in.pitch_rate_rad_s[i + l] : kPadInput.pitch_rate_rad_s;
-    bi[2][l] = real ? in.mach[i + l] : kPadInput.mach;
-    bi[3][l] = real ? in.speed_m_s[i + l] : kPadInput.speed_m_s;
-    bi[4][l] = real ? in.chord_m[i + l] : kPadInput.chord_m;
+  for (std::size_t i = 0; i < n; i += W) {
+    const bool whole = i + W <= n;
+    if (!whole) {
+      const std::size_t m = n - i;
+      for (std::size_t l = 0; l < W; ++l) {
+        const bool real = l < m;
+        bi[0][l] = real ? in.alpha_rad[i + l] : kPadInput.alpha_rad;
+        bi[1][l] = real ? in.pitch_rate_rad_s[i + l] : kPadInput.pitch_rate_rad_s;
+        bi[2][l] = real ? in.mach[i + l] : kPadInput.mach;
+        bi[3][l] = real ? in.speed_m_s[i + l] : kPadInput.speed_m_s;
+        bi[4][l] = real ? in.chord_m[i + l] : kPadInput.chord_m;
+      }
+    }
+    const BlockIn bin = whole ? BlockIn{in.alpha_rad + i, in.pitch_rate_rad_s + i, in.mach + i, in.speed_m_s + i,
+                                        in.chord_m + i}
+                              : BlockIn{bi[0], bi[1], bi[2], bi[3], bi[4]};
+    const BlockOut bout = whole ? BlockOut{out.cn + i, out.cc + i, out.cm + i, out.cl + i, out.cd + i,
+                                           out.cn_circulatory + i, out.cn_impulsive + i}
+                                : BlockOut{bo[0], bo[1], bo[2], bo[3], bo[4], bo[5], bo[6]};
+    step_block<V, kFull>(c, state + i, n_pad, bin, dt, bout);
+    if (!whole) {
+      double* const dst[7] = {out.cn, out.cc, out.cm, out.cl, out.cd, out.cn_circulatory, out.cn_impulsive};
+      for (std::size_t j = 0; j < 7; ++j)
+        for (std::size_t l = 0; l < n - i; ++l) dst[j][i + l] = bo[j][l];
+    }
   }
-  step_block<V, kFull>(c, state + i, n_pad, {bi[0], bi[1], bi[2], bi[3], bi[4]}, dt,
-                       {bo[0], bo[1], bo[2], bo[3], bo[4], bo[5], bo[6]});
-  double* const dst[7] = {out.cn, out.cc, out.cm, out.cl, out.cd, out.cn_circulatory, out.cn_impulsive};
-  for (std::size_t j = 0; j < 7; ++j)
-    for (std::size_t l = 0; l < m; ++l) dst[j][i + l] = bo[j][l];
 }
 
 __attribute__((target("avx2"))) void run_avx2(const LbBatch::Context& c, double* state, std::size_t n,
@@ -795,7 +843,9 @@ LbBatch::LbBatch(const LbModel& model, std::size_t n_elements)
   ctx_.hot = &m.hot_.front().cn;
   ctx_.f = m.f_.data();
   ctx_.rows = &m.rows_.front().cd0;
+  for (const double x : segments_) segments_wide_.insert(segments_wide_.end(), 4, x);
   ctx_.segments = segments_.data();
+  ctx_.segments_wide = segments_wide_.data();
   ctx_.alpha = &alpha_;
   ctx_.table_mach = &table_mach_;
   ctx_.param_mach = &param_mach_;

@@ -89,6 +89,7 @@ class LbBatch {
     const double* f;                    // model's f array
     const double* rows;                 // model's per-row cd0, cm0 (stride 2)
     const double* segments;             // lb parameter segments, kSegmentStride doubles each
+    const double* segments_wide;        // the same, each double repeated 4 times (vector loads, no broadcast)
     const detail::FlatGrid* alpha;
     const detail::FlatGrid* table_mach;
     const detail::FlatGrid* param_mach;
@@ -105,7 +106,7 @@ class LbBatch {
   std::size_t n_ = 0, n_pad_ = 0;  // n_pad_: n rounded up to the widest vector (4)
   LbBatchPath path_ = LbBatchPath::Portable;
   std::vector<double> state_;      // kStateFields rows of n_pad_ (LbState field order)
-  std::vector<double> segments_;
+  std::vector<double> segments_, segments_wide_;
   detail::FlatGrid alpha_, table_mach_, param_mach_;
   Context ctx_{};
 };
