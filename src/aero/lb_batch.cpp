@@ -741,51 +741,15 @@ void run_portable(const LbBatch::Context& c, double* state, std::size_t n, std::
   else run<v2d, false>(c, state, n, n_pad, in, dt, out);
 }
 
-// AlphaGrid's constructor: cells no wider than the smallest spacing, each holding the node at or below
-// its start.
-detail::FlatGrid flat_alpha_grid(const std::vector<double>& nodes) {
+// A grid's O(1) bracket index copied flat for the kernel's gathers (AlphaGrid or ClampedGrid: the
+// same index lb_step brackets with), plus x with its last node at +inf for the forward-step test.
+template <class Grid>
+detail::FlatGrid flat_grid(const Grid& grid) {
   detail::FlatGrid g;
-  g.x = nodes;
-  double h = math::kTwoPi;
-  for (std::size_t i = 1; i < g.x.size(); ++i) h = std::min(h, g.x[i] - g.x[i - 1]);
-  const std::size_t n_cells = std::min<std::size_t>(65536, static_cast<std::size_t>(std::ceil(math::kTwoPi / h)));
-  g.inv_h = static_cast<double>(n_cells) / math::kTwoPi;
-  g.cell.resize(n_cells);
-  std::size_t i = 0;
-  for (std::size_t k = 0; k < n_cells; ++k) {
-    const double start = -math::kPi + static_cast<double>(k) / g.inv_h;
-    while (i + 2 < g.x.size() && g.x[i + 1] <= start) ++i;
-    g.cell[k] = static_cast<std::uint32_t>(i);
-  }
-  g.inv_dx.resize(g.x.size() - 1);
-  for (std::size_t j = 0; j + 1 < g.x.size(); ++j) g.inv_dx[j] = 1.0 / (g.x[j + 1] - g.x[j]);
-  g.x_step = g.x;
-  g.x_step.back() = std::numeric_limits<double>::infinity();
-  return g;
-}
-
-// ClampedGrid's constructor.
-detail::FlatGrid flat_clamped_grid(const std::vector<double>& nodes) {
-  detail::FlatGrid g;
-  g.x = nodes;
-  if (g.x.size() < 2) {  // a single point: every value maps onto it
-    g.x.assign(2, g.x.empty() ? 0.0 : g.x.front());
-    g.x.back() += 1.0;
-  }
-  double h = g.x.back() - g.x.front();
-  for (std::size_t i = 1; i < g.x.size(); ++i) h = std::min(h, g.x[i] - g.x[i - 1]);
-  const double span = g.x.back() - g.x.front();
-  const std::size_t n_cells = std::min<std::size_t>(4096, static_cast<std::size_t>(std::ceil(span / h)) + 1);
-  g.inv_h = static_cast<double>(n_cells) / span;
-  g.cell.resize(n_cells);
-  std::size_t i = 0;
-  for (std::size_t k = 0; k < n_cells; ++k) {
-    const double start = g.x.front() + static_cast<double>(k) / g.inv_h;
-    while (i + 2 < g.x.size() && g.x[i + 1] <= start) ++i;
-    g.cell[k] = static_cast<std::uint32_t>(i);
-  }
-  g.inv_dx.resize(g.x.size() - 1);
-  for (std::size_t j = 0; j + 1 < g.x.size(); ++j) g.inv_dx[j] = 1.0 / (g.x[j + 1] - g.x[j]);
+  g.x = grid.nodes();
+  g.inv_dx = grid.inv_dx();
+  g.cell = grid.cells();
+  g.inv_h = grid.inv_cell_width();
   g.x_step = g.x;
   g.x_step.back() = std::numeric_limits<double>::infinity();
   return g;
@@ -808,11 +772,9 @@ LbBatch::LbBatch(const LbModel& model, std::size_t n_elements)
   const LbState pad = lb_steady_state(m, kPadInput);
   for (std::size_t i = n_; i < n_pad_; ++i) set_state(i, pad);
 
-  alpha_ = flat_alpha_grid(m.table_.alpha_rad());
-  table_mach_ = flat_clamped_grid(m.table_.mach_rows());
-  std::vector<double> pm;
-  for (const LbMachPoint& q : m.params_.by_mach) pm.push_back(q.mach);
-  param_mach_ = flat_clamped_grid(pm);
+  alpha_ = flat_grid(m.table_.alpha_grid());
+  table_mach_ = flat_grid(m.table_mach_);
+  param_mach_ = flat_grid(m.param_mach_);
   for (const LbModel::ParamSegment& sg : m.segments_) {
     for (const LbMachPoint* q : {&sg.at, &sg.delta}) {
       const double f[12] = {q->cn_alpha_per_rad, q->alpha0_rad, q->cn1, q->cn2, q->Tp, q->Tf,

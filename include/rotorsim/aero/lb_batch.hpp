@@ -39,9 +39,9 @@ struct LbBatchOutput {
 };
 
 namespace detail {
-// The O(1) bracket tables of AlphaGrid / ClampedGrid rebuilt by the same rule (their members are
-// private), flat for the gathers of the kernel. Must stay in step with table_grid.hpp: the batch tests
-// compare every output bit with lb_step, so a divergence shows there.
+// The O(1) bracket index of an AlphaGrid / ClampedGrid (copied from the model's own grids), flat for
+// the gathers of the kernel; the kernel's bracket mirrors their bracket() (the batch tests compare
+// every output bit with lb_step, so a divergence shows there).
 struct FlatGrid {
   std::vector<double> x, inv_dx;
   std::vector<double> x_step;  // x with its last node replaced by +inf: the forward-step test in one compare

@@ -58,6 +58,10 @@ class AlphaGrid {
   }
 
   const std::vector<double>& nodes() const { return x_; }
+  // The O(1) index itself, for kernels that evaluate bracket() lane-wise (LbBatch).
+  const std::vector<double>& inv_dx() const { return inv_dx_; }
+  const std::vector<std::uint32_t>& cells() const { return cell_; }
+  double inv_cell_width() const { return inv_h_; }
 
  private:
   std::vector<double> x_;
@@ -103,6 +107,12 @@ class ClampedGrid {
     while (i + 2 < x_.size() && x_[i + 1] <= v) ++i;
     return {i, std::min((v - x_[i]) * inv_dx_[i], 1.0)};
   }
+
+  // The grid as used (a single point is widened to two) and its O(1) index, for lane-wise kernels.
+  const std::vector<double>& nodes() const { return x_; }
+  const std::vector<double>& inv_dx() const { return inv_dx_; }
+  const std::vector<std::uint32_t>& cells() const { return cell_; }
+  double inv_cell_width() const { return inv_h_; }
 
  private:
   std::vector<double> x_, inv_dx_;
