@@ -284,37 +284,14 @@ LB_INLINE V exp_neg_v(V x) {
   return sel(small, p * scale * gather<V>(detail::kExp2NegTable.data(), k & 31), 0.0);
 }
 
-// detail::sin_pi_unit.
+// detail::sin_pi_unit and detail::sin_cos, one lane per element (the same templates as lb_step's).
 template <class V>
 LB_INLINE V sin_pi_unit_v(V u) {
-  const V v = sel(u < 0.5, u, 1.0 - u);
-  const V x = 3.141592653589793 * v, y = x * x, y2 = y * y, y4 = y2 * y2, y8 = y4 * y4;
-  const V p01 = 1.0 - y * (1.0 / 6.0), p23 = 1.0 / 120.0 - y * (1.0 / 5040.0);
-  const V p45 = 1.0 / 362880.0 - y * (1.0 / 39916800.0), p67 = 1.0 / 6227020800.0 - y * (1.0 / 1307674368000.0);
-  const V p89 = 1.0 / 355687428096000.0 - y * (1.0 / 121645100408832000.0);
-  const V p03 = p01 + y2 * p23, p47 = p45 + y2 * p67;
-  return x * ((p03 + y4 * p47) + y8 * p89);
+  return detail::sin_pi_unit_any(u);
 }
-
-// detail::sin_cos, one lane per element.
 template <class V>
 LB_INLINE void sin_cos_v(V x, V& sin_x, V& cos_x) {
-  using K = detail::SinCosCoefficients;
-  using I = MaskOf<V>;
-  const V shifted = x * K::kTwoOverPi + K::kRound;
-  const V kd = shifted - K::kRound;
-  const I k = std::bit_cast<I>(shifted) - std::bit_cast<std::int64_t>(K::kRound);
-  const V r = ((x - kd * K::kPio2_1) - kd * K::kPio2_2) - kd * K::kPio2_2t;
-  const V z = r * r, w = z * z;
-  const V rs = K::S2 + z * (K::S3 + z * K::S4) + z * w * (K::S5 + z * K::S6);
-  const V s = r + z * r * (K::S1 + z * rs);
-  const V rc = z * (K::C1 + z * (K::C2 + z * K::C3)) + w * w * (K::C4 + z * (K::C5 + z * K::C6));
-  const V hz = 0.5 * z, wc = 1.0 - hz;
-  const V c = wc + (((1.0 - wc) - hz) + z * rc);
-  const I odd = (k & 1) != 0, neg = (k & 2) != 0;
-  const V s1 = sel(odd, c, s), c1 = sel(odd, -s, c);
-  sin_x = sel(neg, -s1, s1);
-  cos_x = sel(neg, -c1, c1);
+  detail::sin_cos_any<V, MaskOf<V>>(x, sin_x, cos_x);
 }
 
 // lag_of(x, E).w

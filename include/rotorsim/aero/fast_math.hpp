@@ -44,18 +44,30 @@ inline void exp_neg(const double (&x)[N], double (&out)[N]) noexcept {
   }
 }
 
+// sin_pi_unit and sin_cos below are written once for T = double (lb_step) and for T = a GCC vector of
+// doubles with I its 64-bit integer vector (LbBatch's lanes): the same operations in the same order, so
+// every lane gives the scalar's bits. always_inline: the vector instances must be inlined into the
+// batch kernel's AVX2 or SSE2 function, never called.
+#define ROTORSIM_AERO_ALWAYS_INLINE inline __attribute__((always_inline))
+// Their vector instances never cross a call (always_inline), so GCC's note on the ABI of returning
+// 32-byte vectors without AVX does not apply.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 // sin(pi u) for u in [0, 1]: folded onto [0, 1/2], odd Taylor series of sin to degree 19 in pi u
 // (truncation < 3e-16 at pi/2), evaluated by Estrin's scheme in y = (pi u)^2: four levels of
 // multiply-adds instead of a chain of ten (the step evaluates it on its critical path).
-inline double sin_pi_unit(double u) noexcept {
-  const double v = u < 0.5 ? u : 1.0 - u;
-  const double x = 3.141592653589793 * v, y = x * x, y2 = y * y, y4 = y2 * y2, y8 = y4 * y4;
-  const double p01 = 1.0 - y * (1.0 / 6.0), p23 = 1.0 / 120.0 - y * (1.0 / 5040.0);
-  const double p45 = 1.0 / 362880.0 - y * (1.0 / 39916800.0), p67 = 1.0 / 6227020800.0 - y * (1.0 / 1307674368000.0);
-  const double p89 = 1.0 / 355687428096000.0 - y * (1.0 / 121645100408832000.0);
-  const double p03 = p01 + y2 * p23, p47 = p45 + y2 * p67;
+template <class T>
+ROTORSIM_AERO_ALWAYS_INLINE T sin_pi_unit_any(T u) noexcept {
+  const T v = u < 0.5 ? u : 1.0 - u;
+  const T x = 3.141592653589793 * v, y = x * x, y2 = y * y, y4 = y2 * y2, y8 = y4 * y4;
+  const T p01 = 1.0 - y * (1.0 / 6.0), p23 = 1.0 / 120.0 - y * (1.0 / 5040.0);
+  const T p45 = 1.0 / 362880.0 - y * (1.0 / 39916800.0), p67 = 1.0 / 6227020800.0 - y * (1.0 / 1307674368000.0);
+  const T p89 = 1.0 / 355687428096000.0 - y * (1.0 / 121645100408832000.0);
+  const T p03 = p01 + y2 * p23, p47 = p45 + y2 * p67;
   return x * ((p03 + y4 * p47) + y8 * p89);
 }
+inline double sin_pi_unit(double u) noexcept { return sin_pi_unit_any(u); }
 
 // sin x and cos x for |x| <= 4 pi (the step passes alpha wrapped to [-pi, pi)), branch-free so the
 // batch kernel evaluates the same operations lane by lane. x = k pi/2 + r, |r| <= pi/4, with pi/2 in
@@ -74,24 +86,30 @@ struct SinCosCoefficients {
                           C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
 };
 
-inline void sin_cos(double x, double& sin_x, double& cos_x) noexcept {
+template <class T, class I>
+ROTORSIM_AERO_ALWAYS_INLINE void sin_cos_any(T x, T& sin_x, T& cos_x) noexcept {
   using K = SinCosCoefficients;
-  const double shifted = x * K::kTwoOverPi + K::kRound;  // nearest integer k in the mantissa
-  const double kd = shifted - K::kRound;
-  const std::int64_t k = std::bit_cast<std::int64_t>(shifted) - std::bit_cast<std::int64_t>(K::kRound);
-  const double r = ((x - kd * K::kPio2_1) - kd * K::kPio2_2) - kd * K::kPio2_2t;
-  const double z = r * r, w = z * z;
+  const T shifted = x * K::kTwoOverPi + K::kRound;  // nearest integer k in the mantissa
+  const T kd = shifted - K::kRound;
+  const I k = std::bit_cast<I>(shifted) - std::bit_cast<std::int64_t>(K::kRound);
+  const T r = ((x - kd * K::kPio2_1) - kd * K::kPio2_2) - kd * K::kPio2_2t;
+  const T z = r * r, w = z * z;
   // __sin(r, 0)
-  const double rs = K::S2 + z * (K::S3 + z * K::S4) + z * w * (K::S5 + z * K::S6);
-  const double s = r + z * r * (K::S1 + z * rs);
+  const T rs = K::S2 + z * (K::S3 + z * K::S4) + z * w * (K::S5 + z * K::S6);
+  const T s = r + z * r * (K::S1 + z * rs);
   // __cos(r, 0): 1 - z/2 with its rounding error carried into the correction
-  const double rc = z * (K::C1 + z * (K::C2 + z * K::C3)) + w * w * (K::C4 + z * (K::C5 + z * K::C6));
-  const double hz = 0.5 * z, wc = 1.0 - hz;
-  const double c = wc + (((1.0 - wc) - hz) + z * rc);
+  const T rc = z * (K::C1 + z * (K::C2 + z * K::C3)) + w * w * (K::C4 + z * (K::C5 + z * K::C6));
+  const T hz = 0.5 * z, wc = 1.0 - hz;
+  const T c = wc + (((1.0 - wc) - hz) + z * rc);
   // quadrant: 1 -> (c, -s), 2 -> (-s, -c), 3 -> (-c, s)
-  const double s1 = (k & 1) ? c : s, c1 = (k & 1) ? -s : c;
-  sin_x = (k & 2) ? -s1 : s1;
-  cos_x = (k & 2) ? -c1 : c1;
+  const auto odd = (k & 1) != 0, neg = (k & 2) != 0;
+  const T s1 = odd ? c : s, c1 = odd ? -s : c;
+  sin_x = neg ? -s1 : s1;
+  cos_x = neg ? -c1 : c1;
 }
+inline void sin_cos(double x, double& sin_x, double& cos_x) noexcept {
+  sin_cos_any<double, std::int64_t>(x, sin_x, cos_x);
+}
+#pragma GCC diagnostic pop
 
 }  // namespace rotorsim::aero::detail
