@@ -773,9 +773,9 @@ LbBatch::LbBatch(const LbModel& model, std::size_t n_elements)
   ctx_.A5 = P.A5;
   ctx_.b5 = P.b5;
   ctx_.AB = P.A1 * P.b1 + P.A2 * P.b2;
-  ctx_.inv_b1 = 1.0 / P.b1;
-  ctx_.inv_b2 = 1.0 / P.b2;
-  ctx_.inv_b5 = 1.0 / P.b5;
+  ctx_.inv_b1 = m.inv_b1_;
+  ctx_.inv_b2 = m.inv_b2_;
+  ctx_.inv_b5 = m.inv_b5_;
   ctx_.inv_strouhal = m.inv_strouhal_;
   ctx_.neg2_cp_travel = -P.cp_travel_chord * 2.0;
   ctx_.n_alpha = m.table_.alpha_rad().size();

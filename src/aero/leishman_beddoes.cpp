@@ -91,19 +91,22 @@ inline double lookup_f(const std::vector<double>& f, const AlphaGrid& g, const B
   const std::size_t k = m.i * na + a.i;
   return (1 - m.t) * ((1 - a.t) * f[k] + a.t * f[k + 1]) + m.t * ((1 - a.t) * f[k + na] + a.t * f[k + na + 1]);
 }
-template <class Hot>
-inline Hot lookup_hot(const std::vector<Hot>& h, const AlphaGrid& g, const Bracket& m, double alpha) noexcept {
+// Bilinear in the four node records around (alpha, Mach) of the fields named, into a record of them.
+template <class R, class... Field>
+inline R lookup_fields(const std::vector<R>& h, const AlphaGrid& g, const Bracket& m, double alpha,
+                       Field... field) noexcept {
   const Bracket a = g.bracket(alpha);
   const std::size_t na = g.nodes().size();
-  const Hot& n00 = h[m.i * na + a.i];
-  const Hot& n01 = h[m.i * na + a.i + 1];
-  const Hot& n10 = h[(m.i + 1) * na + a.i];
-  const Hot& n11 = h[(m.i + 1) * na + a.i + 1];
+  const R& n00 = h[m.i * na + a.i];
+  const R& n01 = h[m.i * na + a.i + 1];
+  const R& n10 = h[(m.i + 1) * na + a.i];
+  const R& n11 = h[(m.i + 1) * na + a.i + 1];
   const double w00 = (1 - m.t) * (1 - a.t), w01 = (1 - m.t) * a.t, w10 = m.t * (1 - a.t), w11 = m.t * a.t;
-  return {w00 * n00.cn + w01 * n01.cn + w10 * n10.cn + w11 * n11.cn,
-          w00 * n00.cc + w01 * n01.cc + w10 * n10.cc + w11 * n11.cc,
-          w00 * n00.cm + w01 * n01.cm + w10 * n10.cm + w11 * n11.cm,
-          w00 * n00.f + w01 * n01.f + w10 * n10.f + w11 * n11.f};
+  return {(w00 * n00.*field + w01 * n01.*field + w10 * n10.*field + w11 * n11.*field)...};
+}
+template <class Hot>
+inline Hot lookup_hot(const std::vector<Hot>& h, const AlphaGrid& g, const Bracket& m, double alpha) noexcept {
+  return lookup_fields(h, g, m, alpha, &Hot::cn, &Hot::cc, &Hot::cm, &Hot::f);
 }
 
 // The parameter set on its Mach segment (LbModel::parameters_at, inline for the step).
@@ -161,6 +164,9 @@ LbModel::LbModel(AirfoilTable table, LbParameters params, LbOptions options)
   }
   table_mach_ = ClampedGrid(mach);
   inv_strouhal_ = 1.0 / params_.strouhal_shedding;
+  inv_b1_ = 1.0 / params_.b1;
+  inv_b2_ = 1.0 / params_.b2;
+  inv_b5_ = 1.0 / params_.b5;
   std::vector<double> pm;
   for (const LbMachPoint& q : params_.by_mach) pm.push_back(q.mach);
   param_mach_ = ClampedGrid(pm);
@@ -181,15 +187,8 @@ LbModel::Node LbModel::node_at(double alpha_rad, double mach) const noexcept {
 }
 
 LbModel::Node LbModel::node_at(double alpha_rad, const Bracket& m) const noexcept {
-  const Bracket a = table_.alpha_grid().bracket(alpha_rad);
-  const std::size_t na = table_.alpha_rad().size();
-  const Node& n00 = nodes_[m.i * na + a.i];
-  const Node& n01 = nodes_[m.i * na + a.i + 1];
-  const Node& n10 = nodes_[(m.i + 1) * na + a.i];
-  const Node& n11 = nodes_[(m.i + 1) * na + a.i + 1];
-  const double w00 = (1 - m.t) * (1 - a.t), w01 = (1 - m.t) * a.t, w10 = m.t * (1 - a.t), w11 = m.t * a.t;
-  auto mix = [&](double Node::*f) { return w00 * n00.*f + w01 * n01.*f + w10 * n10.*f + w11 * n11.*f; };
-  return {mix(&Node::cn), mix(&Node::cc), mix(&Node::cm), mix(&Node::cl), mix(&Node::cd), mix(&Node::f)};
+  return lookup_fields(nodes_, table_.alpha_grid(), m, alpha_rad, &Node::cn, &Node::cc, &Node::cm, &Node::cl,
+                       &Node::cd, &Node::f);
 }
 
 double LbModel::f_static(double alpha_rad, double mach) const noexcept {
@@ -197,10 +196,7 @@ double LbModel::f_static(double alpha_rad, double mach) const noexcept {
 }
 
 double LbModel::f_static(double alpha_rad, const Bracket& m) const noexcept {
-  const Bracket a = table_.alpha_grid().bracket(alpha_rad);
-  const std::size_t na = table_.alpha_rad().size();
-  const std::size_t k = m.i * na + a.i;
-  return (1 - m.t) * ((1 - a.t) * f_[k] + a.t * f_[k + 1]) + m.t * ((1 - a.t) * f_[k + na] + a.t * f_[k + na + 1]);
+  return lookup_f(f_, table_.alpha_grid(), m, alpha_rad);
 }
 
 LbState lb_steady_state(const LbModel& m, const LbInput& in) noexcept {
@@ -276,11 +272,11 @@ LbOutput lb_step(const LbModel& m, LbState& s, const LbInput& in) noexcept {
   const double bds = fl.beta2 * fl.ds;
   // The step's divisions in two batches of independent quotients (the compiler pairs them in vector
   // divides; each quotient is the same as a lone division).
-  // [8..11]: 1/b_i and 1/(beta^2 dS) for the weights of X1, X2, K'''_q (their x = b_i beta^2 dS).
-  const double num[12] = {fl.ds, 0.25 * fl.ds, fl.ds, 1.0, 1.0, 7.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
-  const double den[12] = {p.Tp, p.Tf, p.Tv, D_a, D_q, D_mq, p.cn_alpha_per_rad, p.Tvl, P.b1, P.b2, P.b5, bds};
-  double quo[12];
-  for (int j = 0; j < 12; ++j) quo[j] = num[j] / den[j];
+  // [8]: 1/(beta^2 dS) for the weights of X1, X2, K'''_q (their x = b_i beta^2 dS; 1/b_i set up once).
+  const double num[9] = {fl.ds, 0.25 * fl.ds, fl.ds, 1.0, 1.0, 7.0, 1.0, 1.0, 1.0};
+  const double den[9] = {p.Tp, p.Tf, p.Tv, D_a, D_q, D_mq, p.cn_alpha_per_rad, p.Tvl, bds};
+  double quo[9];
+  for (int j = 0; j < 9; ++j) quo[j] = num[j] / den[j];
   const double k_a = quo[3], k_q = quo[4], k_mq = quo[5], inv_cna = quo[6], inv_Tvl = quo[7];
   // 1/dS = (c/V) (1/dt) / 2 (no division): the weights of D_p (x = dS/T_P), the vortex (dS/T_V) and
   // the boundary-layer lag (dS sigma1/T_f) as products.
@@ -293,7 +289,7 @@ LbOutput lb_step(const LbModel& m, LbState& s, const LbInput& in) noexcept {
   double es[9];
   detail::exp_neg(xs, es);
   // Lag weights (1 - E)/x = (1 - E) (1/x) of the lags whose x is known now (X1, X2, K'''_q, D_p, vortex).
-  const double inv_xs[5] = {quo[8] * quo[11], quo[9] * quo[11], quo[10] * quo[11], p.Tp * inv_ds, p.Tv * inv_ds};
+  const double inv_xs[5] = {m.inv_b1_ * quo[8], m.inv_b2_ * quo[8], m.inv_b5_ * quo[8], p.Tp * inv_ds, p.Tv * inv_ds};
   constexpr int kLagged[5] = {0, 1, 2, 6, 8};
   double ws[5];
   for (int j = 0; j < 5; ++j) ws[j] = lag_w_inv(xs[kLagged[j]], inv_xs[j], es[kLagged[j]]);

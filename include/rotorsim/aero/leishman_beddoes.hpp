@@ -106,6 +106,7 @@ class LbModel {
   ClampedGrid param_mach_;      // brackets on the parameter set's Mach points
   std::vector<ParamSegment> segments_;
   double inv_strouhal_ = 0.0;  // 1 / St_sh
+  double inv_b1_ = 0.0, inv_b2_ = 0.0, inv_b5_ = 0.0;  // 1 / b_i: the lag weights of X1, X2, K'''_q
 };
 
 // Moment arm of the separated normal force (LB-2d, L-B 1989 form with m = 2):
