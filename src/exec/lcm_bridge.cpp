@@ -96,6 +96,8 @@ void copy_array(double (&dst)[N], const std::array<double, N>& src) {
 void LcmBridge::drain() {
   const auto fp = static_cast<std::int64_t>(s_.config_fingerprint);
   const double period_s = static_cast<double>(exec_.settings().pacing.frame_period_ns) * 1e-9;
+  // LCM's utime (microseconds) of frame k: k x period, from the integer frame clock.
+  auto utime_of = [&](auto frame) { return frame * exec_.settings().pacing.frame_period_ns / 1000; };
   auto publish = [&](const std::string& channel, const auto& msg) {
     const int n = msg.encode(buffer_.get(), 0, static_cast<int>(buffer_size_));
     if (n > 0 && lcm_->publish(channel, buffer_.get(), static_cast<unsigned>(n)) == 0)
@@ -118,7 +120,7 @@ void LcmBridge::drain() {
   while (exec_.state_out().try_pop(r)) {
     rotorsim_lcm::rotorsim_state_t m;
     m.frame = r.frame;
-    m.utime = r.frame * exec_.settings().pacing.frame_period_ns / 1000;
+    m.utime = utime_of(r.frame);
     m.time_s = static_cast<double>(r.frame) * period_s;
     m.config_fingerprint = fp;
     copy_array(m.velocity_body_m_s, r.y.velocity_body_m_s);
@@ -153,7 +155,7 @@ void LcmBridge::drain() {
   while (exec_.blade_loads_out().try_pop(r)) {
     rotorsim_lcm::rotorsim_blade_loads_t m;
     m.frame = r.frame;
-    m.utime = r.frame * exec_.settings().pacing.frame_period_ns / 1000;
+    m.utime = utime_of(r.frame);
     m.n_stations = r.y.n_load_stations;
     copy_array(m.station_r_m, r.y.station_r_m);
     copy_array(m.flap_bending_N_m, r.y.flap_bending_N_m);
@@ -165,7 +167,7 @@ void LcmBridge::drain() {
   while (exec_.stats_out().try_pop(s)) {
     rotorsim_lcm::rotorsim_exec_stats_t m;
     m.frame = s.frame;
-    m.utime = s.frame * exec_.settings().pacing.frame_period_ns / 1000;
+    m.utime = utime_of(s.frame);
     m.frame_period_s = s.frame_period_s;
     m.compute_p50_s = s.compute_p50_s;
     m.compute_p99_s = s.compute_p99_s;
