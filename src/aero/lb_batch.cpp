@@ -175,18 +175,16 @@ LB_INLINE std::array<V, 4> gather4(const double* base, I idx) {
     return {__builtin_shufflevector(a0, a1, 0, 2), __builtin_shufflevector(a0, a1, 1, 3),
             __builtin_shufflevector(b0, b1, 0, 2), __builtin_shufflevector(b0, b1, 1, 3)};
   } else {
-    const v4d r0 = load<v4d>(base + idx[0]), r1 = load<v4d>(base + idx[1]);
-    const v4d r2 = load<v4d>(base + idx[2]), r3 = load<v4d>(base + idx[3]);
-    const v4d t0 = __builtin_shufflevector(r0, r1, 0, 4, 2, 6), t1 = __builtin_shufflevector(r0, r1, 1, 5, 3, 7);
-    const v4d t2 = __builtin_shufflevector(r2, r3, 0, 4, 2, 6), t3 = __builtin_shufflevector(r2, r3, 1, 5, 3, 7);
-    return {__builtin_shufflevector(t0, t2, 0, 1, 4, 5), __builtin_shufflevector(t1, t3, 0, 1, 4, 5),
-            __builtin_shufflevector(t0, t2, 2, 3, 6, 7), __builtin_shufflevector(t1, t3, 2, 3, 6, 7)};
+    // Halves paired by 128-bit inserts, then in-lane unpacks: no cross-lane permute (vperm2f128 is
+    // 8 micro-ops on Zen 1).
+    const double *p0 = base + idx[0], *p1 = base + idx[1], *p2 = base + idx[2], *p3 = base + idx[3];
+    const v4d lo02 = __builtin_shufflevector(load<v2d>(p0), load<v2d>(p2), 0, 1, 2, 3);
+    const v4d lo13 = __builtin_shufflevector(load<v2d>(p1), load<v2d>(p3), 0, 1, 2, 3);
+    const v4d hi02 = __builtin_shufflevector(load<v2d>(p0 + 2), load<v2d>(p2 + 2), 0, 1, 2, 3);
+    const v4d hi13 = __builtin_shufflevector(load<v2d>(p1 + 2), load<v2d>(p3 + 2), 0, 1, 2, 3);
+    return {__builtin_shufflevector(lo02, lo13, 0, 4, 2, 6), __builtin_shufflevector(lo02, lo13, 1, 5, 3, 7),
+            __builtin_shufflevector(hi02, hi13, 0, 4, 2, 6), __builtin_shufflevector(hi02, hi13, 1, 5, 3, 7)};
   }
-}
-template <class I>
-LB_INLINE I gather_u32(const std::uint32_t* base, I idx) {
-  if constexpr (sizeof(I) == 16) return I{base[idx[0]], base[idx[1]]};
-  else return I{base[idx[0]], base[idx[1]], base[idx[2]], base[idx[3]]};
 }
 // static_cast<size_t>(y) for 0 <= y < 2^52 (truncation = floor there): round to nearest by the 2^52
 // shift, step down where that rounded up, and read the integer from the mantissa.
@@ -212,16 +210,27 @@ struct BracketV {
   V t;
 };
 
-// Forward steps of the bracket (at most one or two: cells are no wider than the node spacing).
+// The bracket of cell k's record: lb_step's `i = cell[k]; while (i + 2 < size && x[i + 1] <= a) ++i;
+// t = (a - x[i]) / dx[i]` with the first step a select (cells are no wider than the node spacing, so
+// one step is enough unless the cell count was capped) and any further step, lane by lane, by the loop.
 template <class V>
-LB_INLINE MaskOf<V> step_forward(const detail::FlatGrid& g, MaskOf<V> i, V a) {
-  // The first step unconditionally (masked): a data-dependent loop exit would be mispredicted often.
-  i -= gather<V>(g.x_step.data() + 1, i) <= a;  // i + 2 < size && x[i + 1] <= a
-  for (;;) {
-    const MaskOf<V> m = gather<V>(g.x_step.data() + 1, i) <= a;
-    if (!any(m)) return i;
-    i -= m;
+LB_INLINE BracketV<V> cell_bracket(const detail::FlatGrid& g, MaskOf<V> k, V a) {
+  using I = MaskOf<V>;
+  const I at = k * static_cast<std::int64_t>(detail::FlatGrid::kRecord);
+  const std::array<V, 4> r0 = gather4<V>(g.rec.data(), at), r1 = gather4<V>(g.rec.data() + 4, at);
+  const I step = r1[0] <= a;                       // x_step[i + 1] <= a
+  I i = std::bit_cast<I>(r1[2]) - step;            // the mask is -1 where it steps
+  V x = sel(step, r0[2], r0[0]), inv_dx = sel(step, r0[3], r0[1]);
+  if (any(step & (r1[1] <= a))) {  // a second step (capped cell count, or rounding at a cell edge): rare
+    for (int l = 0; l < Lanes<V>::W; ++l) {
+      std::size_t j = static_cast<std::size_t>(lane(i, l));
+      while (g.x_step[j + 1] <= lane(a, l)) ++j;
+      set_lane(i, l, static_cast<std::int64_t>(j));
+      set_lane(x, l, g.x[j]);
+      set_lane(inv_dx, l, g.inv_dx[j]);
+    }
   }
+  return {i, (a - x) * inv_dx};
 }
 
 // AlphaGrid::bracket.
@@ -233,10 +242,8 @@ LB_INLINE BracketV<V> alpha_bracket(const detail::FlatGrid& g, V alpha) {
   const double last_cell = static_cast<double>(g.cell.size() - 1);
   V y = (a + math::kPi) * g.inv_h;
   y = sel(y > last_cell, last_cell, sel(y < 0.0, 0.0, y));  // k >= size: size - 1 (and a cast's 0 below 0)
-  MaskOf<V> i = gather_u32(g.cell.data(), trunc_nonneg(y));
-  i = step_forward(g, i, a);
-  const V t = (a - gather<V>(g.x.data(), i)) * gather<V>(g.inv_dx.data(), i);
-  return {i, vmin(t, 1.0)};
+  const BracketV<V> b = cell_bracket(g, trunc_nonneg(y), a);
+  return {b.i, vmin(b.t, 1.0)};
 }
 
 // ClampedGrid::bracket.
@@ -249,39 +256,16 @@ LB_INLINE BracketV<V> clamped_bracket(const detail::FlatGrid& g, V v) {
   const double last_cell = static_cast<double>(g.cell.size() - 1);
   V y = (vm - front) * g.inv_h;
   y = sel(y > last_cell, last_cell, y);
-  I i = gather_u32(g.cell.data(), trunc_nonneg(y));
-  i = step_forward(g, i, vm);
-  const V t = vmin((vm - gather<V>(g.x.data(), i)) * gather<V>(g.inv_dx.data(), i), 1.0);
+  const BracketV<V> b = cell_bracket(g, trunc_nonneg(y), vm);
+  const V t = vmin(b.t, 1.0);
   const I last = splat_i<I>(static_cast<std::int64_t>(g.x.size() - 2));
-  return {(i & ~(lo | hi)) | (last & hi), sel(lo, 0.0, sel(hi, 1.0, t))};
+  return {(b.i & ~(lo | hi)) | (last & hi), sel(lo, 0.0, sel(hi, 1.0, t))};
 }
 
-// detail::exp_neg, one lane per element.
+// detail::exp_neg, one lane per element (the same template as lb_step's).
 template <class V>
 LB_INLINE V exp_neg_v(V x) {
-  using I = MaskOf<V>;
-  constexpr double k32Log2e = 46.166241308446828, kLn2Hi32 = 0.693147180369123816490 / 32.0,
-                   kLn2Lo32 = 1.90821492927058770002e-10 / 32.0;
-  constexpr double kRound = 6755399441055744.0;
-  const I small = x < 700.0;
-  const V xc = sel(small, x, 700.0);
-  const V shifted = xc * k32Log2e + kRound;
-  const V kd = shifted - kRound;
-  const V r = (xc - kd * kLn2Hi32) - kd * kLn2Lo32;
-  V p = splat<V>(1.0 / 720.0);
-  p = 1.0 / 120.0 - p * r;
-  p = 1.0 / 24.0 - p * r;
-  p = 1.0 / 6.0 - p * r;
-  p = 0.5 - p * r;
-  p = 1.0 - p * r;
-  p = 1.0 - p * r;
-  // static_cast<int64_t>(kd): kd is an integer held in the mantissa of `shifted` (same binade as kRound).
-  const I k = std::bit_cast<I>(shifted) - std::bit_cast<std::int64_t>(kRound);
-  // k >= 0 for x >= 0 (exp_neg's domain), so a logical shift is the scalar's k >> 5 (AVX2 has no
-  // 64-bit arithmetic shift).
-  const I k32 = std::bit_cast<I>(std::bit_cast<typename Lanes<V>::U>(k) >> 5);
-  const V scale = std::bit_cast<V>((1023 - k32) << 52);
-  return sel(small, p * scale * gather<V>(detail::kExp2NegTable.data(), k & 31), 0.0);
+  return detail::exp_neg_any<V, MaskOf<V>, typename Lanes<V>::U>(x);
 }
 
 // detail::sin_pi_unit and detail::sin_cos, one lane per element (the same templates as lb_step's).
@@ -729,6 +713,14 @@ detail::FlatGrid flat_grid(const Grid& grid) {
   g.inv_h = grid.inv_cell_width();
   g.x_step = g.x;
   g.x_step.back() = std::numeric_limits<double>::infinity();
+  const std::size_t n = g.x.size();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const std::uint32_t i : g.cell) {
+    const double r[detail::FlatGrid::kRecord] = {
+        g.x[i], g.inv_dx[i], g.x[i + 1], i + 1 < n - 1 ? g.inv_dx[i + 1] : 0.0,
+        g.x_step[i + 1], i + 2 < n ? g.x_step[i + 2] : inf, std::bit_cast<double>(static_cast<std::int64_t>(i)), 0.0};
+    g.rec.insert(g.rec.end(), r, r + detail::FlatGrid::kRecord);
+  }
   return g;
 }
 

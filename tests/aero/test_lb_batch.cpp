@@ -223,6 +223,39 @@ TEST(LbBatch, ElementCountsThatAreNotAMultipleOfTheVectorWidth) {
     }
 }
 
+// The kernel takes a bracket's first forward step as a select and falls back to lb_step's loop, lane by
+// lane, when a lane needs a second one. That happens only where cells are wider than the node spacing
+// (the 4096-cell cap of a Mach grid): Mach rows 0, 1e-4, 1.5e-4, 0.9 put three rows in the first cell.
+TEST(LbBatch, BracketsThatNeedTwoForwardStepsMatchTheScalarStep) {
+  AirfoilData d = flat_plate_airfoil(IndicialForm::Compressible);
+  const std::vector<double> rows{0.0, 1e-4, 1.5e-4, 0.9};
+  d.table = AirfoilTable::flat_plate(0.0, rows, math::kPi / 720.0);
+  const LbModel m(std::move(d.table), std::move(d.params), {LbMode::Full, true});
+  const ClampedGrid g(rows);  // the grid LbModel brackets the table's Mach rows on
+  const Gen gen = [](int k, int e) {
+    LbInput in = bench_input(k, e);
+    in.mach = 2.2e-4 * (0.5 + 0.5 * std::sin(0.05 * k + 0.3 * e));  // sweeps the first cell's three rows
+    return in;
+  };
+  long two_steps = 0;  // scalar steps needed beyond the first, counted on the grid itself
+  for (int k = 1; k <= 400; ++k)
+    for (int e = 0; e < 13; ++e) {
+      const double v = gen(k, e).mach;
+      if (!(v > g.nodes().front()) || v >= g.nodes().back()) continue;
+      std::size_t c = static_cast<std::size_t>((v - g.nodes().front()) * g.inv_cell_width());
+      c = std::min(c, g.cells().size() - 1);
+      std::size_t i = g.cells()[c], n = 0;
+      while (i + 2 < g.nodes().size() && g.nodes()[i + 1] <= v) ++i, ++n;
+      if (n >= 2) ++two_steps;
+    }
+  std::printf("Mach brackets needing two forward steps: %ld of %d\n", two_steps, 400 * 13);
+  EXPECT_GT(two_steps, 0);
+  for (LbBatchPath path : paths()) {
+    const Diff diff = compare(m, 13, 400, gen, path);
+    expect_identical(diff, std::string("flat plate, Mach rows 1e-4 apart, 13 el ") + name(path));
+  }
+}
+
 TEST(LbBatch, AnEmptyBatchStepsNothing) {
   const LbModel m = test::load_model("naca23012_lb.yaml");
   LbBatch b(m, 0);

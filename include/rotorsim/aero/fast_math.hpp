@@ -9,42 +9,11 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 namespace rotorsim::aero::detail {
 
-// 2^(-j/32), j = 0..31, for exp_neg (set once at load time).
-inline const std::array<double, 32> kExp2NegTable = [] {
-  std::array<double, 32> t{};
-  for (int j = 0; j < 32; ++j) t[static_cast<std::size_t>(j)] = std::exp2(-j / 32.0);
-  return t;
-}();
-
-// e^{-x[i]} for x[i] >= 0 (x > 700 gives 0, well below any lag's resolution). x = (32 m + j) ln2/32 + r
-// with |r| <= ln2/64, e^{-x} = 2^-m 2^(-j/32) e^{-r}, e^{-r} by its degree-6 Taylor polynomial
-// (truncation 4e-18): the dependency chain is a third of a plain Taylor series on |r| <= ln2/2.
-template <int N>
-inline void exp_neg(const double (&x)[N], double (&out)[N]) noexcept {
-  constexpr double k32Log2e = 46.166241308446828, kLn2Hi32 = 0.693147180369123816490 / 32.0,
-                   kLn2Lo32 = 1.90821492927058770002e-10 / 32.0;
-  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding and subtracting rounds to an integer
-  for (int i = 0; i < N; ++i) {
-    const double xc = x[i] < 700.0 ? x[i] : 700.0;
-    const double kd = (xc * k32Log2e + kRound) - kRound;
-    const double r = (xc - kd * kLn2Hi32) - kd * kLn2Lo32;  // in [-ln2/64, ln2/64]
-    double p = 1.0 / 720.0;
-    p = 1.0 / 120.0 - p * r;
-    p = 1.0 / 24.0 - p * r;
-    p = 1.0 / 6.0 - p * r;
-    p = 0.5 - p * r;
-    p = 1.0 - p * r;
-    p = 1.0 - p * r;  // e^{-r}
-    const std::int64_t k = static_cast<std::int64_t>(kd);
-    const double scale = std::bit_cast<double>(static_cast<std::int64_t>((1023 - (k >> 5)) << 52));
-    out[i] = x[i] < 700.0 ? p * scale * kExp2NegTable[static_cast<std::size_t>(k & 31)] : 0.0;
-  }
-}
-
-// sin_pi_unit and sin_cos below are written once for T = double (lb_step) and for T = a GCC vector of
+// exp_neg, sin_pi_unit and sin_cos below are written once for T = double (lb_step) and for T = a GCC vector of
 // doubles with I its 64-bit integer vector (LbBatch's lanes): the same operations in the same order, so
 // every lane gives the scalar's bits. always_inline: the vector instances must be inlined into the
 // batch kernel's AVX2 or SSE2 function, never called.
@@ -53,6 +22,50 @@ inline void exp_neg(const double (&x)[N], double (&out)[N]) noexcept {
 // 32-byte vectors without AVX does not apply.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
+
+// 2^(-j/256), j = 0..255, for exp_neg (set once at load time).
+inline const std::array<double, 256> kExp2NegTable = [] {
+  std::array<double, 256> t{};
+  for (int j = 0; j < 256; ++j) t[static_cast<std::size_t>(j)] = std::exp2(-j / 256.0);
+  return t;
+}();
+
+// e^{-x} for x >= 0 (x >= 700 gives 0, well below any lag's resolution), for T = double or a vector
+// of doubles with I, U its signed and unsigned 64-bit integer vectors. x = (256 m + j) ln2/256 + r,
+// |r| <= ln2/512 (ln2/256 in two parts, kd ln2hi exact), e^{-x} = 2^-m 2^(-j/256) e^{-r}; e^{-r} by its
+// degree-4 Taylor polynomial (truncation 4e-17) in Estrin's form (8 operations, 3 levels deep); 2^-m
+// subtracted from the table value's exponent bits (exact: the product stays normal for x < 700).
+template <class T, class I, class U>
+ROTORSIM_AERO_ALWAYS_INLINE T exp_neg_any(T x) noexcept {
+  constexpr double k256Log2e = 369.32993046757462, kLn2Hi256 = 0.693147180369123816490 / 256.0,
+                   kLn2Lo256 = 1.90821492927058770002e-10 / 256.0;
+  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding and subtracting rounds to an integer
+  const T zero{};
+  const auto small = x < 700.0;
+  const T xc = small ? x : zero + 700.0;
+  const T shifted = xc * k256Log2e + kRound;  // the integer k = 256 m + j in the mantissa
+  const T kd = shifted - kRound;
+  const T r = (xc - kd * kLn2Hi256) - kd * kLn2Lo256;
+  const T r2 = r * r;
+  const T p = (1.0 - r) + r2 * ((0.5 - r * (1.0 / 6.0)) + r2 * (1.0 / 24.0));  // e^{-r}
+  const I k = std::bit_cast<I>(shifted) - std::bit_cast<std::int64_t>(kRound);
+  I table_bits;
+  if constexpr (std::is_same_v<T, double>) {
+    table_bits = std::bit_cast<std::int64_t>(kExp2NegTable[static_cast<std::size_t>(k & 255)]);
+  } else {
+    for (int l = 0; l < static_cast<int>(sizeof(T) / sizeof(double)); ++l)
+      table_bits[l] = std::bit_cast<std::int64_t>(kExp2NegTable[static_cast<std::size_t>(k[l] & 255)]);
+  }
+  // k >= 0, so m = k >> 8 by a logical shift (AVX2 has no 64-bit arithmetic one).
+  const I m = std::bit_cast<I>(std::bit_cast<U>(k) >> 8);
+  return small ? p * std::bit_cast<T>(table_bits - (m << 52)) : zero;
+}
+
+// e^{-x[i]} for a batch of the step's lag factors (x[i] >= 0).
+template <int N>
+inline void exp_neg(const double (&x)[N], double (&out)[N]) noexcept {
+  for (int i = 0; i < N; ++i) out[i] = exp_neg_any<double, std::int64_t, std::uint64_t>(x[i]);
+}
 
 // sin(pi u) for u in [0, 1]: folded onto [0, 1/2], odd Taylor series of sin to degree 19 in pi u
 // (truncation < 3e-16 at pi/2), evaluated by Estrin's scheme in y = (pi u)^2: four levels of

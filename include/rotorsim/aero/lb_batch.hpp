@@ -47,6 +47,11 @@ struct FlatGrid {
   std::vector<double> x_step;  // x with its last node replaced by +inf: the forward-step test in one compare
   std::vector<std::uint32_t> cell;
   double inv_h = 0.0;
+  // Per cell k, i = cell[k]: the bracket before and after one forward step in one 64-byte record,
+  // {x[i], inv_dx[i], x[i+1], inv_dx[i+1], x_step[i+1], x_step[i+2], bits of i, 0}, so a lane's
+  // bracket is two vector loads instead of a chain of dependent gathers (cell, step tests, x, 1/dx).
+  static constexpr std::size_t kRecord = 8;
+  std::vector<double> rec;
 };
 }  // namespace detail
 
