@@ -340,8 +340,7 @@ LB_INLINE V moment_arm_v(const Params<V>& p, V f) {
 
 // scratch: 24 x 4 doubles, written when the lanes are in different segments (2-wide only).
 template <class V>
-LB_INLINE Params<V> lerp_segment_v(const LbBatch::Context& c, V mach, double* scratch) {
-  const BracketV<V> b = clamped_bracket(*c.param_mach, mach);
+LB_INLINE Params<V> lerp_segment_v(const LbBatch::Context& c, const BracketV<V>& b, double* scratch) {
   const MaskOf<V> k = b.i * static_cast<std::int64_t>(LbBatch::kSegmentStride);
   const double* s = c.segments;
   const V t = b.t;
@@ -428,8 +427,8 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
   const V w_unsteady = vclamp((c.cutout_rad - vabs(alpha_w)) * (1.0 / kCutoutBlendRad), 0.0, 1.0);
 
   alignas(32) double seg_scratch[24 * 4];
-  const Params<V> p = lerp_segment_v(c, M, seg_scratch);
-  const BracketV<V> mb = clamped_bracket(*c.table_mach, M);
+  const BracketV<V> mb = clamped_bracket(*c.mach, M);  // one Mach bracket for the table and the parameters
+  const Params<V> p = lerp_segment_v(c, mb, seg_scratch);
   // condition_alpha
   V a_c = sel(alpha_w > 0.5 * kPi, kPi - alpha_w, sel(alpha_w < -0.5 * kPi, -kPi - alpha_w, alpha_w));
   const V a_g = vclamp(a_c, -c.cutout_rad, c.cutout_rad);
@@ -742,8 +741,7 @@ LbBatch::LbBatch(const LbModel& model, std::size_t n_elements)
   for (std::size_t i = n_; i < n_pad_; ++i) set_state(i, pad);
 
   alpha_ = flat_grid(m.table_.alpha_grid());
-  table_mach_ = flat_grid(m.table_mach_);
-  param_mach_ = flat_grid(m.param_mach_);
+  mach_ = flat_grid(m.mach_);
   for (const LbModel::ParamSegment& sg : m.segments_) {
     for (const LbMachPoint* q : {&sg.at, &sg.delta}) {
       const double f[12] = {q->cn_alpha_per_rad, q->alpha0_rad, q->cn1, q->cn2, q->Tp, q->Tf,
@@ -778,8 +776,7 @@ LbBatch::LbBatch(const LbModel& model, std::size_t n_elements)
   ctx_.segments = segments_.data();
   ctx_.segments_wide = segments_wide_.data();
   ctx_.alpha = &alpha_;
-  ctx_.table_mach = &table_mach_;
-  ctx_.param_mach = &param_mach_;
+  ctx_.mach = &mach_;
   path_ = avx2_available() ? LbBatchPath::Avx2 : LbBatchPath::Portable;
 }
 

@@ -111,14 +111,29 @@ inline Hot lookup_hot(const std::vector<Hot>& h, const AlphaGrid& g, const Brack
 
 // The parameter set on its Mach segment (LbModel::parameters_at, inline for the step).
 template <class Segment>
-inline LbMachPoint lerp_segment(const ClampedGrid& g, const std::vector<Segment>& segs, double mach) noexcept {
-  const Bracket b = g.bracket(mach);
+inline LbMachPoint lerp_segment(const Bracket& b, const std::vector<Segment>& segs) noexcept {
   const LbMachPoint& a = segs[b.i].at;
   const LbMachPoint& d = segs[b.i].delta;
   const double t = b.t;
   return {a.mach + t * d.mach, a.cn_alpha_per_rad + t * d.cn_alpha_per_rad, a.alpha0_rad + t * d.alpha0_rad,
           a.cn1 + t * d.cn1, a.cn2 + t * d.cn2, a.Tp + t * d.Tp, a.Tf + t * d.Tf, a.Tv + t * d.Tv, a.Tvl + t * d.Tvl,
           a.eta + t * d.eta, a.K0 + t * d.K0, a.K1 + t * d.K1, a.K2 + t * d.K2};
+}
+
+// The union of the table's Mach rows and the parameter set's Mach points, increasing, without repeats.
+std::vector<double> merged_mach(const std::vector<double>& rows, const std::vector<LbMachPoint>& points) {
+  std::vector<double> g(rows);
+  for (const LbMachPoint& q : points) g.push_back(q.mach);
+  std::sort(g.begin(), g.end());
+  g.erase(std::unique(g.begin(), g.end()), g.end());
+  return g;
+}
+
+// The parameter set at Mach m: the point itself where m is one (exact), else LbParameters::at_mach.
+LbMachPoint parameters_on_grid(const LbParameters& P, double m) {
+  for (const LbMachPoint& q : P.by_mach)
+    if (q.mach == m) return q;
+  return P.at_mach(m);
 }
 
 }  // namespace
@@ -128,13 +143,15 @@ double lb_moment_arm(const LbMachPoint& p, double f) noexcept { return moment_ar
 LbModel::LbModel(AirfoilTable table, LbParameters params, LbOptions options)
     : table_(std::move(table)), params_(std::move(params)), options_(options) {
   const auto& alpha = table_.alpha_rad();
-  const auto& mach = table_.mach_rows();
-  nodes_.reserve(alpha.size() * mach.size());
-  hot_.reserve(alpha.size() * mach.size());
-  f_.reserve(alpha.size() * mach.size());
-  for (std::size_t j = 0; j < mach.size(); ++j) {
-    const LbMachPoint p = params_.at_mach(mach[j]);
-    for (std::size_t i = 0; i < alpha.size(); ++i) {
+  const auto& rows = table_.mach_rows();
+  const std::size_t na = alpha.size();
+  // Node data on the table's own rows: static coefficients and the Kirchhoff separation point.
+  std::vector<Node> row_nodes;
+  std::vector<Derived> row_derived;
+  row_nodes.reserve(na * rows.size());
+  for (std::size_t j = 0; j < rows.size(); ++j) {
+    const LbMachPoint p = params_.at_mach(rows[j]);
+    for (std::size_t i = 0; i < na; ++i) {
       const StaticCoefficients s = table_.node(j, i);
       const double a = alpha[i];
       Node n;
@@ -155,35 +172,59 @@ LbModel::LbModel(AirfoilTable table, LbParameters params, LbOptions options)
         const double u = r >= 1.0 ? 1.0 : r <= 0.25 ? 0.0 : 2.0 * std::sqrt(r) - 1.0;
         n.f = u * u;
       }
+      row_nodes.push_back(n);
+    }
+    const StaticCoefficients at0 = table_.lookup(p.alpha0_rad, rows[j]);
+    row_derived.push_back({at0.cd, at0.cm});
+  }
+
+  // One Mach grid for the table and the parameters, so a step brackets Mach once. At a parameter
+  // point between two rows the node data is the rows' linear interpolation (the bilinear lookup is
+  // the same function as on the rows alone), and at a row between two points the parameters are
+  // at_mach's interpolation: only rounding differs from bracketing each on its own grid, and nothing
+  // where the two grids coincide (both shipped NACA 23012 files).
+  const std::vector<double> mach = merged_mach(rows, params_.by_mach);
+  nodes_.reserve(na * mach.size());
+  hot_.reserve(na * mach.size());
+  f_.reserve(na * mach.size());
+  for (const double g : mach) {
+    const Bracket b = bracket_clamped(rows, g);  // t = 0 or 1 exactly on a row (and held outside)
+    const double u = 1.0 - b.t;
+    for (std::size_t i = 0; i < na; ++i) {
+      const Node& lo = row_nodes[b.i * na + i];
+      const Node& hi = row_nodes[(b.i + 1) * na + i];
+      const Node n = b.t == 0.0   ? lo
+                     : b.t == 1.0 ? hi
+                                  : Node{u * lo.cn + b.t * hi.cn, u * lo.cc + b.t * hi.cc, u * lo.cm + b.t * hi.cm,
+                                         u * lo.cl + b.t * hi.cl, u * lo.cd + b.t * hi.cd, u * lo.f + b.t * hi.f};
       nodes_.push_back(n);
       hot_.push_back({n.cn, n.cc, n.cm, n.f});
       f_.push_back(n.f);
     }
-    const StaticCoefficients at0 = table_.lookup(p.alpha0_rad, mach[j]);
-    rows_.push_back({at0.cd, at0.cm});
+    const Derived& lo = row_derived[b.i];
+    const Derived& hi = row_derived[b.i + 1];
+    rows_.push_back(b.t == 0.0   ? lo
+                    : b.t == 1.0 ? hi
+                                 : Derived{u * lo.cd0 + b.t * hi.cd0, u * lo.cm0 + b.t * hi.cm0});
   }
-  table_mach_ = ClampedGrid(mach);
+  mach_ = ClampedGrid(mach);
   inv_strouhal_ = 1.0 / params_.strouhal_shedding;
   inv_b1_ = 1.0 / params_.b1;
   inv_b2_ = 1.0 / params_.b2;
   inv_b5_ = 1.0 / params_.b5;
-  std::vector<double> pm;
-  for (const LbMachPoint& q : params_.by_mach) pm.push_back(q.mach);
-  param_mach_ = ClampedGrid(pm);
-  const auto& bm = params_.by_mach;
-  for (std::size_t i = 0; i + 1 < std::max<std::size_t>(bm.size(), 2); ++i) {
-    const LbMachPoint& a = bm[i];
-    const LbMachPoint& b = bm.size() > 1 ? bm[i + 1] : bm[i];
+  for (std::size_t i = 0; i + 1 < mach.size(); ++i) {
+    const LbMachPoint a = parameters_on_grid(params_, mach[i]);
+    const LbMachPoint b = parameters_on_grid(params_, mach[i + 1]);
     segments_.push_back({a, {b.mach - a.mach, b.cn_alpha_per_rad - a.cn_alpha_per_rad, b.alpha0_rad - a.alpha0_rad,
                              b.cn1 - a.cn1, b.cn2 - a.cn2, b.Tp - a.Tp, b.Tf - a.Tf, b.Tv - a.Tv, b.Tvl - a.Tvl,
                              b.eta - a.eta, b.K0 - a.K0, b.K1 - a.K1, b.K2 - a.K2}});
   }
 }
 
-LbMachPoint LbModel::parameters_at(double mach) const noexcept { return lerp_segment(param_mach_, segments_, mach); }
+LbMachPoint LbModel::parameters_at(double mach) const noexcept { return lerp_segment(mach_.bracket(mach), segments_); }
 
 LbModel::Node LbModel::node_at(double alpha_rad, double mach) const noexcept {
-  return node_at(alpha_rad, table_mach_.bracket(mach));
+  return node_at(alpha_rad, mach_.bracket(mach));
 }
 
 LbModel::Node LbModel::node_at(double alpha_rad, const Bracket& m) const noexcept {
@@ -192,7 +233,7 @@ LbModel::Node LbModel::node_at(double alpha_rad, const Bracket& m) const noexcep
 }
 
 double LbModel::f_static(double alpha_rad, double mach) const noexcept {
-  return f_static(alpha_rad, table_mach_.bracket(mach));
+  return f_static(alpha_rad, mach_.bracket(mach));
 }
 
 double LbModel::f_static(double alpha_rad, const Bracket& m) const noexcept {
@@ -202,8 +243,8 @@ double LbModel::f_static(double alpha_rad, const Bracket& m) const noexcept {
 LbState lb_steady_state(const LbModel& m, const LbInput& in) noexcept {
   const LbParameters& P = m.params_;
   const Flow fl = flow(P, in);
-  const LbMachPoint p = lerp_segment(m.param_mach_, m.segments_, fl.M);
-  const Bracket mb = m.table_mach_.bracket(fl.M);
+  const Bracket mb = m.mach_.bracket(fl.M);
+  const LbMachPoint p = lerp_segment(mb, m.segments_);
   const AlphaGrid& grid = m.table_.alpha_grid();
   LbState s{};
   s.alpha_rad = condition_alpha(in.alpha_rad, P.cutout_rad);
@@ -252,8 +293,8 @@ LbOutput lb_step(const LbModel& m, LbState& s, const LbInput& in) noexcept {
   const double w_unsteady =
       std::clamp((P.cutout_rad - std::abs(alpha_w)) * (1.0 / kCutoutBlendRad), 0.0, 1.0);
 
-  const LbMachPoint p = lerp_segment(m.param_mach_, m.segments_, M);
-  const Bracket mb = m.table_mach_.bracket(M);
+  const Bracket mb = m.mach_.bracket(M);  // one Mach bracket for the table and the parameters
+  const LbMachPoint p = lerp_segment(mb, m.segments_);
   const AlphaGrid& grid = m.table_.alpha_grid();
   const double inv_dt = fl.inv_dt;
   const double a_g = condition_alpha(in.alpha_rad, P.cutout_rad);

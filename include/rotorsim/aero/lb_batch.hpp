@@ -96,8 +96,7 @@ class LbBatch {
     const double* segments;             // lb parameter segments, kSegmentStride doubles each
     const double* segments_wide;        // the same, each double repeated 4 times (vector loads, no broadcast)
     const detail::FlatGrid* alpha;
-    const detail::FlatGrid* table_mach;
-    const detail::FlatGrid* param_mach;
+    const detail::FlatGrid* mach;       // the model's one Mach grid (table rows and parameter points)
   };
   // Per segment: 12 fields at the lower point, then their 12 differences to the upper one, in the
   // order cn_alpha, alpha0, cn1, cn2, Tp, Tf, Tv, Tvl, eta, K0, K1, K2.
@@ -112,7 +111,7 @@ class LbBatch {
   LbBatchPath path_ = LbBatchPath::Portable;
   std::vector<double> state_;      // kStateFields rows of n_pad_ (LbState field order)
   std::vector<double> segments_, segments_wide_;
-  detail::FlatGrid alpha_, table_mach_, param_mach_;
+  detail::FlatGrid alpha_, mach_;
   Context ctx_{};
 };
 

@@ -79,7 +79,7 @@ class LbModel {
   // its scan and division, for the step.
   LbMachPoint parameters_at(double mach) const noexcept;
 
-  struct Derived {  // per Mach row
+  struct Derived {  // per node of the step's Mach grid
     double cd0, cm0;  // static table at alpha0
   };
 
@@ -98,13 +98,14 @@ class LbModel {
   AirfoilTable table_;
   LbParameters params_;
   LbOptions options_;
-  std::vector<Node> nodes_;     // n_mach x n_alpha, row-major like the table
+  // The Mach grid of the step: the table's rows and the parameter points together (their union), so
+  // one bracket serves the node lookups and the parameters. Node data and segments are on it.
+  ClampedGrid mach_;
+  std::vector<Node> nodes_;     // n_mach x n_alpha on mach_, row-major like the table
   std::vector<Hot> hot_;        // cn, cc, cm, f of nodes_
   std::vector<double> f_;       // the f of nodes_ alone: the second lookup of a step touches 4x less memory
-  std::vector<Derived> rows_;   // per Mach row
-  ClampedGrid table_mach_;      // brackets on the table's Mach rows
-  ClampedGrid param_mach_;      // brackets on the parameter set's Mach points
-  std::vector<ParamSegment> segments_;
+  std::vector<Derived> rows_;   // per node of mach_
+  std::vector<ParamSegment> segments_;  // per cell of mach_
   double inv_strouhal_ = 0.0;  // 1 / St_sh
   double inv_b1_ = 0.0, inv_b2_ = 0.0, inv_b5_ = 0.0;  // 1 / b_i: the lag weights of X1, X2, K'''_q
 };
