@@ -213,11 +213,21 @@ struct BracketV {
 // The bracket of cell k's record: lb_step's `i = cell[k]; while (i + 2 < size && x[i + 1] <= a) ++i;
 // t = (a - x[i]) / dx[i]` with the first step a select (cells are no wider than the node spacing, so
 // one step is enough unless the cell count was capped) and any further step, lane by lane, by the loop.
-template <class V>
+// kShared: the lanes are often in one cell (Mach: cells of ~0.05 against a block's spread of ~0.02),
+// then the record is broadcast instead of gathered.
+template <class V, bool kShared = false>
 LB_INLINE BracketV<V> cell_bracket(const detail::FlatGrid& g, MaskOf<V> k, V a) {
   using I = MaskOf<V>;
   const I at = k * static_cast<std::int64_t>(detail::FlatGrid::kRecord);
-  const std::array<V, 4> r0 = gather4<V>(g.rec.data(), at), r1 = gather4<V>(g.rec.data() + 4, at);
+  std::array<V, 4> r0, r1;
+  if (kShared && all_equal(at)) {
+    const double* r = g.rec.data() + lane(at, 0);
+    r0 = {splat<V>(r[0]), splat<V>(r[1]), splat<V>(r[2]), splat<V>(r[3])};
+    r1 = {splat<V>(r[4]), splat<V>(r[5]), splat<V>(r[6]), splat<V>(r[7])};
+  } else {
+    r0 = gather4<V>(g.rec.data(), at);
+    r1 = gather4<V>(g.rec.data() + 4, at);
+  }
   const I step = r1[0] <= a;                       // x_step[i + 1] <= a
   I i = std::bit_cast<I>(r1[2]) - step;            // the mask is -1 where it steps
   V x = sel(step, r0[2], r0[0]), inv_dx = sel(step, r0[3], r0[1]);
@@ -231,6 +241,16 @@ LB_INLINE BracketV<V> cell_bracket(const detail::FlatGrid& g, MaskOf<V> k, V a) 
     }
   }
   return {i, (a - x) * inv_dx};
+}
+
+// AlphaGrid::bracket for alpha in [-pi/2, pi/2] (or NaN): there the wrap and the cell clamps of
+// alpha_bracket change nothing, so they are left out (the static point's alpha_E is clamped so).
+template <class V>
+LB_INLINE BracketV<V> alpha_bracket_half(const detail::FlatGrid& g, V a) {
+  const double front = g.x.front();
+  a = sel(~(a >= front), front, a);  // NaN lands on the first node, as in alpha_bracket
+  const BracketV<V> b = cell_bracket(g, trunc_nonneg((a + math::kPi) * g.inv_h), a);
+  return {b.i, vmin(b.t, 1.0)};
 }
 
 // AlphaGrid::bracket.
@@ -256,7 +276,7 @@ LB_INLINE BracketV<V> clamped_bracket(const detail::FlatGrid& g, V v) {
   const double last_cell = static_cast<double>(g.cell.size() - 1);
   V y = (vm - front) * g.inv_h;
   y = sel(y > last_cell, last_cell, y);
-  const BracketV<V> b = cell_bracket(g, trunc_nonneg(y), vm);
+  const BracketV<V> b = cell_bracket<V, true>(g, trunc_nonneg(y), vm);
   const V t = vmin(b.t, 1.0);
   const I last = splat_i<I>(static_cast<std::int64_t>(g.x.size() - 2));
   return {(b.i & ~(lo | hi)) | (last & hi), sel(lo, 0.0, sel(hi, 1.0, t))};
@@ -514,7 +534,7 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
     const V ws3 = lag_w_inv(xs6, p.Tp() * inv_ds, es6);
 
     // The static point at alpha_E (lookup_hot: bilinear in the 4-field node records).
-    const BracketV<V> ab = alpha_bracket(*c.alpha, a_x);
+    const BracketV<V> ab = alpha_bracket_half(*c.alpha, a_x);  // |a_x| <= pi/2
     const I k00 = (row0 + ab.i) * 4, k10 = k00 + static_cast<std::int64_t>(4 * c.n_alpha);
     const V w00 = (1.0 - mb.t) * (1.0 - ab.t), w01 = (1.0 - mb.t) * ab.t, w10 = mb.t * (1.0 - ab.t), w11 = mb.t * ab.t;
     const std::array<V, 4> n00 = gather4<V>(c.hot, k00), n01 = gather4<V>(c.hot + 4, k00);
