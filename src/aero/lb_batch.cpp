@@ -128,22 +128,41 @@ LB_INLINE bool all_equal(I m) {
   for (int l = 1; l < static_cast<int>(sizeof(I) / 8); ++l) r |= lane(m, l) ^ lane(m, 0);
   return r == 0;
 }
-// std::max(a, b) = a < b ? b : a; std::min(a, b) = b < a ? b : a; std::clamp(v, lo, hi).
+// The x86 MINPD / MAXPD instructions: min_pd(x, y) = x < y ? x : y and max_pd(x, y) = x > y ? x : y,
+// lane by lane, exactly (NaN and signed-zero cases included): one instruction instead of a compare and
+// a blend.
+LB_INLINE v2d min_pd(v2d x, v2d y) { return __builtin_ia32_minpd(x, y); }
+LB_INLINE v2d max_pd(v2d x, v2d y) { return __builtin_ia32_maxpd(x, y); }
+// 4-wide: the VEX instruction by inline assembly (only ever inlined into the AVX2 kernel; the AVX
+// builtins are not available to these target-neutral helpers).
+LB_INLINE v4d min_pd(v4d x, v4d y) {
+  v4d r;
+  asm("vminpd %2, %1, %0" : "=x"(r) : "x"(x), "x"(y));
+  return r;
+}
+LB_INLINE v4d max_pd(v4d x, v4d y) {
+  v4d r;
+  asm("vmaxpd %2, %1, %0" : "=x"(r) : "x"(x), "x"(y));
+  return r;
+}
+// std::max(a, b) = a < b ? b : a = max_pd(b, a); std::min(a, b) = b < a ? b : a = min_pd(b, a);
+// std::clamp(v, lo, hi) = v < lo ? lo : (hi < v ? hi : v) = max_pd(lo, min_pd(hi, v)) for lo < hi
+// (where v < lo, min_pd(hi, v) is v itself).
 template <class V>
 LB_INLINE V vmax(V a, double b) {
-  return sel(a < b, b, a);
+  return max_pd(splat<V>(b), a);
 }
 template <class V>
 LB_INLINE V vmin(V a, double b) {
-  return sel(b < a, b, a);
+  return min_pd(splat<V>(b), a);
 }
 template <class V>
 LB_INLINE V vmin(V a, V b) {
-  return sel(b < a, b, a);
+  return min_pd(b, a);
 }
 template <class V>
 LB_INLINE V vclamp(V v, double lo, double hi) {
-  return sel(v < lo, lo, sel(hi < v, hi, v));
+  return max_pd(splat<V>(lo), min_pd(splat<V>(hi), v));
 }
 template <class V>
 LB_INLINE V vabs(V a) {  // std::abs: clears the sign bit
@@ -285,7 +304,7 @@ LB_INLINE BracketV<V> clamped_bracket(const detail::FlatGrid& g, V v) {
 // detail::exp_neg, one lane per element (the same template as lb_step's).
 template <class V>
 LB_INLINE V exp_neg_v(V x) {
-  return detail::exp_neg_any<V, MaskOf<V>, typename Lanes<V>::U>(x);
+  return detail::exp_neg_clamped<V, MaskOf<V>, typename Lanes<V>::U>(min_pd(x, splat<V>(700.0)));  // x < 700 ? x : 700
 }
 
 // detail::sin_pi_unit and detail::sin_cos, one lane per element (the same templates as lb_step's).

@@ -62,7 +62,7 @@ inline Flow flow(const LbParameters& P, const LbInput& in) noexcept {
   f.beta2 = 1.0 - f.M * f.M;
   f.beta = std::sqrt(f.beta2);
   // One division for ds = 2 V dt / c, c / V, 1 / dt and dt / T_I = dt V / (c M). M = 0 makes dt / T_I
-  // about 1e190: the impulsive lag factors are then exactly 0, as for a vanishing T_I.
+  // about 1e190: the impulsive lag factors are then e^{-700} = 1e-304 (exp_neg's floor), as good as 0.
   const double Mg = std::max(f.M, 1e-200);
   const double cVM = in.chord_m * f.V * Mg;
   const double inv = 1.0 / (cVM * in.dt_s);

@@ -168,8 +168,11 @@ TEST(AeroFastMath, BatchExpAndSinPiMatchTheLibraryToFewUlps) {
               worst_sin);
   EXPECT_LT(worst_exp, 1e-14);
   EXPECT_LT(worst_sin, 1e-14);
-  EXPECT_EQ(out[0], 0.0);
-  EXPECT_EQ(out[1], 0.0);
+  // x >= 700: e^{-700} (exp_neg's documented floor, 9.86e-305), not an overflowed reduction.
+  const double floor700 = detail::exp_neg_clamped<double, std::int64_t, std::uint64_t>(700.0);
+  EXPECT_EQ(out[0], floor700);
+  EXPECT_EQ(out[1], out[0]);
+  EXPECT_NEAR(out[0] / std::exp(-700.0), 1.0, 1e-14);
   EXPECT_EQ(one[0], 1.0);
 }
 

@@ -30,19 +30,17 @@ inline const std::array<double, 256> kExp2NegTable = [] {
   return t;
 }();
 
-// e^{-x} for x >= 0 (x >= 700 gives 0, well below any lag's resolution), for T = double or a vector
-// of doubles with I, U its signed and unsigned 64-bit integer vectors. x = (256 m + j) ln2/256 + r,
+// e^{-x} for x in [0, 700], for T = double or a vector of doubles with I, U its signed and unsigned
+// 64-bit integer vectors; callers clamp x to 700 (exp_neg: e^{-700} = 1e-304 stands for every larger x,
+// far below any lag's resolution, and NaN). x = (256 m + j) ln2/256 + r,
 // |r| <= ln2/512 (ln2/256 in two parts, kd ln2hi exact), e^{-x} = 2^-m 2^(-j/256) e^{-r}; e^{-r} by its
 // degree-4 Taylor polynomial (truncation 4e-17) in Estrin's form (8 operations, 3 levels deep); 2^-m
 // subtracted from the table value's exponent bits (exact: the product stays normal for x < 700).
 template <class T, class I, class U>
-ROTORSIM_AERO_ALWAYS_INLINE T exp_neg_any(T x) noexcept {
+ROTORSIM_AERO_ALWAYS_INLINE T exp_neg_clamped(T xc) noexcept {
   constexpr double k256Log2e = 369.32993046757462, kLn2Hi256 = 0.693147180369123816490 / 256.0,
                    kLn2Lo256 = 1.90821492927058770002e-10 / 256.0;
   constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding and subtracting rounds to an integer
-  const T zero{};
-  const auto small = x < 700.0;
-  const T xc = small ? x : zero + 700.0;
   const T shifted = xc * k256Log2e + kRound;  // the integer k = 256 m + j in the mantissa
   const T kd = shifted - kRound;
   const T r = (xc - kd * kLn2Hi256) - kd * kLn2Lo256;
@@ -58,13 +56,13 @@ ROTORSIM_AERO_ALWAYS_INLINE T exp_neg_any(T x) noexcept {
   }
   // k >= 0, so m = k >> 8 by a logical shift (AVX2 has no 64-bit arithmetic one).
   const I m = std::bit_cast<I>(std::bit_cast<U>(k) >> 8);
-  return small ? p * std::bit_cast<T>(table_bits - (m << 52)) : zero;
+  return p * std::bit_cast<T>(table_bits - (m << 52));
 }
 
-// e^{-x[i]} for a batch of the step's lag factors (x[i] >= 0).
+// e^{-x[i]} for a batch of the step's lag factors, x[i] >= 0; x >= 700 (and NaN) give e^{-700}.
 template <int N>
 inline void exp_neg(const double (&x)[N], double (&out)[N]) noexcept {
-  for (int i = 0; i < N; ++i) out[i] = exp_neg_any<double, std::int64_t, std::uint64_t>(x[i]);
+  for (int i = 0; i < N; ++i) out[i] = exp_neg_clamped<double, std::int64_t, std::uint64_t>(x[i] < 700.0 ? x[i] : 700.0);
 }
 
 // sin(pi u) for u in [0, 1]: folded onto [0, 1/2], odd Taylor series of sin to degree 19 in pi u
