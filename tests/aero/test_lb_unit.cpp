@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
+#include <utility>
 #include <type_traits>
 
 namespace rotorsim::aero {
@@ -86,6 +88,36 @@ TEST(LbStep, ReversedFlowAndVanishingSpeedGiveNoNaNAndNoJumps) {
     EXPECT_EQ(bad, 0);
     EXPECT_LT(max_jump_cl, 0.3);
   }
+}
+
+// LbModel keeps its node data and parameters on one Mach grid, the union of the table's rows and the
+// parameter points; NACA 0012's differ (rows 0, 0.1, ..., parameters at 0.035, 0.072, ...), so the model
+// must still give the table's own bilinear lookup and LbParameters::at_mach at every Mach, including
+// between the added nodes. Up to rounding: 1e-12.
+TEST(LbModel, OneMachGridForTableAndParametersReproducesBoth) {
+  const LbModel m = test::load_model("naca0012_lb.yaml");
+  double worst_table = 0.0, worst_param = 0.0;
+  int n = 0;
+  for (int j = 0; j <= 400; ++j) {
+    const double mach = -0.02 + 0.95 * j / 400.0;  // below, across and above both grids
+    const LbMachPoint want = m.parameters().at_mach(mach), got = m.parameters_at(mach);
+    for (const auto& [a, b] : {std::pair{want.cn_alpha_per_rad, got.cn_alpha_per_rad}, {want.alpha0_rad, got.alpha0_rad},
+                               {want.cn1, got.cn1}, {want.cn2, got.cn2}, {want.Tp, got.Tp}, {want.Tf, got.Tf},
+                               {want.Tv, got.Tv}, {want.Tvl, got.Tvl}, {want.eta, got.eta}, {want.K0, got.K0},
+                               {want.K1, got.K1}, {want.K2, got.K2}})
+      worst_param = std::max(worst_param, std::abs(a - b));
+    for (int i = -40; i <= 40; ++i) {
+      const double alpha = deg_to_rad(0.77 * i);
+      const StaticCoefficients t = m.table().lookup(alpha, mach);
+      const LbModel::Node nd = m.node_at(alpha, mach);
+      worst_table = std::max({worst_table, std::abs(t.cl - nd.cl), std::abs(t.cd - nd.cd), std::abs(t.cm - nd.cm)});
+      ++n;
+    }
+  }
+  std::printf("one Mach grid vs the table's lookup (%d points) max |diff| %.2e; vs at_mach %.2e (tol 1e-12)\n", n,
+              worst_table, worst_param);
+  EXPECT_LT(worst_table, 1e-12);
+  EXPECT_LT(worst_param, 1e-12);
 }
 
 TEST(LbStep, AttachedOnlySteadyNormalForceIsTheLinearClosedForm) {
