@@ -91,15 +91,16 @@ TEST(LbStep, ReversedFlowAndVanishingSpeedGiveNoNaNAndNoJumps) {
 }
 
 // LbModel keeps its node data and parameters on one Mach grid, the union of the table's rows and the
-// parameter points; NACA 0012's differ (rows 0, 0.1, ..., parameters at 0.035, 0.072, ...), so the model
-// must still give the table's own bilinear lookup and LbParameters::at_mach at every Mach, including
-// between the added nodes. Up to rounding: 1e-12.
-TEST(LbModel, OneMachGridForTableAndParametersReproducesBoth) {
-  const LbModel m = test::load_model("naca0012_lb.yaml");
+// parameter points. Where they differ it must still give the table's own bilinear lookup and
+// LbParameters::at_mach at every Mach, including between the added nodes and outside either grid (both
+// held at their ends). Up to rounding: 1e-12. Cases: NACA 0012 (rows 0, 0.1, ..., parameters at 0.035,
+// 0.072, ...), its M = 0.3 column alone (a one-point set), and a flat-plate table on 0.2..0.6 under
+// parameters on 0..0.9.
+void expect_one_mach_grid_reproduces(const LbModel& m, const char* label) {
   double worst_table = 0.0, worst_param = 0.0;
   int n = 0;
   for (int j = 0; j <= 400; ++j) {
-    const double mach = -0.02 + 0.95 * j / 400.0;  // below, across and above both grids
+    const double mach = -0.02 + 0.99 * j / 400.0;  // below, across and above both grids
     const LbMachPoint want = m.parameters().at_mach(mach), got = m.parameters_at(mach);
     for (const auto& [a, b] : {std::pair{want.cn_alpha_per_rad, got.cn_alpha_per_rad}, {want.alpha0_rad, got.alpha0_rad},
                                {want.cn1, got.cn1}, {want.cn2, got.cn2}, {want.Tp, got.Tp}, {want.Tf, got.Tf},
@@ -114,10 +115,26 @@ TEST(LbModel, OneMachGridForTableAndParametersReproducesBoth) {
       ++n;
     }
   }
-  std::printf("one Mach grid vs the table's lookup (%d points) max |diff| %.2e; vs at_mach %.2e (tol 1e-12)\n", n,
-              worst_table, worst_param);
-  EXPECT_LT(worst_table, 1e-12);
-  EXPECT_LT(worst_param, 1e-12);
+  std::printf("%s: one Mach grid vs the table's lookup (%d points) max |diff| %.2e; vs at_mach %.2e (tol 1e-12)\n",
+              label, n, worst_table, worst_param);
+  EXPECT_LT(worst_table, 1e-12) << label;
+  EXPECT_LT(worst_param, 1e-12) << label;
+}
+
+TEST(LbModel, OneMachGridForTableAndParametersReproducesBoth) {
+  expect_one_mach_grid_reproduces(test::load_model("naca0012_lb.yaml"), "NACA 0012");
+
+  AirfoilData d = load_airfoil(test::airfoil_path("naca0012_lb.yaml"));
+  const auto at = std::find_if(d.params.by_mach.begin(), d.params.by_mach.end(),
+                               [](const LbMachPoint& q) { return q.mach == 0.3; });
+  ASSERT_NE(at, d.params.by_mach.end());
+  d.params.by_mach = {*at};
+  expect_one_mach_grid_reproduces(LbModel(std::move(d.table), std::move(d.params)), "NACA 0012, M = 0.3 column only");
+
+  AirfoilData f = flat_plate_airfoil(IndicialForm::Compressible);
+  f.table = AirfoilTable::flat_plate(0.01, {0.2, 0.35, 0.6}, math::kPi / 360.0);
+  expect_one_mach_grid_reproduces(LbModel(std::move(f.table), std::move(f.params)),
+                                  "flat plate rows 0.2..0.6, parameters 0..0.9");
 }
 
 TEST(LbStep, AttachedOnlySteadyNormalForceIsTheLinearClosedForm) {
