@@ -1,5 +1,6 @@
 // Unit tests of the static aerofoil tables and of the table and parameter readers' located errors.
 #include "aero_test_util.hpp"
+#include "input_error_of.hpp"
 
 #include "rotorsim/aero/airfoil_csv.hpp"
 #include "rotorsim/config/input_error.hpp"
@@ -23,12 +24,7 @@ std::string read(const std::string& path) {
 
 // Error text of parse_airfoil_table on `text` (empty if it parsed).
 std::string table_error(const std::string& text) {
-  try {
-    parse_airfoil_table(text, "bad.csv", "bad");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return {};
+  return rotorsim::test::input_error_message([&] { parse_airfoil_table(text, "bad.csv", "bad"); });
 }
 
 // A small valid table: Mach 0 and 0.5, alpha -180, 0, 180.
@@ -143,12 +139,7 @@ TEST(AirfoilCsv, AlphaGridMustCoverTheCircleAndMatchBetweenBlocks) {
 
 // --- Leishman-Beddoes parameter files -------------------------------------------------------------
 std::string lb_error(const std::string& yaml) {
-  try {
-    parse_lb_parameters(config::ConfigNode::load_string(yaml, "bad_lb.yaml"), ".");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return {};
+  return rotorsim::test::input_error_message([&] { parse_lb_parameters(config::ConfigNode::load_string(yaml, "bad_lb.yaml"), "."); });
 }
 
 std::string lb_yaml(const std::string& form = "compressible", const std::string& a2 = "0.7",

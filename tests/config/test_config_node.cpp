@@ -4,6 +4,8 @@
 #include "rotorsim/config/config_node.hpp"
 #include "rotorsim/config/input_error.hpp"
 
+#include "input_error_of.hpp"
+
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
@@ -12,19 +14,13 @@
 #include <functional>
 #include <string>
 
-using rotorsim::InputError;
 using rotorsim::config::ConfigNode;
 using rotorsim::config::Range;
 
 namespace {
 std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    std::printf("  message: %s\n", e.what());
-    return e.what();
-  }
-  return "(no error)";
+  const std::string m = rotorsim::test::input_error_message(f);
+  return m.empty() ? "(no error)" : m;
 }
 const char* kDoc =
     "a:\n"

@@ -1,14 +1,13 @@
 // Shared helpers of the executive tests (see exec_test_support.hpp).
 #include "exec_test_support.hpp"
 
+#include "input_error_of.hpp"
 #include "rotorsim/config/executive_config.hpp"
-#include "rotorsim/config/input_error.hpp"
 #include "rotorsim/exec/input_log.hpp"
 #include "rotorsim/math/units.hpp"
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -89,14 +88,9 @@ SpringMassDemoModel spring_mass_model() {
 }
 
 std::string input_error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    std::printf("  error: %s\n", e.what());
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError";
-  return "";
+  const std::string m = rotorsim::test::input_error_message(f);
+  if (m.empty()) ADD_FAILURE() << "no InputError";
+  return m;
 }
 
 }  // namespace rotorsim::exec::test

@@ -3,6 +3,7 @@
 #include "rotorsim/exec/input_log.hpp"
 
 #include "exec_test_support.hpp"
+#include "input_error_of.hpp"
 #include "rotorsim/config/input_error.hpp"
 
 #include <gtest/gtest.h>
@@ -30,14 +31,9 @@ std::string write_log(const std::string& name, bool finish) {
 }
 
 std::string expect_error(const std::string& path) {
-  try {
-    read_input_log(path);
-  } catch (const InputError& e) {
-    std::printf("  error: %s\n", e.what());
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError for " << path;
-  return "";
+  const std::string m = rotorsim::test::input_error_message([&] { read_input_log(path); });
+  if (m.empty()) ADD_FAILURE() << "no InputError for " << path;
+  return m;
 }
 }  // namespace
 

@@ -15,7 +15,6 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-
 #include <chrono>
 #include <cmath>
 #include <mutex>
