@@ -1,6 +1,6 @@
 // rotorsim-inject: publishes a control schedule (step, doublet, 3211, sweep, hold, csv) to a running
 // `rotorsim run` over LCM, in % of travel relative to the trim read from the state channel or absolute.
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/exec/injector.hpp"
 
 #include <CLI/CLI.hpp>

@@ -7,7 +7,7 @@
 
 #include "rotorsim/aero/airfoil_library.hpp"
 #include "rotorsim/aero/leishman_beddoes.hpp"
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/units.hpp"
 
 #include <fmt/format.h>

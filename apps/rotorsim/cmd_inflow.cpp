@@ -5,7 +5,7 @@
 
 #include "rotorsim/config/aircraft_config.hpp"
 #include "rotorsim/config/inflow_config.hpp"
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/inflow/peters_he.hpp"
 #include "rotorsim/math/gauss_legendre.hpp"
 #include "rotorsim/math/interpolation.hpp"

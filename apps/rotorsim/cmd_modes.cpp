@@ -7,7 +7,7 @@
 #include "rotorsim/blade/modal_analysis.hpp"
 #include "rotorsim/config/aircraft_config.hpp"
 #include "rotorsim/config/blade_config.hpp"
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/atmosphere.hpp"
 
 #include <fmt/format.h>

@@ -5,7 +5,7 @@
 
 #include "rotorsim/config/aircraft_config.hpp"
 #include "rotorsim/config/fuselage_mesh_config.hpp"
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/panel/fuselage_flow.hpp"
 #include "rotorsim/panel/mesh.hpp"
 #include "rotorsim/panel/robin.hpp"

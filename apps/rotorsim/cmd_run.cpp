@@ -4,7 +4,7 @@
 #include "command_registry.hpp"
 
 #include "rotorsim/config/executive_config.hpp"
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/exec/run_session.hpp"
 
 #include <fmt/format.h>

@@ -1,7 +1,7 @@
 // rotorsim CLI entry point: builds the subcommands registered by cmd_*.cpp and maps errors to exit codes.
 #include "command_registry.hpp"
 
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/version.hpp"
 
 #include <algorithm>

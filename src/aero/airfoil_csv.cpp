@@ -2,7 +2,7 @@
 // NaN, fewer than two Mach rows, alpha grid not -180..180 deg or differing between Mach rows).
 #include "rotorsim/aero/airfoil_csv.hpp"
 
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/units.hpp"
 
 #include <fmt/format.h>

@@ -1,7 +1,7 @@
 // Loads config/bo105.yaml-style aircraft files into AircraftConfig, with physical-validity checks.
 #include "rotorsim/config/aircraft_config.hpp"
 
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/units.hpp"
 
 #include <fmt/format.h>

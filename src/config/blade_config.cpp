@@ -2,7 +2,7 @@
 #include "rotorsim/config/blade_config.hpp"
 
 #include "rotorsim/config/aircraft_config.hpp"
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/units.hpp"
 
 #include <fmt/format.h>

@@ -1,7 +1,7 @@
 // Strict, located YAML reading on top of yaml-cpp (see include/rotorsim/config/config_node.hpp).
 #include "rotorsim/config/config_node.hpp"
 
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>

@@ -1,7 +1,7 @@
 // Injector control schedules (see control_schedule.hpp).
 #include "rotorsim/exec/control_schedule.hpp"
 
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/units.hpp"
 
 #include <fmt/format.h>

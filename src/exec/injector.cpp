@@ -1,7 +1,7 @@
 // Control injector loop (see injector.hpp).
 #include "rotorsim/exec/injector.hpp"
 
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/exec/clock.hpp"
 #include "rotorsim/exec/lcm_bridge.hpp"
 #include "rotorsim/exec/lcm_url.hpp"

@@ -1,7 +1,7 @@
 // Recording and reading of applied-input logs (text with hex floats; lcm-logger files), see input_log.hpp.
 #include "rotorsim/exec/input_log.hpp"
 
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 
 #include <rotorsim_lcm/rotorsim_controls_t.hpp>
 #include <rotorsim_lcm/rotorsim_exec_stats_t.hpp>

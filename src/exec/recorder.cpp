@@ -1,7 +1,7 @@
 // Recorder thread: applied-input log and traj.csv writer (see recorder.hpp).
 #include "rotorsim/exec/recorder.hpp"
 
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 
 #include <fmt/format.h>
 

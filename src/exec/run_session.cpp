@@ -2,7 +2,7 @@
 #include "rotorsim/exec/run_session.hpp"
 
 #include "rotorsim/config/executive_config.hpp"
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/exec/demo_models.hpp"
 #include "rotorsim/exec/input_log.hpp"
 #include "rotorsim/exec/lcm_bridge.hpp"

@@ -3,7 +3,7 @@
 #include "rotorsim/inflow/peters_he.hpp"
 #include "rotorsim/math/gauss_legendre.hpp"
 
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/inflow/gain_matrices.hpp"
 #include "dense_kernels.hpp"
 #include "rotorsim/math/legendre.hpp"

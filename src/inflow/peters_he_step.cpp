@@ -2,7 +2,7 @@
 // of eqs 14–16 with the wake-distortion lags of eqs 17–19, and the inflow of eq. 13 at the blade elements.
 #include "rotorsim/inflow/peters_he.hpp"
 
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/legendre.hpp"
 #include "rotorsim/math/units.hpp"
 #include "dense_kernels.hpp"

@@ -1,7 +1,7 @@
 // Enumeration of the Peters–He states for a (highest harmonic, highest radial power) truncation.
 #include "rotorsim/inflow/state_set.hpp"
 
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 
 #include <algorithm>
 #include <string>

@@ -1,7 +1,7 @@
 // Mesh reading (assimp), mesh->body transform, OBJ writing and the panel-building checks (see mesh.hpp).
 #include "rotorsim/panel/mesh.hpp"
 
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>

@@ -3,7 +3,7 @@
 #include "input_error_of.hpp"
 
 #include "rotorsim/aero/airfoil_csv.hpp"
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Unit: the blade-file schema is accepted exactly as the issue writes it, and every bad input gives a
 // located InputError naming the key and what was expected.
 #include "rotorsim/config/blade_config.hpp"
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/units.hpp"
 
 #include <gtest/gtest.h>

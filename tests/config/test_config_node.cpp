@@ -2,7 +2,7 @@
 // numbers are range-checked (NaN and inf refused unless allowed); unknown keys are errors.
 #include "rotorsim/config/aircraft_config.hpp"
 #include "rotorsim/config/config_node.hpp"
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 
 #include "input_error_of.hpp"
 

@@ -1,7 +1,7 @@
 // Bad input to `rotorsim run` (RunSession): bad or unusable LCM URL, truncated replay files (ours and
 // lcm-logger's), a replay of another configuration, missing duration in fast mode; and nothing
 // recorded is lost when a run stops early or aborts on overruns (the replay reproduces it).
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/exec/run_session.hpp"
 
 #include "exec_test_support.hpp"

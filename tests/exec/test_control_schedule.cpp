@@ -1,6 +1,6 @@
 // Injector schedules against their definitions: doublet and 3211 levels and areas, the sweep's zero
 // crossings against the closed-form phase, CSV sample-and-hold (relative / absolute) and CSV errors.
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/exec/control_schedule.hpp"
 
 #include "exec_test_support.hpp"

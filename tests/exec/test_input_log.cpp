@@ -4,7 +4,7 @@
 
 #include "exec_test_support.hpp"
 #include "input_error_of.hpp"
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 
 #include <gtest/gtest.h>
 

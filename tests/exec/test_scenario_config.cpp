@@ -1,7 +1,7 @@
 // Scenario files and the executive section: frame stamping of events, relative/absolute controls,
 // and located errors for bad values (rates that do not divide the frame rate, bad URLs, bad events).
 #include "rotorsim/config/executive_config.hpp"
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/exec/lcm_url.hpp"
 #include "rotorsim/exec/scenario.hpp"
 

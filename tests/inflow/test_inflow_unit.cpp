@@ -3,7 +3,7 @@
 #include "inflow_test_support.hpp"
 
 #include "rotorsim/config/inflow_config.hpp"
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 
 #include "alloc_counter.hpp"
 

@@ -1,6 +1,6 @@
 // The `fuselage_mesh:` configuration section: values, paths relative to the file, located errors.
 #include "rotorsim/config/fuselage_mesh_config.hpp"
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Mesh reading through assimp (OBJ, STL, PLY; quads kept) and the panel-building checks: missing,
 // unsupported, empty and NaN files; degenerate faces, warped quads, open edges, inward normals.
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/panel/mesh.hpp"
 #include "rotorsim/panel/shapes.hpp"
 

@@ -1,7 +1,7 @@
 // Shared by the bad-input tests: the message of the rotorsim::InputError a call throws.
 #pragma once
 
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 
 #include <cstdio>
 #include <functional>

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "rotorsim/config/executive_config.hpp"
-#include "rotorsim/config/input_error.hpp"
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/exec/executive.hpp"
 #include "rotorsim/exec/input_latch.hpp"
 #include "rotorsim/exec/lcm_url.hpp"
