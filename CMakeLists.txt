@@ -21,20 +21,8 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 
-# The engine library: every module under src/ adds its sources to this one target.
-add_library(rotorsim SHARED)
-add_library(rotorsim::rotorsim ALIAS rotorsim)
-target_include_directories(rotorsim PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(rotorsim PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp fmt::fmt assimp::assimp lcmtypes
-          SUNDIALS::kinsol SUNDIALS::cvode SUNDIALS::nvecserial
-          SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
-rotorsim_warnings(rotorsim)
-set_target_properties(rotorsim PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
-
+# The engine: one library target per module (src/CMakeLists.txt, graph in cmake/module_graph.txt) and
+# the umbrella target rotorsim (rotorsim::rotorsim) that links them all.
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/rotorsim/version.hpp @ONLY)
 
 add_subdirectory(src)

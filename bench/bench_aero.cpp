@@ -2,6 +2,7 @@
 // attached-only and quasi-steady modes), the batched step of all elements at once (LbBatch) and the
 // static table lookup.
 #include "rotorsim/aero/airfoil_library.hpp"
+#include "rotorsim/config/lb_parameters_file.hpp"
 #include "rotorsim/aero/lb_batch.hpp"
 #include "rotorsim/aero/leishman_beddoes.hpp"
 
@@ -13,6 +14,7 @@
 namespace {
 
 using namespace rotorsim::aero;
+using rotorsim::config::load_airfoil;
 
 LbModel model(LbMode mode) {
   AirfoilData d = load_airfoil(std::string(ROTORSIM_SOURCE_DIR) + "/config/airfoils/naca23012_lb.yaml");

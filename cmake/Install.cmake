@@ -1,6 +1,11 @@
-# Installable package: find_package(rotorsim) gives rotorsim::rotorsim (headers + shared library).
+# Installable package: find_package(rotorsim) gives rotorsim::rotorsim (headers + the module libraries
+# behind one umbrella target; each module is also there as rotorsim::rotorsim_<module>).
 include(CMakePackageConfigHelpers)
-install(TARGETS rotorsim EXPORT rotorsimTargets
+set(install_targets rotorsim rotorsim_core rotorsim_math)
+foreach(module IN LISTS ROTORSIM_MODULES)
+  list(APPEND install_targets rotorsim_${module})
+endforeach()
+install(TARGETS ${install_targets} EXPORT rotorsimTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

@@ -7,6 +7,7 @@
 
 #include "rotorsim/aero/airfoil_library.hpp"
 #include "rotorsim/aero/leishman_beddoes.hpp"
+#include "rotorsim/config/lb_parameters_file.hpp"
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/units.hpp"
 
@@ -73,7 +74,7 @@ aero::AirfoilData load(const AeroOptions& o) {
   if (!std::filesystem::is_regular_file(p))
     throw InputError(fmt::format("rotorsim aero: --airfoil: expected naca0012, naca23012, flat_plate, flat_plate_jones "
                                  "or a *_lb.yaml file, got '{}' (no file {})", o.airfoil, p.string()));
-  return aero::load_airfoil(p.string());
+  return config::load_airfoil(p.string());
 }
 
 void run(const AeroOptions& o) {

@@ -4,9 +4,10 @@
 #include "python_tools.hpp"
 
 #include "rotorsim/config/aircraft_config.hpp"
+#include "rotorsim/config/fuselage_flow_build.hpp"
 #include "rotorsim/config/fuselage_mesh_config.hpp"
+#include "rotorsim/config/mesh_file.hpp"
 #include "rotorsim/core/errors.hpp"
-#include "rotorsim/panel/fuselage_flow.hpp"
 #include "rotorsim/panel/mesh.hpp"
 #include "rotorsim/panel/robin.hpp"
 #include "rotorsim/panel/rotor_plane_case.hpp"
@@ -76,7 +77,7 @@ std::FILE* open_out(const std::string& path) {
 
 std::vector<panel::Panel> load_panels(const std::string& path, const panel::MeshTransform& T, double warp) {
   int n_split = 0;
-  panel::SurfaceMesh mesh = panel::load_mesh(path, T, &n_split);
+  panel::SurfaceMesh mesh = config::load_mesh(path, T, &n_split);
   panel::MeshReport rep;
   panel::MeshCheckOptions opt;
   opt.warp_split_threshold = warp;
@@ -142,8 +143,8 @@ void run_case(const std::string& case_file, const std::string& out_dir, bool plo
   root.expect_keys({"fuselage_mesh", "rotor_plane_case"});
   const config::FuselageMeshConfig fm = config::parse_fuselage_mesh(root.child("fuselage_mesh"));
   const config::RotorPlaneCaseConfig rc = config::parse_rotor_plane_case(root.child("rotor_plane_case"));
-  const panel::RotorPlaneCase c = panel::rotor_plane_case(rc, fm);
-  const auto panels = load_panels(fm.mesh_path, panel::mesh_transform(fm), fm.warp_split_threshold);
+  const panel::RotorPlaneCase c = config::rotor_plane_case(rc, fm);
+  const auto panels = load_panels(fm.mesh_path, config::mesh_transform(fm), fm.warp_split_threshold);
   std::filesystem::create_directories(out_dir);
   const panel::RotorDiscGrid grid = panel::case_disc_grid(c);
   panel::FuselageOnset onset;
@@ -229,7 +230,7 @@ void run_aircraft(const std::string& file) {
   const config::AircraftConfig a = config::load_aircraft_config(file);
   const config::FuselageMeshConfig& c = a.fuselage_mesh;
   const auto t0 = Clock::now();
-  const panel::FuselageFlowModel m = panel::build_fuselage_flow(c, a.main_rotor);
+  const config::FuselageFlowModel m = config::build_fuselage_flow(c, a.main_rotor);
   const double t = seconds_since(t0);
   fmt::print("{}: fuselage mesh {}\n", file, c.mesh_path);
   for (const auto& line : m.mesh_report.messages()) fmt::print("{}\n", line);
@@ -257,7 +258,7 @@ void run_robin_mesh(int n_panels, double scale, const std::string& hub_at, const
     comments.push_back(fmt::format("body axes: x forward, y starboard, z down (m); the ROBIN hub estimate "
                                    "(0.696, 0, 0.322) R placed at ({}, {}, {}) m", hub.x(), hub.y(), hub.z()));
   }
-  panel::write_obj(m, out, comments);
+  config::write_obj(m, out, comments);
   fmt::print("{}: {} faces ({} x {}), {} vertices\n", out, info.n_faces, info.n_axial, info.n_around, m.vertices.size());
 }
 

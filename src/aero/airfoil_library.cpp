@@ -1,18 +1,11 @@
-// Aerofoil loading (parameter file + table) and the analytic flat plate.
+// The analytic flat plate aerofoil (the file loader of real aerofoils is config/lb_parameters_file).
 #include "rotorsim/aero/airfoil_library.hpp"
 
-#include "rotorsim/aero/airfoil_csv.hpp"
 #include "rotorsim/math/units.hpp"
 
 #include <cmath>
 
 namespace rotorsim::aero {
-
-AirfoilData load_airfoil(const std::string& lb_yaml_path) {
-  LbParameters p = load_lb_parameters(lb_yaml_path);
-  AirfoilTable t = load_airfoil_table(p.table_file, p.airfoil);
-  return {std::move(p), std::move(t)};
-}
 
 AirfoilData flat_plate_airfoil(IndicialForm form) {
   std::vector<double> mach;

@@ -1,3 +1,1 @@
-# Module 'blade': every .cpp in this directory belongs to the rotorsim library.
-file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-target_sources(rotorsim PRIVATE ${sources})
+# Module 'blade' (rotorsim_blade): modal analysis of rotating nonuniform blades (flap, lag, torsion).

@@ -1,3 +1,3 @@
-# Module 'config': every .cpp in this directory belongs to the rotorsim library.
-file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-target_sources(rotorsim PRIVATE ${sources})
+# Module 'config' (rotorsim_config): the boundary. YAML, CSV and mesh files -> the checked option structs
+# and data values of the physics modules (the only place files meet physics).
+target_link_libraries(rotorsim_config PRIVATE yaml-cpp fmt::fmt assimp::assimp)

@@ -1,6 +1,8 @@
 // Parser of the `aero:` section: resolves and loads the blade aerofoil files, reads the LB mode.
 #include "rotorsim/config/aero_config.hpp"
 
+#include "rotorsim/config/lb_parameters_file.hpp"
+
 #include <filesystem>
 
 namespace rotorsim::config {
@@ -18,7 +20,7 @@ AeroConfig parse_aero(const ConfigNode& n) {
   opt.mode = mode == "full" ? aero::LbMode::Full
                             : (mode == "attached_only" ? aero::LbMode::AttachedOnly : aero::LbMode::QuasiSteady);
   opt.shed_wake_lag = n.boolean("shed_wake_lag");
-  return AeroConfig{p.string(), aero::load_airfoil(p.string()), opt};
+  return AeroConfig{p.string(), load_airfoil(p.string()), opt};
 }
 
 }  // namespace rotorsim::config

@@ -2,7 +2,7 @@
 #include "rotorsim/config/executive_config.hpp"
 
 #include "rotorsim/config/aircraft_config.hpp"
-#include "rotorsim/exec/lcm_url.hpp"
+#include "rotorsim/config/lcm_url.hpp"
 
 #include <fmt/format.h>
 
@@ -48,7 +48,7 @@ ExecutiveConfig parse_executive(const ConfigNode& n) {
   e.stats_every_frames = frames_per_period(n, "stats_rate_Hz", e.frame_period_s);
   e.trajectory_every_frames = frames_per_period(n, "trajectory_rate_Hz", e.frame_period_s);
   e.lcm_url = n.string("lcm_url");
-  if (const std::string problem = exec::lcm_url_problem(e.lcm_url); !problem.empty() && e.lcm_url != "none")
+  if (const std::string problem = lcm_url_problem(e.lcm_url); !problem.empty() && e.lcm_url != "none")
     n.fail_at("lcm_url", "a valid LCM URL or none: " + problem);
   const ConfigNode c = n.child("channels");
   c.expect_keys({"state", "controls", "applied_controls", "blade_loads", "stats"});

@@ -1,3 +1,2 @@
-# Module 'exec': every .cpp in this directory belongs to the rotorsim library.
-file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-target_sources(rotorsim PRIVATE ${sources})
+# Module 'exec' (rotorsim_exec): fixed-step frame scheduler, clocks, LCM bridge, record and replay.
+target_link_libraries(rotorsim_exec PRIVATE fmt::fmt lcmtypes)

@@ -4,7 +4,7 @@
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/exec/clock.hpp"
 #include "rotorsim/exec/lcm_bridge.hpp"
-#include "rotorsim/exec/lcm_url.hpp"
+#include "rotorsim/config/lcm_url.hpp"
 
 #include <rotorsim_lcm/rotorsim_controls_t.hpp>
 #include <rotorsim_lcm/rotorsim_state_t.hpp>
@@ -28,7 +28,7 @@ struct StateWatch {
 }  // namespace
 
 InjectorReport run_injector(const InjectorOptions& o, const std::atomic<bool>* stop) {
-  if (const std::string p = lcm_url_problem(o.url); !p.empty())
+  if (const std::string p = config::lcm_url_problem(o.url); !p.empty())
     throw InputError(fmt::format("--lcm '{}': expected {}", o.url, p));
   if (!(o.rate_Hz > 0.0 && o.rate_Hz <= 10000.0))
     throw InputError(fmt::format("--rate-Hz: expected a rate in (0, 10000] Hz, got {:g}", o.rate_Hz));

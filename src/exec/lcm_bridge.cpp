@@ -26,7 +26,7 @@ struct LcmBridge::Handler {
 
 LcmBridge::LcmBridge(const LcmBridgeSettings& s, Executive& exec, InputLatch& latch)
     : s_(s), exec_(exec), latch_(latch) {
-  if (const std::string p = lcm_url_problem(s.url); !p.empty())
+  if (const std::string p = config::lcm_url_problem(s.url); !p.empty())
     throw InputError(fmt::format("LCM URL '{}': expected {}", s.url, p));
   lcm_ = std::make_unique<lcm::LCM>(s.url);
   if (!lcm_->good()) {

@@ -1,3 +1,1 @@
-# Module 'inflow': every .cpp in this directory belongs to the rotorsim library.
-file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-target_sources(rotorsim PRIVATE ${sources})
+# Module 'inflow' (rotorsim_inflow): Peters-He finite-state wake, wake distortion and curvature.

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace rotorsim::inflow {
@@ -52,8 +53,11 @@ void rotate_pairs(const PetersHeModel& model, const Eigen::VectorXd& cm, const E
   }
 }
 
+// The step's inputs come from the rotor's own computation (checked at the boundary before the run), so a
+// non-finite one here means the coupled model diverged: never reported as bad input.
 void require_finite(double v, const char* name) {
-  if (!std::isfinite(v)) throw InputError(std::string("inflow inputs: expected a finite ") + name + ", got " + std::to_string(v));
+  if (!std::isfinite(v))
+    throw DivergenceError(std::string("inflow step: non-finite ") + name + " (" + std::to_string(v) + ")");
 }
 
 }  // namespace
@@ -62,7 +66,7 @@ void generalized_forcing(const PetersHeModel& model, const Eigen::Ref<const Eige
                          const Eigen::Ref<const Eigen::VectorXd>& azimuth_rad, double omega_rad_s,
                          double density_kg_m3, PetersHeWorkspace& ws) {
   if (lift_N_m.rows() != model.n_elements || lift_N_m.cols() != model.n_blades || azimuth_rad.size() != model.n_blades)
-    throw InputError("inflow forcing: expected " + std::to_string(model.n_elements) + " x " +
+    throw std::invalid_argument("inflow forcing: expected " + std::to_string(model.n_elements) + " x " +
                      std::to_string(model.n_blades) + " element loads and " + std::to_string(model.n_blades) +
                      " azimuths, got " + std::to_string(lift_N_m.rows()) + " x " + std::to_string(lift_N_m.cols()) +
                      " and " + std::to_string(azimuth_rad.size()));
@@ -88,11 +92,12 @@ void generalized_forcing(const PetersHeModel& model, const Eigen::Ref<const Eige
     for (Eigen::Index q = 0; q < lift_N_m.cols(); ++q)
       for (Eigen::Index k = 0; k < lift_N_m.rows(); ++k)
         if (!std::isfinite(lift_N_m(k, q)))
-          throw InputError("inflow forcing: expected finite blade lift per unit span in N/m, got " +
-                           std::to_string(lift_N_m(k, q)) + " at blade " + std::to_string(q) + ", element " +
-                           std::to_string(k));
-    throw InputError("inflow forcing: expected finite blade azimuths, rotor speed and density, got omega = " +
-                     std::to_string(omega_rad_s) + " rad/s, density = " + std::to_string(density_kg_m3) + " kg/m^3");
+          throw DivergenceError("inflow forcing: non-finite blade lift per unit span " +
+                                std::to_string(lift_N_m(k, q)) + " N/m at blade " + std::to_string(q) +
+                                ", element " + std::to_string(k));
+    throw DivergenceError("inflow forcing: non-finite forcing from blade azimuths, rotor speed or density: omega = " +
+                          std::to_string(omega_rad_s) + " rad/s, density = " + std::to_string(density_kg_m3) +
+                          " kg/m^3");
   }
 }
 

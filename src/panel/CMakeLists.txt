@@ -1,3 +1,2 @@
-# Module 'panel': every .cpp in this directory belongs to the rotorsim library.
-file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-target_sources(rotorsim PRIVATE ${sources})
+# Module 'panel' (rotorsim_panel): source panels, Hess-Smith influence, the rotor-plane operator.
+target_link_libraries(rotorsim_panel PRIVATE fmt::fmt)

@@ -3,6 +3,7 @@
 
 #include "rotorsim/aero/airfoil_library.hpp"
 #include "rotorsim/aero/leishman_beddoes.hpp"
+#include "rotorsim/config/lb_parameters_file.hpp"
 #include "rotorsim/math/units.hpp"
 
 #include <cmath>
@@ -16,7 +17,7 @@ inline std::string airfoil_path(const std::string& file) {
 }
 
 inline LbModel load_model(const std::string& lb_file, LbOptions opt = {}) {
-  AirfoilData d = load_airfoil(airfoil_path(lb_file));
+  AirfoilData d = config::load_airfoil(airfoil_path(lb_file));
   return LbModel(std::move(d.table), std::move(d.params), opt);
 }
 

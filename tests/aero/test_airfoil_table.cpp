@@ -2,7 +2,8 @@
 #include "aero_test_util.hpp"
 #include "input_error_of.hpp"
 
-#include "rotorsim/aero/airfoil_csv.hpp"
+#include "rotorsim/config/airfoil_csv.hpp"
+#include "rotorsim/config/lb_parameters_file.hpp"
 #include "rotorsim/core/errors.hpp"
 
 #include <gtest/gtest.h>
@@ -14,6 +15,10 @@ namespace rotorsim::aero {
 namespace {
 
 using math::deg_to_rad;
+using config::load_airfoil;
+using config::load_airfoil_table;
+using config::parse_airfoil_table;
+using config::parse_lb_parameters;
 
 std::string read(const std::string& path) {
   std::ifstream f(path);

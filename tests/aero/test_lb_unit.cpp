@@ -15,6 +15,7 @@ namespace rotorsim::aero {
 namespace {
 
 using math::deg_to_rad;
+using config::load_airfoil;
 
 static_assert(std::is_trivially_copyable_v<LbState>, "the per-element state is a plain value");
 static_assert(sizeof(LbState) <= 24 * sizeof(double), "the per-element state stays small");

@@ -2,7 +2,7 @@
 // and located errors for bad values (rates that do not divide the frame rate, bad URLs, bad events).
 #include "rotorsim/config/executive_config.hpp"
 #include "rotorsim/core/errors.hpp"
-#include "rotorsim/exec/lcm_url.hpp"
+#include "rotorsim/config/lcm_url.hpp"
 #include "rotorsim/exec/scenario.hpp"
 
 #include "exec_test_support.hpp"
@@ -48,13 +48,13 @@ TEST(ExecutiveConfig, RatesMustDivideTheFrameRateAndUrlsMustParse) {
 }
 
 TEST(LcmUrl, AcceptsLcmUrlsAndExplainsBadOnes) {
-  EXPECT_EQ(lcm_url_problem("udpm://239.255.76.67:7667?ttl=0"), "");
-  EXPECT_EQ(lcm_url_problem("udpm://239.255.76.67:7668?ttl=0&recv_buf_size=4194304"), "");
-  EXPECT_EQ(lcm_url_problem("memq://"), "");
-  EXPECT_NE(lcm_url_problem("udpm://239.255.76.67:99999"), "");
-  EXPECT_NE(lcm_url_problem("udpm://239.255.76.67:7667?colour=red"), "");
-  EXPECT_NE(lcm_url_problem("http://example.org"), "");
-  EXPECT_NE(lcm_url_problem("239.255.76.67"), "");
+  EXPECT_EQ(rotorsim::config::lcm_url_problem("udpm://239.255.76.67:7667?ttl=0"), "");
+  EXPECT_EQ(rotorsim::config::lcm_url_problem("udpm://239.255.76.67:7668?ttl=0&recv_buf_size=4194304"), "");
+  EXPECT_EQ(rotorsim::config::lcm_url_problem("memq://"), "");
+  EXPECT_NE(rotorsim::config::lcm_url_problem("udpm://239.255.76.67:99999"), "");
+  EXPECT_NE(rotorsim::config::lcm_url_problem("udpm://239.255.76.67:7667?colour=red"), "");
+  EXPECT_NE(rotorsim::config::lcm_url_problem("http://example.org"), "");
+  EXPECT_NE(rotorsim::config::lcm_url_problem("239.255.76.67"), "");
 }
 
 TEST(Scenario, EventsAreStampedWithTheNearestFrameRelativeToInitialControls) {

@@ -1,5 +1,6 @@
 // Mesh reading through assimp (OBJ, STL, PLY; quads kept) and the panel-building checks: missing,
 // unsupported, empty and NaN files; degenerate faces, warped quads, open edges, inward normals.
+#include "rotorsim/config/mesh_file.hpp"
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/panel/mesh.hpp"
 #include "rotorsim/panel/shapes.hpp"
@@ -12,6 +13,8 @@
 #include <string>
 
 using namespace rotorsim::panel;
+using rotorsim::config::load_mesh;
+using rotorsim::config::write_obj;
 using Eigen::Vector3d;
 
 namespace {

@@ -1,9 +1,10 @@
 // The paper's §3.1 ROBIN rotor-plane case (config/cases/robin.yaml, both methods): wbar symmetric about
 // Y = 0 to round-off, upwash at the disc's leading edge and downwash at its trailing edge, the largest
 // ubar over the rotor head (paper §3.1 on Figs 2 and 4); and the eqs 51-53 normalisation.
+#include "rotorsim/config/fuselage_flow_build.hpp"
 #include "rotorsim/config/fuselage_mesh_config.hpp"
+#include "rotorsim/config/mesh_file.hpp"
 #include "rotorsim/panel/mesh.hpp"
-#include "rotorsim/panel/fuselage_flow.hpp"
 #include "rotorsim/panel/rotor_plane_case.hpp"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,9 @@
 #include <cstdio>
 
 using namespace rotorsim::panel;
+using rotorsim::config::load_mesh;
+using rotorsim::config::mesh_transform;
+using rotorsim::config::rotor_plane_case;
 using Eigen::Vector3d;
 
 TEST(RotorPlaneCaseNormalisation, Eqs51To53SplitThePerturbationIntoDiscTangentAndNormal) {

@@ -1,5 +1,5 @@
-// Loading an aerofoil (its Leishman-Beddoes parameter file and the static table it names) at set-up,
-// and the analytic flat plate with textbook indicial constants used by tests and studies.
+// An aerofoil as the aero module takes it (parameters + static table; config/lb_parameters_file.hpp
+// reads one from files), and the analytic flat plate with textbook indicial constants used by tests and studies.
 #pragma once
 
 #include "rotorsim/aero/airfoil_table.hpp"
@@ -13,9 +13,6 @@ struct AirfoilData {
   LbParameters params;
   AirfoilTable table;
 };
-
-// Reads `lb_yaml_path` and the table_file it names (relative to it). Errors are located InputErrors.
-AirfoilData load_airfoil(const std::string& lb_yaml_path);
 
 // Thin flat plate, potential flow with Prandtl-Glauert (AirfoilTable::flat_plate, cd0 = 0.0, Mach rows
 // 0..0.9 by 0.1, 0.25 deg grid) and C_Na = 2 pi / beta at the same rows. `form` picks the indicial

@@ -1,8 +1,6 @@
-// Leishman-Beddoes parameters of one aerofoil (constants and the set versus Mach) and their YAML
-// reader, with physical-range checks located at file:line:col: key. Values are SI/radians/semichords.
+// Leishman-Beddoes parameters of one aerofoil (constants and the set versus Mach). Values are
+// SI/radians/semichords. The YAML reader with its range checks is config/lb_parameters_file.hpp.
 #pragma once
-
-#include "rotorsim/config/config_node.hpp"
 
 #include <string>
 #include <vector>
@@ -40,9 +38,5 @@ struct LbParameters {
   // Linear in Mach between points, held outside (allocation-free).
   LbMachPoint at_mach(double mach) const noexcept;
 };
-
-// Parses the parameter document at `node` (the whole YAML file); `directory` resolves table_file.
-LbParameters parse_lb_parameters(const config::ConfigNode& node, const std::string& directory);
-LbParameters load_lb_parameters(const std::string& path);
 
 }  // namespace rotorsim::aero

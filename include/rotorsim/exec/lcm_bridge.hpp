@@ -7,7 +7,7 @@
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/exec/executive.hpp"
 #include "rotorsim/exec/input_latch.hpp"
-#include "rotorsim/exec/lcm_url.hpp"
+#include "rotorsim/config/lcm_url.hpp"
 
 #include <atomic>
 #include <cstdint>

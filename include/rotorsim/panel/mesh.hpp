@@ -1,6 +1,6 @@
-// Fuselage surface meshes: reading any format assimp knows (OBJ, STL, PLY, ...) with quads kept as
-// quads, the mesh->body transform, and the checks that turn faces into panels (degenerate faces,
-// warped quads, open edges, normal orientation). Boundary code: reads files, throws InputError.
+// Fuselage surface meshes: the polygon mesh value, the mesh->body transform, and the checks that turn
+// faces into panels (degenerate faces, warped quads, open edges, normal orientation). Files are read
+// and written by config/mesh_file.hpp.
 #pragma once
 
 #include "rotorsim/panel/panel_geometry.hpp"
@@ -30,17 +30,6 @@ struct MeshTransform {
   Eigen::Matrix3d rotation_matrix() const;
   Eigen::Vector3d apply(const Eigen::Vector3d& p_mesh) const;
 };
-
-// Reads a mesh file with assimp (RemoveComponent + JoinIdenticalVertices + ValidateDataStructure +
-// FindDegenerates, never Triangulate), merges all its meshes and node transforms, welds coincident
-// corners and applies `transform`. Polygons with more than four corners are fanned into triangles
-// (counted in `*n_polygons_split`). Throws InputError naming the file for a missing or unreadable
-// file, an unsupported format, a mesh without faces, or a non-finite coordinate.
-SurfaceMesh load_mesh(const std::string& path, const MeshTransform& transform = {},
-                      int* n_polygons_split = nullptr);
-
-// Writes OBJ (vertices and 1-based faces) with optional comment lines at the top.
-void write_obj(const SurfaceMesh& mesh, const std::string& path, const std::vector<std::string>& comments = {});
 
 struct MeshCheckOptions {
   double warp_split_threshold = 0.02;  // quads warped more than this (warp / diameter) become two triangles

@@ -1,12 +1,12 @@
 // Syntax check of LCM 1.3 URLs before LCM sees them (LCM itself only says "failed").
-#include "rotorsim/exec/lcm_url.hpp"
+#include "rotorsim/config/lcm_url.hpp"
 
 #include <fmt/format.h>
 
 #include <cstdio>
 #include <cstdlib>
 
-namespace rotorsim::exec {
+namespace rotorsim::config {
 
 std::string lcm_url_problem(const std::string& url) {
   const auto sep = url.find("://");
@@ -49,4 +49,4 @@ std::string lcm_url_problem(const std::string& url) {
   return "";
 }
 
-}  // namespace rotorsim::exec
+}  // namespace rotorsim::config

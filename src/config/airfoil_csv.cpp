@@ -1,6 +1,6 @@
 // Aerofoil table CSV reader with located errors (non-monotonic alpha or Mach, missing columns,
 // NaN, fewer than two Mach rows, alpha grid not -180..180 deg or differing between Mach rows).
-#include "rotorsim/aero/airfoil_csv.hpp"
+#include "rotorsim/config/airfoil_csv.hpp"
 
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/units.hpp"
@@ -14,7 +14,9 @@
 #include <fstream>
 #include <sstream>
 
-namespace rotorsim::aero {
+namespace rotorsim::config {
+
+using aero::AirfoilTable;
 
 namespace {
 
@@ -160,4 +162,4 @@ AirfoilTable load_airfoil_table(const std::string& path, const std::string& name
   return parse_airfoil_table(ss.str(), path, name);
 }
 
-}  // namespace rotorsim::aero
+}  // namespace rotorsim::config

@@ -3,9 +3,9 @@
 
 #include <string>
 
-namespace rotorsim::exec {
+namespace rotorsim::config {
 
 // Empty when `url` is a URL LCM 1.3 accepts, else what was expected (for an InputError message).
 std::string lcm_url_problem(const std::string& url);
 
-}  // namespace rotorsim::exec
+}  // namespace rotorsim::config

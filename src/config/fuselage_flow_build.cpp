@@ -1,9 +1,13 @@
-// Fuselage flow model assembly from configuration (see fuselage_flow.hpp).
-#include "rotorsim/panel/fuselage_flow.hpp"
+// Fuselage flow model assembly from configuration (see fuselage_flow_build.hpp).
+#include "rotorsim/config/fuselage_flow_build.hpp"
 
-namespace rotorsim::panel {
+#include "rotorsim/config/mesh_file.hpp"
 
-MeshTransform mesh_transform(const config::FuselageMeshConfig& c) {
+namespace rotorsim::config {
+
+using namespace rotorsim::panel;
+
+MeshTransform mesh_transform(const FuselageMeshConfig& c) {
   MeshTransform T;
   T.scale = c.scale;
   T.rotation_rad = c.rotation_rad;
@@ -11,7 +15,7 @@ MeshTransform mesh_transform(const config::FuselageMeshConfig& c) {
   return T;
 }
 
-RotorPlaneCase rotor_plane_case(const config::RotorPlaneCaseConfig& rc, const config::FuselageMeshConfig& fm) {
+RotorPlaneCase rotor_plane_case(const RotorPlaneCaseConfig& rc, const FuselageMeshConfig& fm) {
   RotorPlaneCase c;
   c.free_stream_m_s = rc.free_stream_m_s;
   c.fuselage_incidence_rad = rc.fuselage_incidence_rad;
@@ -24,7 +28,7 @@ RotorPlaneCase rotor_plane_case(const config::RotorPlaneCaseConfig& rc, const co
   return c;
 }
 
-FuselageFlowModel build_fuselage_flow(const config::FuselageMeshConfig& c, const config::MainRotorConfig& rotor) {
+FuselageFlowModel build_fuselage_flow(const FuselageMeshConfig& c, const MainRotorConfig& rotor) {
   SurfaceMesh mesh = load_mesh(c.mesh_path, mesh_transform(c));
   FuselageFlowModel m;
   MeshCheckOptions opt;
@@ -32,17 +36,17 @@ FuselageFlowModel build_fuselage_flow(const config::FuselageMeshConfig& c, const
   std::vector<Panel> panels = build_panels(mesh, &m.mesh_report, opt);
   m.n_panels = panels.size();
   RotorDiscGrid g;
-  g.radial_stations_m = config::fuselage_grid_radial_stations_m(c, rotor.radius_m, rotor.root_cutout_m);
+  g.radial_stations_m = fuselage_grid_radial_stations_m(c, rotor.radius_m, rotor.root_cutout_m);
   g.n_azimuth = c.n_azimuth;
   g.n_skew = c.n_skew;
   g.rotor_radius_m = rotor.radius_m;
   g.hub_position_m = rotor.hub_position_m;
   g.shaft_tilt_forward_rad = rotor.shaft_tilt_forward_rad;
-  g.counterclockwise_from_above = rotor.rotation == config::RotationDirection::CounterClockwiseFromAbove;
+  g.counterclockwise_from_above = rotor.rotation == RotationDirection::CounterClockwiseFromAbove;
   const SourceBody body(std::move(panels), parse_source_method(c.method));
   m.setup_bytes = body.memory_bytes();
   m.op = RotorPlaneOperator(body, g);
   return m;
 }
 
-}  // namespace rotorsim::panel
+}  // namespace rotorsim::config
