@@ -812,10 +812,6 @@ LbBatch::LbBatch(const LbModel& model, std::size_t n_elements)
   ctx_.f = m.f_.data();
   ctx_.rows = &m.rows_.front().cd0;
   for (const double x : segments_) segments_wide_.insert(segments_wide_.end(), 4, x);
-  ctx_.segments = segments_.data();
-  ctx_.segments_wide = segments_wide_.data();
-  ctx_.alpha = &alpha_;
-  ctx_.mach = &mach_;
   path_ = avx2_available() ? LbBatchPath::Avx2 : LbBatchPath::Portable;
 }
 
@@ -855,6 +851,12 @@ void LbBatch::step(const LbBatchInput& in, double dt_s, const LbBatchOutput& out
     }
     return;
   }
+  // The pointers into this batch's own tables are bound here, not in the constructor, so the defaulted
+  // copy and move are right: a copy steps on its own tables, never on those of an object that may be gone.
+  ctx_.segments = segments_.data();
+  ctx_.segments_wide = segments_wide_.data();
+  ctx_.alpha = &alpha_;
+  ctx_.mach = &mach_;
   if (path_ == LbBatchPath::Avx2) run_avx2(ctx_, state_.data(), n_, n_pad_, in, dt_s, out);
   else run_portable(ctx_, state_.data(), n_, n_pad_, in, dt_s, out);
 }

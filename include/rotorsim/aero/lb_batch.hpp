@@ -55,6 +55,9 @@ struct FlatGrid {
 };
 }  // namespace detail
 
+// Copy contract: a batch is a value. Copying (or moving) it gives an independent batch with the same
+// element states, its own tables and the same model; the original may then be destroyed (the model must
+// outlive every copy). Copying allocates: do it at set-up or around a trim, not inside a frame.
 class LbBatch {
  public:
   // `model` must outlive the batch (its node tables are read in place). Every element starts at the
@@ -79,7 +82,8 @@ class LbBatch {
   void set_path(LbBatchPath path);
 
   // The constant part of a step the kernel reads: model constants and pointers into the model's
-  // tables (public so the kernel, a free function of the implementation, can take it).
+  // tables (public so the kernel, a free function of the implementation, can take it). The four
+  // pointers into the batch's own tables (segments, segments_wide, alpha, mach) are set by step().
   struct Context {
     const LbModel* model;
     bool full;           // LbMode::Full, else AttachedOnly
