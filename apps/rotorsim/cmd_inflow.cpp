@@ -20,6 +20,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rotorsim::cli {
@@ -105,6 +106,15 @@ void run_inflow(const InflowOptions& o) {
   }
   if ((o.pitch_rate_deg_s != 0.0 || o.roll_rate_deg_s != 0.0) && !po.distortion.enabled)
     throw InputError("rotorsim inflow: expected --config with `inflow.wake_distortion: on` for --pitch-rate-deg-s/--roll-rate-deg-s, got wake distortion off");
+  // Numbers from the command line are checked finite here, at the boundary: a non-finite value met inside
+  // the inflow step is reported as a divergence (exit 3), not as bad input.
+  for (const auto& [option, value] :
+       {std::pair{"--mu", o.mu}, {"--lambda", o.lambda_f}, {"--ct", o.ct}, {"--cmc", o.cmc}, {"--cms", o.cms},
+        {"--wind-azimuth-deg", o.wind_azimuth_deg}, {"--pitch-rate-deg-s", o.pitch_rate_deg_s},
+        {"--roll-rate-deg-s", o.roll_rate_deg_s}, {"--duration-s", o.duration_s}, {"--dt-s", o.dt_s},
+        {"--omega-rad-s", o.omega_rad_s}})
+    if (!std::isfinite(value))
+      throw InputError(fmt::format("rotorsim inflow: {}: expected a finite number, got {}", option, value));
   if (!(o.ct > 0.0 && o.ct < 0.1)) throw InputError(fmt::format("rotorsim inflow: --ct: expected a thrust coefficient in (0, 0.1), got {}", o.ct));
 
   // 16 virtual blades: sums over blades then equal the continuous disc up to harmonic 15 (> M <= 12).

@@ -14,9 +14,11 @@ namespace rotorsim::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;   // the work itself failed (e.g. a validation did not hold)
 inline constexpr int kExitBadInput = 2;  // bad file, bad option, bad configuration
+inline constexpr int kExitDiverged = 3;  // the model diverged inside a step (a non-finite state)
 
 // `setup` adds the subcommand to `app` and sets its callback. The callback reports its exit code
-// through `set_exit_code`; errors on input throw rotorsim::InputError (caught in main, exit 2).
+// through `set_exit_code`; errors on input throw rotorsim::InputError (caught in main, exit 2); a
+// divergence inside a step throws rotorsim::DivergenceError (exit 3).
 struct Command {
   std::string name;
   int order;  // position in --help

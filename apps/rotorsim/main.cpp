@@ -40,6 +40,9 @@ int main(int argc, char** argv) {
   } catch (const rotorsim::InputError& e) {
     std::fprintf(stderr, "rotorsim: error: %s\n", e.what());
     return kExitBadInput;
+  } catch (const rotorsim::DivergenceError& e) {
+    std::fprintf(stderr, "rotorsim: diverged: %s\n", e.what());
+    return kExitDiverged;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rotorsim: failed: %s\n", e.what());
     return kExitFailure;

@@ -60,6 +60,16 @@ void RigidBodyDemo::outputs(VehicleOutputs& y) const {
                            model_.yaw_moment_N_m_per_pct * (last_u_.pedal_pct - 50.0)};
 }
 
+void RigidBodyDemo::do_save_state(std::span<double> x) const {
+  for (int i = 0; i < 12; ++i) x[i] = x_(i);
+  x[12] = last_u_.collective_pct, x[13] = last_u_.longitudinal_pct, x[14] = last_u_.lateral_pct, x[15] = last_u_.pedal_pct;
+}
+
+void RigidBodyDemo::do_restore_state(std::span<const double> x) {
+  for (int i = 0; i < 12; ++i) x_(i) = x[i];
+  last_u_ = {x[12], x[13], x[14], x[15]};
+}
+
 SpringMassDemo::SpringMassDemo(const SpringMassDemoModel& model, const SpringMassDemoState& initial)
     : model_(model), initial_(initial), x_(initial) {}
 

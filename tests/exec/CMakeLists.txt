@@ -3,7 +3,8 @@
 # timing: fast-mode time ratio and a short pacing run; soak: the 20 s realtime pacing run.
 rotorsim_gtest(exec_unit LABEL unit TIMEOUT 120
   SOURCES test_lockfree.cpp test_frame_stats.cpp test_scheduler.cpp test_input_latch.cpp test_input_log.cpp
-          test_scenario_config.cpp test_control_schedule.cpp test_lcm_memq.cpp test_zero_alloc.cpp exec_test_support.cpp
+          test_scenario_config.cpp test_control_schedule.cpp test_lcm_memq.cpp test_zero_alloc.cpp test_model_state.cpp
+          exec_test_support.cpp
   LIBS lcmtypes)
 rotorsim_gtest(exec_validation LABEL validation TIMEOUT 180
   SOURCES test_demo_models.cpp test_determinism.cpp test_bad_input.cpp exec_test_support.cpp

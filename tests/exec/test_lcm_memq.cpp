@@ -47,6 +47,9 @@ class GatedModel final : public FrameModel {
   std::atomic<bool> entered{false};
 
  private:
+  std::size_t do_state_size() const override { return inner_.state_size(); }
+  void do_save_state(std::span<double> x) const override { inner_.save_state(x); }
+  void do_restore_state(std::span<const double> x) override { inner_.restore_state(x); }
   FrameModel& inner_;
   InputLatch& latch_;
   std::int64_t expected_;

@@ -54,6 +54,10 @@ class CostModel final : public FrameModel {
   std::function<void(std::int64_t)> hook;
 
  private:
+  // State value: the step count (what outputs() reports).
+  std::size_t do_state_size() const override { return 1; }
+  void do_save_state(std::span<double> x) const override { x[0] = static_cast<double>(steps); }
+  void do_restore_state(std::span<const double> x) override { steps = static_cast<std::int64_t>(x[0]); }
   ScriptedClock& clock_;
   std::function<std::int64_t(std::int64_t)> cost_;
 };

@@ -38,6 +38,9 @@ class AllocationProbe final : public FrameModel {
   std::size_t at_from = 0, at_last = 0;
 
  private:
+  std::size_t do_state_size() const override { return inner_.state_size(); }
+  void do_save_state(std::span<double> x) const override { inner_.save_state(x); }
+  void do_restore_state(std::span<const double> x) override { inner_.restore_state(x); }
   FrameModel& inner_;
   std::int64_t from_;
   std::int64_t steps_ = 0;

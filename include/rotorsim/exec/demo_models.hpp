@@ -44,6 +44,12 @@ class RigidBodyDemo final : public FrameModel {
   const RigidBodyDemoModel& model() const { return model_; }
 
  private:
+  // State value: the 12 rigid-body states, then the last applied controls (4, % of travel; outputs
+  // report the thrust and moments they give).
+  std::size_t do_state_size() const override { return 16; }
+  void do_save_state(std::span<double> x) const override;
+  void do_restore_state(std::span<const double> x) override;
+
   RigidBodyDemoModel model_;
   RigidBodyDemoState initial_;
   RigidBodyDemoState x_;
@@ -71,6 +77,11 @@ class SpringMassDemo final : public FrameModel {
   const SpringMassDemoState& state() const { return x_; }
 
  private:
+  // State value: [x (m), x_dot (m/s)].
+  std::size_t do_state_size() const override { return 2; }
+  void do_save_state(std::span<double> x) const override { x[0] = x_(0), x[1] = x_(1); }
+  void do_restore_state(std::span<const double> x) override { x_ << x[0], x[1]; }
+
   SpringMassDemoModel model_;
   SpringMassDemoState initial_;
   SpringMassDemoState x_;

@@ -5,7 +5,10 @@
 #include "rotorsim/exec/controls.hpp"
 
 #include <array>
+#include <cstddef>
+#include <span>
 #include <string_view>
+#include <vector>
 
 namespace rotorsim::exec {
 
@@ -38,6 +41,11 @@ struct VehicleOutputs {
 // One virtual call per 2 ms frame (not per element): the executive does not know the model type.
 // Implementations keep the Model / State / Workspace split inside; step() allocates nothing and is a
 // pure function of (state, controls, time): the same sequence of calls gives bit-identical states.
+//
+// The state is also readable and settable as one flat, copyable value (as MuJoCo copies mjData): every
+// number step() and outputs() read that is not constant model data, in an order the model documents. So
+// trim, derivatives and replay can save the aircraft, perturb it, step it and put it back without the
+// executive: save, step n frames, restore, step the same n frames gives bit-identical states and outputs.
 class FrameModel {
  public:
   virtual ~FrameModel() = default;
@@ -49,6 +57,21 @@ class FrameModel {
   // Advances the state from t_s to t_s + dt_s with the controls held constant over the step.
   virtual void step(const ControlInputs& u, double t_s, double dt_s) = 0;
   virtual void outputs(VehicleOutputs& y) const = 0;
+
+  // Number of doubles in the state value.
+  std::size_t state_size() const { return do_state_size(); }
+  // Writes the state into x (x.size() == state_size(), else std::invalid_argument). Allocates nothing.
+  void save_state(std::span<double> x) const;
+  // Sets the state from x. Throws InputError (and changes nothing) when x has the wrong size or a
+  // non-finite value, naming the index: a state can come from a file (a dump, a saved trim).
+  void restore_state(std::span<const double> x);
+  // The state as a value (allocates: for analyses and tests, not for the frame path).
+  std::vector<double> state_snapshot() const;
+
+ private:
+  virtual std::size_t do_state_size() const = 0;
+  virtual void do_save_state(std::span<double> x) const = 0;           // x.size() == state_size()
+  virtual void do_restore_state(std::span<const double> x) = 0;        // checked, finite, right size
 };
 
 }  // namespace rotorsim::exec
