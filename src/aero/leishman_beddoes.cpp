@@ -151,6 +151,7 @@ LbModel::LbModel(AirfoilTable table, LbParameters params, LbOptions options)
   row_nodes.reserve(na * rows.size());
   for (std::size_t j = 0; j < rows.size(); ++j) {
     const LbMachPoint p = params_.at_mach(rows[j]);
+    const StaticCoefficients at0 = table_.lookup(p.alpha0_rad, rows[j]);
     for (std::size_t i = 0; i < na; ++i) {
       const StaticCoefficients s = table_.node(j, i);
       const double a = alpha[i];
@@ -160,21 +161,27 @@ LbModel::LbModel(AirfoilTable table, LbParameters params, LbOptions options)
       n.cm = s.cm;
       n.cn = s.cl * std::cos(a) + s.cd * std::sin(a);
       n.cc = s.cl * std::sin(a) - s.cd * std::cos(a);
-      // Kirchhoff inversion (section 2d lookup): cn = C_Na (a - a0) ((1 + sqrt f)/2)^2, clipped to
+      // Kirchhoff inversion (section 2d lookup): cn_p = C_Na (a - a0) ((1 + sqrt f)/2)^2, clipped to
       // [0, 1]; where it clips, the step's form about the static point still returns the table.
+      // cn_p = cl cos a + (cd - cd0) sin a is the normal force of the pressure field only: Kirchhoff's
+      // law describes the circulatory lift of a plate separated at f, and L-B 1989 keeps the friction
+      // drag outside it (C_D = C_N sin a - C_C cos a + C_d0), as the OpenFAST default procedure does
+      // (leishman_beddoes.md section 3) and as tools/make_airfoil_table.py builds and inverts its tables.
+      // With cd0 left in, cd0 sin a / (C_Na (a - a0)) ~ cd0 / C_Na would count as attached lift
+      // (f 0.94938 instead of the 0.94787 the NACA 0012 table was built with, 10 deg, M 0.3).
+      // n.cn itself stays the table's total normal force: the step works about the static point.
       const double lin = p.cn_alpha_per_rad * (a - p.alpha0_rad);
       if (std::abs(a) > 0.5 * kPi) {
         n.f = 0.0;
       } else if (std::abs(lin) < 1e-9) {
         n.f = 1.0;
       } else {
-        const double r = n.cn / lin;
+        const double r = (n.cn - at0.cd * std::sin(a)) / lin;
         const double u = r >= 1.0 ? 1.0 : r <= 0.25 ? 0.0 : 2.0 * std::sqrt(r) - 1.0;
         n.f = u * u;
       }
       row_nodes.push_back(n);
     }
-    const StaticCoefficients at0 = table_.lookup(p.alpha0_rad, rows[j]);
     row_derived.push_back({at0.cd, at0.cm});
   }
 

@@ -69,10 +69,17 @@ TEST(LbDynamicStall, LoopsConvergeWithStepSize) {
 
 TEST(LbDynamicStall, VortexFeedIsTheKirchhoffDeficitOfTheLaggedSeparationPoint) {
   // L-B 1989: C_N^f = C_N^C K_N and the vortex feed C_V = C_N^C (1 - K_N), K_N = ((1 + sqrt f'')/2)^2
-  // in the lagged separation point f''. The NACA 0012 table is itself a Kirchhoff curve, so the only
-  // admissible difference is the interpolation of the table; a feed taken from a blend linear in f''
-  // (C_N^C f'' + cn_fs (1 - f''), OpenFAST UAMod 1) departs from it by up to 0.055 in this loop.
+  // in the lagged separation point f''. The NACA 0012 table is itself a Kirchhoff curve in its pressure
+  // normal force cl cos a + (cd - cd0) sin a (tools/make_airfoil_table.py adds the friction drag
+  // cd0 = 0.005 at M 0.3 outside it, and src/aero inverts f from the same quantity). The step's C_N^f is
+  // written about the table's total normal force at alpha_x = alpha_E + alpha0, which also carries the
+  // friction part cd0 sin alpha_x (<= 1.7e-3 in this loop); L-B's C_V has none, so the reference below
+  // takes it off (a documented departure of the step, docs/validation/aero.md). What is left is the
+  // interpolation of the table; a feed taken from a blend linear in f'' (C_N^C f'' + cn_fs (1 - f''),
+  // OpenFAST UAMod 1) departs from it by up to 0.055 in this loop.
+  constexpr double kCd0 = 0.005;  // leishman_beddoes.md section 4, M = 0.3 (the builder's cd0)
   const LbModel m = test::load_model("naca0012_lb.yaml");
+  const double cna = m.parameters().at_mach(kMach).cn_alpha_per_rad;  // alpha0 = 0 (symmetric section)
   const double omega = 2 * kK * kSpeed / kChord, dt = 0.002;
   const long n = std::lround(kCycles * math::kTwoPi / omega / dt);
   LbInput in{deg_to_rad(10.0), deg_to_rad(10.0) * omega, kMach, kSpeed, kChord, dt};
@@ -84,12 +91,13 @@ TEST(LbDynamicStall, VortexFeedIsTheKirchhoffDeficitOfTheLaggedSeparationPoint) 
     in.pitch_rate_rad_s = deg_to_rad(10.0) * omega * std::cos(omega * t);
     const LbOutput o = lb_step(m, s, in);
     const double r = 1.0 + std::sqrt(s.f_pp);
-    const double c_v = o.cn_circulatory * (1.0 - 0.25 * r * r);
+    const double alpha_x = o.cn_circulatory / cna;  // alpha_E + alpha0, the static point of the step
+    const double c_v = o.cn_circulatory * (1.0 - 0.25 * r * r) - kCd0 * std::sin(alpha_x);
     worst = std::max(worst, std::abs(s.c_v - c_v));
     fpp_min = std::min(fpp_min, s.f_pp);
     cv_max = std::max(cv_max, s.c_v);
   }
-  std::printf("vortex feed vs C_N^C (1 - ((1 + sqrt f'')/2)^2) over %ld steps (f'' down to %.3f, C_V up to %.3f): "
+  std::printf("vortex feed vs C_N^C (1 - ((1 + sqrt f'')/2)^2) - cd0 sin alpha_x over %ld steps (f'' down to %.3f, C_V up to %.3f): "
               "max |diff| %.2e (tol 2e-3)\n", n, fpp_min, cv_max, worst);
   EXPECT_LT(fpp_min, 0.3);  // the loop reaches deep separation, where blend and Kirchhoff differ most
   EXPECT_LT(worst, 2e-3);

@@ -177,13 +177,21 @@ TEST(LbStep, WithoutTheShedWakeLagTheCirculatoryLiftFollowsAlphaAtOnce) {
 
 TEST(LbStep, SeparationPointFromTheTableIsOneWhenAttachedAndFallsThroughStall) {
   const LbModel m = test::load_model("naca0012_lb.yaml");
-  // The NACA 0012 table was built from the exponential f fit (alpha1 = 15.25 deg at M = 0.3, f = 0.7
-  // there); the Kirchhoff inversion must give it back at the nodes.
+  // The NACA 0012 table was built (tools/make_airfoil_table.py) from the exponential f fit (alpha1 =
+  // 15.25 deg, S1 = 3 deg at M = 0.3, f = 0.7 there) with cn = C_Na a ((1 + sqrt f)/2)^2 and the friction
+  // drag cd0 = 0.005 added to cd outside it; the Kirchhoff inversion of cl cos a + (cd - cd0) sin a must
+  // give f back at the nodes (10 and 15.25 deg are nodes of the 0.25 deg grid, M 0.3 a row).
+  // Tolerance 5e-6: the CSV keeps 6 decimals, so |d cn| <= 5e-7 (|cos a| + |sin a|) <= 7e-7 and
+  // |d f| = 2 sqrt(f) / sqrt(r) |d cn| / (C_Na a) <= 1.3e-6 at 10 deg (C_Na a = 1.130) and 8e-7 at
+  // 15.25 deg; 5e-6 is four times the larger bound. (With cd0 left in the inversion, f was 0.94938 at
+  // 10 deg: 1.5e-3 off.)
   const double f_exp = 1.0 - 0.3 * std::exp((10.0 - 15.25) / 3.0);
-  std::printf("f at 10 deg, M 0.3: inverted %.5f vs exponential fit %.5f; at alpha1 %.5f vs 0.7\n",
-              m.f_static(deg_to_rad(10.0), 0.3), f_exp, m.f_static(deg_to_rad(15.25), 0.3));
-  EXPECT_NEAR(m.f_static(deg_to_rad(10.0), 0.3), f_exp, 2e-3);
-  EXPECT_NEAR(m.f_static(deg_to_rad(15.25), 0.3), 0.7, 5e-3);
+  const double f10 = m.f_static(deg_to_rad(10.0), 0.3), f1525 = m.f_static(deg_to_rad(15.25), 0.3);
+  std::printf("f at 10 deg, M 0.3: inverted %.7f vs exponential fit %.7f (error %.1e); at alpha1 %.7f vs 0.7 "
+              "(error %.1e) (tol 5e-6)\n",
+              f10, f_exp, f10 - f_exp, f1525, f1525 - 0.7);
+  EXPECT_NEAR(f10, f_exp, 5e-6);
+  EXPECT_NEAR(f1525, 0.7, 5e-6);
   EXPECT_LT(m.f_static(deg_to_rad(25.0), 0.3), 0.1);
 }
 
