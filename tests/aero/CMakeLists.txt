@@ -9,3 +9,6 @@ rotorsim_gtest(aero_validation_tests LABEL validation SOURCES test_lb_indicial.c
 rotorsim_gtest(aero_known_gap_tests LABEL known_gap SOURCES test_lb_known_gap.cpp TIMEOUT 120)
 # Wall-clock ratios (label timing, serial): batch against one-element step, and against the 2 ms frame.
 rotorsim_gtest(aero_timing LABEL timing SERIAL SOURCES test_lb_timing.cpp TIMEOUT 120)
+# The shipped aerofoil data against their sources (issue 13): NACA 23012 moment law and moment stall,
+# NACA 0012 static-stall Mach trend, the Kirchhoff separation point without the friction drag.
+rotorsim_gtest(aero_data_tests LABEL validation SOURCES test_airfoil_data.cpp TIMEOUT 120)
