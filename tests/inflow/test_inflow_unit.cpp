@@ -19,20 +19,13 @@ namespace {
 using namespace rotorsim::inflow;
 using namespace rotorsim::inflow::test;
 
+// The message of the `Error` that f throws ("" if none). Bad input is an InputError; a non-finite value
+// met inside a step is a divergence (DivergenceError), never bad input.
+template <class Error = rotorsim::InputError>
 std::string message_of(const std::function<void()>& f) {
   try {
     f();
-  } catch (const rotorsim::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-// A non-finite value met inside a step is a divergence (DivergenceError), never bad input.
-std::string divergence_message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const rotorsim::DivergenceError& e) {
+  } catch (const Error& e) {
     return e.what();
   }
   return "";
@@ -66,7 +59,7 @@ TEST(InflowUnit, NonFiniteLoadsAreReportedWithTheirElement) {
   PetersHeWorkspace ws(m);
   Eigen::MatrixXd lift = Eigen::MatrixXd::Constant(10, 4, 100.0);
   lift(6, 2) = std::numeric_limits<double>::quiet_NaN();
-  const std::string msg = divergence_message_of([&] { generalized_forcing(m, lift, blade_azimuths(4, 0), kOmega, kRho, ws); });
+  const std::string msg = message_of<rotorsim::DivergenceError>([&] { generalized_forcing(m, lift, blade_azimuths(4, 0), kOmega, kRho, ws); });
   std::printf("%s\n", msg.c_str());
   EXPECT_NE(msg.find("blade 2, element 6"), std::string::npos);
 }
@@ -103,7 +96,7 @@ TEST(InflowUnit, NonFiniteFlightConditionIsRejected) {
   PetersHeWorkspace ws(m);
   PetersHeState s = make_state(m);
   InflowInputs in = condition(std::numeric_limits<double>::infinity(), 0.0);
-  EXPECT_NE(divergence_message_of([&] { advance(m, in, 0.002, s, ws); }).find("advance ratio"), std::string::npos);
+  EXPECT_NE(message_of<rotorsim::DivergenceError>([&] { advance(m, in, 0.002, s, ws); }).find("advance ratio"), std::string::npos);
 }
 
 PetersHeOptions full_options(int m, int p) {
