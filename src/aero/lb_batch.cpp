@@ -453,7 +453,6 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
   if (!all_set(fast)) mach_g = sel(fast, mach, sel(speed > 0.0, mach * (Vf / speed), 0.0));  // rare: no division else
   const V M = vmin(mach_g, kMaxMach);
   const V beta2 = 1.0 - M * M;
-  const V beta = vsqrt(beta2);
   const V Mg = vmax(M, 1e-200);
   const V cVM = chord * Vf * Mg;
   const V inv = 1.0 / (cVM * dt);
@@ -478,7 +477,7 @@ LB_INLINE void step_block(const LbBatch::Context& c, double* s, std::size_t n_pa
   const V K_q = (q - s_q) * inv_dt;
 
   // Every exponential factor known before the separation logic (see lb_step).
-  const V M2b = M * M * beta;
+  const V M2b = M * M * beta2;  // C_Na beta: the incompressible slope in k_alpha, k_q, k_mq (see lb_step)
   const V D_a = (1.0 - M) + 0.5 * p.cn_alpha_per_rad() * M2b * c.AB;
   const V D_q = (1.0 - M) + p.cn_alpha_per_rad() * M2b * c.AB;
   const V D_mq = 15.0 * (1.0 - M) + 1.5 * p.cn_alpha_per_rad() * c.A5 * c.b5 * M2b;  // k_mq = 7 / D_mq

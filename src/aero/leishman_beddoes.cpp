@@ -49,7 +49,7 @@ inline double condition_alpha(double alpha, double cutout) noexcept {
 
 
 struct Flow {  // speed-guarded conditions of one step
-  double V, M, beta2, beta, ds, c_over_V, dt_over_TI, inv_dt;
+  double V, M, beta2, ds, c_over_V, dt_over_TI, inv_dt;
 };
 inline Flow flow(const LbParameters& P, const LbInput& in) noexcept {
   Flow f;
@@ -60,7 +60,6 @@ inline Flow flow(const LbParameters& P, const LbInput& in) noexcept {
                                                      : 0.0;
   f.M = std::min(mach, kMaxMach);
   f.beta2 = 1.0 - f.M * f.M;
-  f.beta = std::sqrt(f.beta2);
   // One division for ds = 2 V dt / c, c / V, 1 / dt and dt / T_I = dt V / (c M). M = 0 makes dt / T_I
   // about 1e190: the impulsive lag factors are then e^{-700} = 1e-304 (exp_neg's floor), as good as 0.
   const double Mg = std::max(f.M, 1e-200);
@@ -305,8 +304,12 @@ LbOutput lb_step(const LbModel& m, LbState& s, const LbInput& in) noexcept {
 
   // Every exponential factor known before the separation logic, in one batch. The impulsive time
   // constants are T = 0.75 k T_I with k = 1/D, so dt/T = (dt/T_I) D/0.75 waits for no division.
+  // The slope in k_alpha, k_q, k_mq (section 2c) is the incompressible one: with C_Na = 2 pi they are
+  // Leishman's 1/[(1 - M) + pi beta M^2 (A1 b1 + A2 b2)], ... (OpenFAST: the polar's slope, not C_Na/beta).
+  // cn_alpha_per_rad is the compressible slope at M, so it enters as C_Na beta (Prandtl-Glauert):
+  // (C_Na beta) beta M^2 = C_Na beta^2 M^2.
   const double AB = P.A1 * P.b1 + P.A2 * P.b2;
-  const double M2b = M * M * fl.beta;
+  const double M2b = M * M * fl.beta2;
   const double D_a = (1.0 - M) + 0.5 * p.cn_alpha_per_rad * M2b * AB;
   const double D_q = (1.0 - M) + p.cn_alpha_per_rad * M2b * AB;
   const double D_mq = 15.0 * (1.0 - M) + 1.5 * p.cn_alpha_per_rad * P.A5 * P.b5 * M2b;  // k_mq = 7 / D_mq

@@ -133,14 +133,15 @@ TEST(LbIndicial, ImpulsivePartsStartAtThePistonTheoryValues) {
 
 TEST(LbIndicial, ImpulsivePartDecaysWithTheTimeConstantKalphaTimesChordOverSoundSpeed) {
   // Section 2c: after an alpha step C_N^I decays as exp(-t/T_a), T_a = 0.75 k_a c/a with
-  // k_a = 1/[(1 - M) + (C_Na/2) M^2 beta (A1 b1 + A2 b2)]. A chord other than 1 m and a step much
-  // shorter than T_a: a slip in how c, V and M enter dt/T_a shows as a wrong decay ratio.
+  // k_a = 1/[(1 - M) + (C_Na/2) M^2 beta (A1 b1 + A2 b2)] and C_Na = 2 pi, the note's (and Leishman's)
+  // pi beta M^2 form; the flat plate's own slope 2 pi/beta would count Prandtl-Glauert in it twice.
+  // A chord other than 1 m and a step much shorter than T_a: a slip in how c, V and M enter dt/T_a
+  // shows as a wrong decay ratio.
   const LbModel m = test::flat_plate_model(IndicialForm::Compressible, LbMode::AttachedOnly);
   const double M = 0.5, a_snd = 340.0, V = M * a_snd, c = 0.27;
-  const LbMachPoint p = m.parameters().at_mach(M);
   const LbParameters& P = m.parameters();
   const double beta = std::sqrt(1 - M * M);
-  const double k_a = 1.0 / ((1 - M) + 0.5 * p.cn_alpha_per_rad * M * M * beta * (P.A1 * P.b1 + P.A2 * P.b2));
+  const double k_a = 1.0 / ((1 - M) + math::kPi * M * M * beta * (P.A1 * P.b1 + P.A2 * P.b2));
   const double T_a = 0.75 * k_a * c / a_snd;
   const double dt = T_a / 200.0;
   LbInput in{0.0, 0.0, M, V, c, dt};
