@@ -5,7 +5,7 @@ rotorsim_gtest(aero_unit_tests LABEL unit SOURCES test_airfoil_table.cpp test_lb
 rotorsim_gtest(aero_batch_tests LABEL unit SOURCES test_lb_batch.cpp TIMEOUT 120)
 rotorsim_gtest(aero_validation_tests LABEL validation SOURCES test_lb_indicial.cpp test_lb_theodorsen.cpp
                test_lb_steady.cpp test_lb_dynamic_stall.cpp test_lb_submodels.cpp
-               test_lb_pitch_rate.cpp test_lb_theodorsen_total.cpp TIMEOUT 300)
+               test_lb_pitch_rate.cpp test_lb_theodorsen_total.cpp test_lb_regression.cpp TIMEOUT 300)
 # An acceptance criterion of issue 5 the model does not meet yet; outside tools/test (see the file header).
 rotorsim_gtest(aero_known_gap_tests LABEL known_gap SOURCES test_lb_known_gap.cpp TIMEOUT 120)
 # Wall-clock ratios (label timing, serial): batch against one-element step, and against the 2 ms frame.
