@@ -8,8 +8,6 @@ rotorsim_gtest(aero_batch_copy_tests LABEL unit SOURCES test_lb_batch_copy.cpp T
 rotorsim_gtest(aero_validation_tests LABEL validation SOURCES test_lb_indicial.cpp test_lb_theodorsen.cpp
                test_lb_steady.cpp test_lb_dynamic_stall.cpp test_lb_submodels.cpp
                test_lb_pitch_rate.cpp test_lb_theodorsen_total.cpp test_lb_regression.cpp TIMEOUT 300)
-# An acceptance criterion of issue 5 the model does not meet yet; outside tools/test (see the file header).
-rotorsim_gtest(aero_known_gap_tests LABEL known_gap SOURCES test_lb_known_gap.cpp TIMEOUT 120)
 # Wall-clock ratios (label timing, serial): batch against one-element step, and against the 2 ms frame.
 rotorsim_gtest(aero_timing LABEL timing SERIAL SOURCES test_lb_timing.cpp TIMEOUT 120)
 # The shipped aerofoil data against their sources (issue 13): NACA 23012 moment law and moment stall,

@@ -110,8 +110,9 @@ TEST(LbDynamicStall, MomentStallAndClockwiseLiftLoop) {
               l.st_cm_min);
   std::printf("loop integrals: cn d(alpha) %+.4f (clockwise > 0), cm d(alpha) %+.4f (aerodynamic damping %s)\n",
               l.loop_cn, l.loop_cm, l.loop_cm > 0 ? "negative: clockwise cm loop" : "positive: anticlockwise cm loop");
-  std::printf("cn_max dynamic %.3f at %.1f deg vs static %.3f (ratio %.3f; the >= 1.30 criterion of issue 5 is the\n"
-              "  separate known-gap test aero_known_gap_tests, label known_gap)\n",
+  // The lift overshoot is a reported figure (the >= 1.30 criterion of issue 5 was withdrawn by the rotor issue:
+  // not a sourced figure); the whole loop is pinned as a regression in test_lb_regression.cpp.
+  std::printf("cn_max dynamic %.3f at %.1f deg vs static %.3f: overshoot ratio %.3f (reported, L-B 1989 parameters)\n",
               l.cn_max, math::rad_to_deg(l.alpha_at_cn_max), l.st_cn_max, l.cn_max / l.st_cn_max);
   EXPECT_LT(l.cm_min, l.st_cm_min - 0.05);
   EXPECT_GT(l.loop_cn, 0.0);
