@@ -6,3 +6,6 @@ rotorsim_gtest(panel_unit_tests LABEL unit
 add_dependencies(panel_unit_tests rotorsim_cli)
 rotorsim_gtest(panel_validation_tests LABEL validation TIMEOUT 600
   SOURCES test_sphere.cpp test_spheroid.cpp test_robin_case.cpp)
+# Sign conventions (wake-skew side, wake downwash, body rotation) against hand computations and closed
+# forms (issue 13).
+rotorsim_gtest(panel_sign_tests LABEL validation TIMEOUT 300 SOURCES test_sign_conventions.cpp)
