@@ -161,9 +161,25 @@ TEST(RotorFrames, Eq74BladeElementFrameOrderAndSigns) {
   // Order: the sequence is not permutable; flap applied after lag (eq 74 reads right to left on the vector).
   const Eigen::Matrix3d expected = Rx(0.02) * Ry(-b) * Rz(-z) * Rx(0.03) * Rx(0.04) * Rz(-0.01) * A;
   const double e3 = max_abs(R_b_from_O(0.02, b, z, 0.03, 0.04, 0.01, A) - expected);
-  const double swapped = max_abs(Ry(-b) * Rz(-z) - Rz(-z) * Ry(-b));
-  std::printf("eq 74: flap %.1e, lag %.1e, sequence %.1e (tol 1e-15); flap/lag commutator %.2e (> 1e-4)\n", e1, e2,
-              e3, swapped);
+  std::printf("eq 74: flap %.1e, lag %.1e, sequence %.1e (tol 1e-15)\n", e1, e2, e3);
   EXPECT_LT(std::max({e1, e2, e3}), 1e-15);
-  EXPECT_GT(swapped, 1e-4);
+}
+
+TEST(RotorFrames, Eq74LagsInTheDiscPlaneFirstThenFlapsOutOfIt) {
+  // Eq 74 reads right to left on the vector: the lag rotation zeta acts first, the flap beta after it,
+  // about the lagged blade's own chordwise axis. The span axis x_b in O components, worked by hand:
+  //   lag back by zeta in the disc plane:  (cos z, -sin z, 0);
+  //   then flap up by beta out of that plane: (cos b cos z, -cos b sin z, sin b),
+  // so the span axis rises by sin(beta) whatever the lag, as the z row of eq 60, (r - eR) sin beta.
+  // The other order (flap first, then lag about z_O) would give (cos b cos z, -sin z, sin b cos z).
+  const double b = 0.35, z = 0.25;  // large enough that the second-order terms are ~1e-2
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d span = R_b_from_O(0, b, z, 0, 0, 0, I).transpose() * Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d hand(std::cos(b) * std::cos(z), -std::cos(b) * std::sin(z), std::sin(b));
+  const Eigen::Vector3d other_order(std::cos(b) * std::cos(z), -std::sin(z), std::sin(b) * std::cos(z));
+  const double e = (span - hand).norm();
+  std::printf("eq 74 span axis with flap %.2f and lag %.2f rad: (%.6f, %.6f, %.6f), hand (%.6f, %.6f, %.6f), "
+              "err %.1e (tol 1e-15); the other order would be %.3f away\n", b, z, span.x(), span.y(), span.z(),
+              hand.x(), hand.y(), hand.z(), e, (other_order - hand).norm());
+  EXPECT_LT(e, 1e-15);
 }

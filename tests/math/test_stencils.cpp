@@ -31,11 +31,29 @@ TEST(Stencils, Eq75IsExactOnQuadratics) {
   const double e = std::abs(eq75_at(w, t, dt) - exact);
   std::printf("eq 75 on 2-3t+5t^2 at t=%.2f: %.15f vs %.15f, err %.2e (tol 1e-10)\n", t, eq75_at(w, t, dt), exact, e);
   EXPECT_LT(e, 1e-10);
-  // The as-printed OCR form ends in "- w(t-3dt)/(8dt)"; it is not even exact on a constant.
-  const double garbled_on_const = (3 + 2 - 4 - 2 - 1) / (8 * dt);
-  std::printf("as-printed eq 75 on w = 1 gives %.1f (the corrected form gives 0)\n", garbled_on_const);
-  EXPECT_NE(garbled_on_const, 0.0);
   EXPECT_DOUBLE_EQ(ddt_eq75(1, 1, 1, 1, 1, dt), 0.0);
+}
+
+TEST(Stencils, Eq75CoefficientsAreTheBdf2AverageDerivedByHand) {
+  // The coefficients the code applies, read off one sample at a time (unit impulse x 8 dt), against the
+  // stencil derived by hand from DESIGN.md's reading of eq 75: the weighted mean of second-order backward
+  // differences, BDF2(t_k) = (3 w_k - 4 w_{k-1} + w_{k-2}) / (2 dt), at t + dt, t and t - dt:
+  //   1/4 BDF2(t+dt) + 1/2 BDF2(t) + 1/4 BDF2(t-dt)
+  //   = [3/8, -4/8 + 6/8, 1/8 - 8/8 + 3/8, 2/8 - 4/8, 1/8] on [w+1, w0, w-1, w-2, w-3]
+  //   = [3, 2, -4, -2, 1] / 8.
+  // The paper as printed (OCR) ends in -w(t-3dt): its last coefficient -1/8 would fail here.
+  const double dt = 0.004;
+  const double hand[5] = {3.0 / 8, 2.0 / 8, -4.0 / 8, -2.0 / 8, 1.0 / 8};
+  double worst = 0.0;
+  for (int k = 0; k < 5; ++k) {
+    double w[5] = {0, 0, 0, 0, 0};
+    w[k] = 1.0;
+    const double coefficient = ddt_eq75(w[0], w[1], w[2], w[3], w[4], dt) * dt;
+    std::printf("eq 75 coefficient of w(t%+ddt): %+.6f (hand %+.6f)\n", 1 - k, coefficient, hand[k]);
+    worst = std::max(worst, std::abs(coefficient - hand[k]));
+  }
+  std::printf("eq 75 coefficients against the hand BDF2 average: worst %.1e (round-off, tol 1e-15)\n", worst);
+  EXPECT_LT(worst, 1e-15);
 }
 
 TEST(Stencils, Eq76IsExactOnCubics) {
