@@ -222,7 +222,9 @@ StepReport advance(const PetersHeModel& model, const InflowInputs& in, double dt
   if (curved) {
     const Eigen::Vector3d p(y0, ws.inv_c.row(model.index_1c).dot(ws.a), ws.inv_s.row(0).dot(ws.b));
     const Eigen::Vector3d u = capacitance.solve(Eigen::Vector3d(curvature * p));
-    y0 -= ws.z_c.row(0).dot(u.head<2>()) + ws.z_s(0) * u(2);
+    // Woodbury: y -= [z_c, 0; 0, z_s] u. The third column (the (1,2)s sine state) has no cosine part, so
+    // only z_c reaches the (0,1) entry; z_s(0) is the sine (1,2)s entry and must not be subtracted here.
+    y0 -= ws.z_c.row(0).dot(u.head<2>());
   }
   state.lambda_m = (2.0 / std::sqrt(3.0)) * y0;
   if (rotated) {
