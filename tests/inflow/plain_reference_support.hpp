@@ -95,4 +95,28 @@ inline double lambda_m_accuracy(const plain::Forcing& f, const plain::Steady& s)
   return 1e-15 * (1.0 + lm) + plain::gamma_n(f.depth + 20) * lm * std::fmax(1.0, double(s.flow.v_t / s.flow.v));
 }
 
+
+// lambda(rbar, psi_w) of the plain steady solution `ps` and the tolerance of the library's value there:
+// gamma_N (N = forcing depth + V, X, X powers, Gamma, L y, eq. 13 sum) times the magnitude, plus the
+// sensitivity d lambda / d lambda_m (central difference of the plain chain) times the library's lambda_m accuracy.
+struct PlainInflow {
+  double value = 0, tol = 0;
+};
+inline PlainInflow plain_steady_inflow(const std::vector<plain::Mode>& set, const plain::Forcing& f,
+                                       const plain::Condition& c, const plain::Steady& ps, double rbar, double psi_w) {
+  int max_r = 0;
+  for (const plain::Mode& md : set) max_r = std::max(max_r, md.r);
+  const int n = static_cast<int>(set.size());
+  const int depth = f.depth + n + 2 * max_r + 40 + n + 3 * max_j(set) + 10;
+  const Real h = ps.flow.lambda_m * 1e-6L;
+  const plain::Steady up = plain::steady_for_lambda_m(set, f, c, ps.flow.lambda_m + h);
+  const plain::Steady dn = plain::steady_for_lambda_m(set, f, c, ps.flow.lambda_m - h);
+  const Real d = (plain::inflow(set, up.alpha, rbar, psi_w) - plain::inflow(set, dn.alpha, rbar, psi_w)) / (2 * h);
+  PlainInflow out;
+  out.value = double(plain::inflow(set, ps.alpha, rbar, psi_w));
+  out.tol = plain::gamma_n(depth) * double(plain::inflow_magnitude(set, ps.magnitude, rbar)) +
+            std::abs(double(d)) * lambda_m_accuracy(f, ps);
+  return out;
+}
+
 }  // namespace rotorsim::inflow::test

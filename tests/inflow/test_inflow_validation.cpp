@@ -1,6 +1,7 @@
 // Validation of the Peters–He inflow against the known answers of peters_he_inflow.md §9 (items 1–12
 // that need no unpublished matrices): closed forms, quadrature, momentum theory, exponentials.
 #include "inflow_test_support.hpp"
+#include "plain_reference_support.hpp"
 
 #include "rotorsim/inflow/gain_matrices.hpp"
 #include "rotorsim/math/legendre.hpp"
@@ -492,12 +493,15 @@ TEST(InflowValidation, StepIsStableAtEveryPresetAndSkewWithFrameStep) {
 
 // ---- item 10 ------------------------------------------------------------------------------------
 TEST(InflowValidation, ForwardFlightInflowAcrossTruncations) {
-  // Regression record (no published answer): steady inflow at mu = 0.2 for the five presets.
+  // Steady inflow at mu = 0.2 for the five presets. Convergence with truncation has no published answer
+  // (regression record), but each printed value is asserted against the plain second implementation
+  // (tests/inflow/plain_peters_he.hpp) to its round-off tolerance, and lambda_m is truncation-independent.
   double prev[5] = {0, 0, 0, 0, 0};
   double lm_spread = 0.0, lm0 = 0.0;
   const double rr[] = {0.3, 0.6, 0.9};
   double diffs[5] = {0, 0, 0, 0, 0};
   int idx = 0;
+  Worst plain_err;
   for (const StatePreset& p : kStatePresets) {
     const PetersHeModel m = make_peters_he_model(gauss_options(p.max_harmonic, p.max_power, 16, 24));
     PetersHeWorkspace ws(m);
@@ -507,22 +511,33 @@ TEST(InflowValidation, ForwardFlightInflowAcrossTruncations) {
     generalized_forcing(m, lift, az, kOmega, kRho, ws);
     PetersHeState s = make_state(m);
     solve_steady(m, condition(0.2, 0.01), s, ws);
+    const std::vector<plain::Mode> set = plain::modes(p.max_harmonic, p.max_power);
+    const plain::Forcing f = plain::forcing(set, rotor_of(m), lift, az, 0.0L);
+    const plain::Condition c = plain_condition(0.2, 0.01);
+    const plain::Steady ps = plain::steady(set, f, c);
     if (idx == 0) lm0 = s.lambda_m;
     lm_spread = std::fmax(lm_spread, std::abs(s.lambda_m - lm0));
-    double cur[3];
-    double d = 0.0;
+    double cur[3], ref[3];
+    double d = 0.0, worst_ratio = 0.0;
     for (int i = 0; i < 3; ++i) {
       cur[i] = inflow_at(m, s, rr[i], kPi / 2.0);
+      const PlainInflow pl = plain_steady_inflow(set, f, c, ps, rr[i], kPi / 2.0);
+      ref[i] = pl.value;
+      plain_err.add(cur[i] - pl.value, pl.tol);
+      worst_ratio = std::fmax(worst_ratio, std::abs(cur[i] - pl.value) / pl.tol);
       if (idx > 0) d = std::fmax(d, std::abs(cur[i] - prev[i]));
       prev[i] = cur[i];
     }
     diffs[idx] = d;
-    std::printf("%2d states: lambda_m = %.6f, lambda(0.3/0.6/0.9, psi=90) = %.5f %.5f %.5f, change vs previous %.2e\n",
-                p.states, s.lambda_m, cur[0], cur[1], cur[2], d);
+    std::printf("%2d states: lambda_m = %.6f, lambda(0.3/0.6/0.9, psi=90) = %.5f %.5f %.5f (plain %.5f %.5f %.5f, "
+                "err/tol %.3f), change vs previous %.2e\n",
+                p.states, s.lambda_m, cur[0], cur[1], cur[2], ref[0], ref[1], ref[2], worst_ratio, d);
     ++idx;
   }
+  plain_err.print("lambda(r, 90 deg) vs plain, 5 presets");
   std::printf("lambda_m spread across truncations = %.2e (momentum: tol 1e-14)\n", lm_spread);
   std::printf("convergence: change 62->96 = %.2e must be below change 15->33 = %.2e\n", diffs[4], diffs[1]);
+  EXPECT_LE(plain_err.ratio, 1.0);
   EXPECT_LT(lm_spread, 1e-14);
   EXPECT_LT(diffs[4], diffs[1]);
 }
