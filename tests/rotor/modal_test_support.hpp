@@ -42,6 +42,17 @@ inline QV free_response(double w, double zeta, double q0, double v0, double t) {
   return {c1 * std::exp(r1 * t) + c2 * std::exp(r2 * t), c1 * r1 * std::exp(r1 * t) + c2 * r2 * std::exp(r2 * t)};
 }
 
+// Acceleration of the underdamped free response, differentiated twice by hand (not from the equation of
+// motion): q = E (A c + B s) with E = e^{-s t}, c = cos wd t, s = sin wd t maps to q' = E (A' c + B' s),
+// A' = -s A + wd B, B' = -s B - wd A; applying the map again gives q''.
+inline double free_acceleration_underdamped(double w, double zeta, double q0, double v0, double t) {
+  const double s = zeta * w, wd = w * std::sqrt(1.0 - zeta * zeta);
+  const double A = q0, B = (v0 + s * q0) / wd;
+  const double A1 = -s * A + wd * B, B1 = -s * B - wd * A;
+  const double A2 = -s * A1 + wd * B1, B2 = -s * B1 - wd * A1;
+  return std::exp(-s * t) * (A2 * std::cos(wd * t) + B2 * std::sin(wd * t));
+}
+
 // Response to f(t) = f0 + k t (a step f0 and a ramp k) from q(0) = q0, q'(0) = v0.
 inline QV linear_forcing_response(double w, double zeta, double f0, double k, double q0, double v0, double t) {
   if (w == 0.0) return {q0 + v0 * t + f0 * t * t / 2.0 + k * t * t * t / 6.0, v0 + f0 * t + k * t * t / 2.0};
@@ -71,6 +82,13 @@ inline QV harmonic_from_rest(double w, double zeta, double F, double nu, double 
   const QV ss = harmonic_steady(w, zeta, F, nu, psi, t);
   const QV tr = free_response(w, zeta, -s0.q, -s0.v, t);
   return {ss.q + tr.q, ss.v + tr.v};
+}
+
+// Acceleration of the response from rest to F cos(nu t + psi), underdamped: steady -nu^2 q_ss plus the
+// transient's.
+inline double harmonic_from_rest_acceleration(double w, double zeta, double F, double nu, double psi, double t) {
+  const QV s0 = harmonic_steady(w, zeta, F, nu, psi, 0.0);
+  return -nu * nu * harmonic_steady(w, zeta, F, nu, psi, t).q + free_acceleration_underdamped(w, zeta, -s0.q, -s0.v, t);
 }
 
 // Prints "what: got, expected, error (tolerance)" and returns whether error <= tolerance.

@@ -19,8 +19,8 @@ using namespace rotorsim::rotor::test;
 namespace {
 
 // The forced vibration: a mode at 1.12P (first flap-like), 2 % damping, M = 7.3 kg, driven from rest by
-// Q = F1 cos(Omega t) + F4 cos(4 Omega t + 0.3). Exact q, q' are the sums of the two responses from rest
-// (test support); the exact q'' is the modal equation evaluated on them, q'' = Q/M - 2 zeta w q' - w^2 q.
+// Q = F1 cos(Omega t) + F4 cos(4 Omega t + 0.3). Exact q, q', q'' are the sums of the two responses from
+// rest (test support; q'' differentiated by hand, not taken from the equation of motion).
 constexpr double kW = 1.12 * kOmegaRotor, kZeta = 0.02, kMass = 7.3, kF1 = 40.0, kF4 = 25.0;
 double force(double t) { return kF1 * std::cos(kOmegaRotor * t) + kF4 * std::cos(4.0 * kOmegaRotor * t + 0.3); }
 struct Exact {
@@ -29,8 +29,9 @@ struct Exact {
 Exact exact(double t) {
   const QV a = harmonic_from_rest(kW, kZeta, kF1 / kMass, kOmegaRotor, 0.0, t);
   const QV b = harmonic_from_rest(kW, kZeta, kF4 / kMass, 4.0 * kOmegaRotor, 0.3, t);
-  const double q = a.q + b.q, v = a.v + b.v;
-  return {q, v, force(t) / kMass - 2.0 * kZeta * kW * v - kW * kW * q};
+  const double acc = harmonic_from_rest_acceleration(kW, kZeta, kF1 / kMass, kOmegaRotor, 0.0, t) +
+                     harmonic_from_rest_acceleration(kW, kZeta, kF4 / kMass, 4.0 * kOmegaRotor, 0.3, t);
+  return {a.q + b.q, a.v + b.v, acc};
 }
 
 struct RateErrors {
@@ -38,6 +39,9 @@ struct RateErrors {
   double stencil_v = 0, stencil_a = 0;  // eqs 75-76 at their own instant t_n - h
   double late_v = 0, late_a = 0;        // eqs 75-76 used at t_n (one frame late)
   double bound_v = 0, bound_a = 0;      // rigorous bounds of the modal-rate errors
+  // max over steps of (|dq''| - (2 sigma |dq'| + w^2 |dq|)) / max|q''|: how much of the modal acceleration
+  // error the state error does not explain (round-off only, if q'' is the modal equation at t_n)
+  double unexplained_a = 0;
 };
 
 // Runs 10 s at step h; errors over the last 9 s relative to max|exact| of each rate there.
@@ -69,6 +73,8 @@ RateErrors compare_rates(double h) {
     amax = std::max(amax, std::abs(x1.a));
     e.modal_v = std::max(e.modal_v, std::abs(s.q_dot(0, 0) - x1.v));
     e.modal_a = std::max(e.modal_a, std::abs(qdd(0, 0) - x1.a));
+    const double explained = 2.0 * kZeta * kW * std::abs(s.q_dot(0, 0) - x1.v) + kW * kW * std::abs(s.q(0, 0) - x1.q);
+    e.unexplained_a = std::max(e.unexplained_a, std::abs(qdd(0, 0) - x1.a) - explained);
     e.stencil_v = std::max(e.stencil_v, std::abs(sv(0, 0) - x0.v));
     e.stencil_a = std::max(e.stencil_a, std::abs(sa(0, 0) - x0.a));
     e.late_v = std::max(e.late_v, std::abs(sv(0, 0) - x1.v));
@@ -84,6 +90,7 @@ RateErrors compare_rates(double h) {
   e.bound_a = (2.0 * sigma * dv + kW * kW * dq) / amax;
   e.modal_v /= vmax;
   e.modal_a /= amax;
+  e.unexplained_a /= amax;
   e.stencil_v /= vmax;
   e.stencil_a /= amax;
   e.late_v /= vmax;
@@ -107,6 +114,10 @@ TEST(ElasticRates, ModalRatesAtTheStateInstantBeatTheEq75And76StencilsAt2msAndAt
     EXPECT_TRUE(report(what, e.modal_v, e.bound_v));
     std::snprintf(what, sizeof what, "h = %.2f ms: modal q'' error vs interpolation bound", h * 1e3);
     EXPECT_TRUE(report(what, e.modal_a, e.bound_a));
+    // q'' at t_n is the modal equation there: its error is that of the state (q, q') it is evaluated on,
+    // |dq''| <= 2 sigma |dq'| + w^2 |dq| (Q(t_n) exact), up to round-off of terms of size w^2 max|q| ~ max|q''|.
+    std::snprintf(what, sizeof what, "h = %.2f ms: modal q'' error not explained by the state error / max|q''|", h * 1e3);
+    EXPECT_TRUE(report(what, e.unexplained_a, 1e-12));
     // The default's reason. The kinematics at t_n need the rates at t_n: there the stencils are one frame
     // late, and the modal rates must beat them (tolerance: the stencil error itself, the claim is modal <
     // stencil).

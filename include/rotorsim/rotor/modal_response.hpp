@@ -45,7 +45,11 @@
 // Causality in the rotor frame. The end value Q(t_n + h) depends on the state at t_n + h, which the explicit
 // frame has not computed. The rotor step supplies Q(t_n) from the loads it just computed and for the end
 // either the linear extrapolation 2 Q(t_n) - Q(t_n - h) (second order) or Q(t_n) again (zero-order hold,
-// first order). That choice, not this propagator, decides the stability of the coupled aeroelastic loop.
+// first order). That choice, not this propagator, decides the stability and accuracy of the coupled loop.
+// Measured (tests/rotor/test_modal_coupling.cpp: flap aerodynamic damping c/M = gamma Omega/8, gamma = 5, fed
+// back explicitly): both are stable at 2 ms and at 20 deg; the error of the coupled root |s - s_exact|/w of a
+// 1.12P flap mode is 1.5e-2 (hold) vs 1.2e-3 (extrapolated) at 2 ms, 6.2e-2 vs 1.9e-2 at 20 deg (the hold's
+// error is mostly a frequency shift, +c h/(4M)); the extrapolation's parasitic root stays at |lambda| <= 0.13.
 #pragma once
 
 #include "rotorsim/blade/blade_modes.hpp"
