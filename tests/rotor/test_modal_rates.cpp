@@ -170,7 +170,7 @@ TEST(ElasticRates, StencilRatesReferToOneStepBeforeTheNewestSampleAndAreSecondOr
   for (int c = 0; c < 4; ++c) {
     const double order = std::log2(err[0][c] / err[1][c]);
     char what[160];
-    std::snprintf(what, sizeof what, "%s: observed order %.3f (1 ms err %.2e, 0.5 ms %.2e), expected %.0f", names[c], order,
+    std::snprintf(what, sizeof what, "%s: observed order %.3f (abs. err 1 ms %.2e, 0.5 ms %.2e), expected %.0f", names[c], order,
                   err[0][c], err[1][c], expected[c]);
     // Asymptotic orders at nu h <= 0.18: the next term changes the observed order by O((nu h)^2) ~ 0.1.
     EXPECT_TRUE(report(what, std::abs(order - expected[c]), 0.15));

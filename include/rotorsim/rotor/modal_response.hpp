@@ -21,26 +21,28 @@
 // formulas (src/rotor/modal_response.cpp), with a Taylor series of the impulse response where the closed
 // form would cancel (w h <= 1 and 2 zeta w h <= 2).
 // The zero-order hold (Q held at Q(t_n)) is the same formula with G0 + G1 in place of G0 and no G1; it is
-// not offered: for a harmonic Q at nu it lags the forcing by nu h / 2 (2.8 deg at 1.12P at 2 ms, 11 deg at 20 deg steps), the FOH has
-// no phase error at all (its interpolation kernel, the hat function, is symmetric).
+// not offered: for a harmonic Q at nu it lags the forcing by nu h / 2 (2.8 deg at 1.12P at 2 ms, 11 deg at
+// 20 deg steps), the FOH has no phase error at all (its interpolation kernel, the hat function, is symmetric).
 //
-// Why this and not the paper's fifth-order convolution integral. The paper evaluates Duhamel's integral
-// with a fifth-order quadrature. The exact FOH propagator is that integral evaluated without truncation error
-// whenever Q is piecewise linear between the frames, and in any case:
+// Why this and not the paper's fifth-order convolution integral (the paper names it in §2.4, without details).
+// The exact FOH propagator is Duhamel's integral evaluated without truncation error whenever Q is piecewise
+// linear between the frames. Where it is at least as good:
 //   - free response and stability are exact at any step: Phi is the true transition matrix, so the computed
 //     free vibration has the exact frequency and decay rate at 2 ms and at 20 deg of azimuth (7.86 ms) for
-//     every mode, also those with w h > 1 (torsion at 20 deg), where a polynomial quadrature of the kernel
-//     e^{-zeta w t} sin(w_d t) has no small parameter left;
-//   - the only step-size error is the linear interpolation of Q between samples: for a harmonic Q at nu the
-//     interpolant's fundamental is Q sinc^2(nu h / 2), an amplitude error ~(nu h)^2/12 and zero phase error
-//     (1 - sinc^2 at 2 ms: 0.07 % at 1P, 1.0 % at 4P, 4.1 % at 8P; at 20 deg: 1.0 % at 1P, 15 % at 4P, 50 % at
-//     8P, which is 2.25 samples per cycle: no scheme resolves it). A fifth-order rule
-//     needs Q at more instants than the two frame ends (past samples: an extrapolation inside an explicit
-//     frame, which rings at stall onset; or future ones, which the frame has not computed) and is more
-//     accurate only for a Q smoother than the loads themselves, whose L-B and inflow states are integrated at
-//     second order or lower over the same frame;
+//     every mode, also those with w h > 1 (the Bo105 modes reach w h = 22 at 20 deg), where a quadrature that
+//     samples the kernel e^{-zeta w t} sin(w_d t) at the frames would have no small parameter left;
+//   - it needs Q only at the two ends of the step; a fifth-order rule needs Q at more instants (past samples,
+//     i.e. an extrapolating polynomial of degree 4 or 5 inside an explicit frame, which overshoots at load
+//     jumps such as stall onset; or future ones, which the frame has not computed);
 //   - cost: 8 coefficients per mode, 8 multiply-adds per mode per step, no history of past loads (a
-//     convolution over the load history costs O(history) per step unless made recursive, which is this).
+//     convolution over the load history costs O(history) per step unless made recursive, which this is).
+// Where it is not: for a smooth Q its only step-size error, the linear interpolation of Q between samples, is
+// second order. For a harmonic Q at nu the interpolant's fundamental is Q sinc^2(nu h / 2): an amplitude error
+// ~(nu h)^2/12 and no phase error (1 - sinc^2 at 2 ms: 0.07 % at 1P, 1.0 % at 4P, 4.1 % at 8P; at 20 deg:
+// 1.0 % at 1P, 15 % at 4P, 50 % at 8P, which is 2.25 samples per cycle and beyond any scheme). A fifth-order
+// rule fed with exact samples of a smooth Q would do better on the 4P-8P forcing at 2 ms; but the element loads
+// come once per frame from L-B deficiency recursions that are themselves exact only for an input linear
+// within the step (aero/leishman_beddoes.cpp), the same assumption as this hold.
 //
 // Causality in the rotor frame. The end value Q(t_n + h) depends on the state at t_n + h, which the explicit
 // frame has not computed. The rotor step supplies Q(t_n) from the loads it just computed and for the end
@@ -122,7 +124,8 @@ struct ModalState {
 ModalState make_modal_state(const ModalResponseModel& model);
 
 // Advances every mode of every blade by model.dt_s under the FOH forcing between Q_start (at t_n) and
-// Q_end (at t_n + dt): n_modes x n_blades generalised forces (N or N m). Allocation-free.
+// Q_end (at t_n + dt): n_modes x n_blades generalised forces (N or N m). Allocation-free for a MatrixXd or a
+// contiguous block of one (any other expression would be copied into a temporary by Eigen::Ref).
 void advance_modes(const ModalResponseModel& model, const Eigen::Ref<const Eigen::MatrixXd>& Q_start,
                    const Eigen::Ref<const Eigen::MatrixXd>& Q_end, ModalState& state);
 
