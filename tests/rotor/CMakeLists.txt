@@ -6,3 +6,5 @@ rotorsim_gtest(rotor_hub_loads_tests LABEL validation SOURCES test_hub_loads.cpp
 rotorsim_gtest(rotor_modal_unit_tests LABEL unit SOURCES test_modal_unit.cpp TIMEOUT 60)
 rotorsim_gtest(rotor_modal_validation_tests LABEL validation SOURCES test_modal_response.cpp test_modal_rates.cpp test_modal_coupling.cpp
   TIMEOUT 120)
+rotorsim_gtest(rotor_kinematics_tests LABEL unit SOURCES test_kinematics_unit.cpp)
+rotorsim_gtest(rotor_kinematics_validation_tests LABEL validation SOURCES test_kinematics_second_method.cpp)
