@@ -70,8 +70,8 @@ struct ModalResponseOptions {
   // Modes retained per degree of freedom (indexed by blade::Dof), the lowest first; 0 drops the DOF.
   std::array<int, 3> modes_per_dof = {6, 6, 6};
   // Structural damping ratio zeta of every mode of a DOF (fraction of critical, >= 0), indexed by blade::Dof.
-  // The defaults are placeholders of typical hingeless-blade structural damping (about 1 % of critical),
-  // not measured Bo105 values; a blade config sets its own.
+  // The defaults are an estimate [E] of typical hingeless-blade structural damping (about 1 % of
+  // critical), not measured Bo105 values; a blade config sets its own.
   std::array<double, 3> damping_ratio = {0.01, 0.01, 0.01};
 };
 
