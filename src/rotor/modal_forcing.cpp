@@ -1,0 +1,62 @@
+// Projection of the element loads on the mode shapes (conventions in rotor/modal_forcing.hpp).
+#include "rotorsim/rotor/modal_forcing.hpp"
+
+#include "rotorsim/core/errors.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace rotorsim::rotor {
+
+namespace {
+
+const char* dof_name(std::size_t d) { return d == 0 ? "flap" : d == 1 ? "lag" : "torsion"; }
+
+}  // namespace
+
+ModalForcing::ModalForcing(std::size_t n_blades, const std::vector<double>& weight_m, const blade::ShapeTable& flap,
+                           const blade::ShapeTable& lag, const blade::ShapeTable& torsion)
+    : n_blades_(n_blades), n_elements_(weight_m.size()) {
+  if (n_blades_ == 0) throw InputError("modal forcing: expected at least one blade");
+  if (n_elements_ == 0) throw InputError("modal forcing: expected at least one station weight");
+  for (double w : weight_m)
+    if (!std::isfinite(w) || w < 0.0) throw InputError("modal forcing: station weights must be finite and >= 0");
+  const std::array<const blade::ShapeTable*, 3> tables{&flap, &lag, &torsion};
+  for (std::size_t d = 0; d < 3; ++d) {
+    const blade::ShapeTable& t = *tables[d];
+    const std::string who = std::string("modal forcing: ") + dof_name(d) + " shape table: ";
+    if (t.r_m.size() != n_elements_ || static_cast<std::size_t>(t.value.rows()) != n_elements_)
+      throw InputError(who + "expected " + std::to_string(n_elements_) + " stations (one per weight), got " +
+                       std::to_string(t.r_m.size()) + " stations and " + std::to_string(t.value.rows()) + " rows");
+    for (std::size_t j = 0; j < n_elements_; ++j)
+      if (t.r_m[j] != flap.r_m[j])
+        throw InputError(who + "station " + std::to_string(j) + " differs from the flap table's");
+    n_modes_[d] = static_cast<std::size_t>(t.value.cols());
+    offset_[d] = modes_per_blade_;
+    modes_per_blade_ += n_modes_[d];
+  }
+  weighted_shape_.resize(modes_per_blade_ * n_elements_);
+  for (std::size_t d = 0; d < 3; ++d)
+    for (std::size_t k = 0; k < n_modes_[d]; ++k)
+      for (std::size_t j = 0; j < n_elements_; ++j)
+        weighted_shape_[(offset_[d] + k) * n_elements_ + j] =
+            weight_m[j] * tables[d]->value(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(k));
+}
+
+void ModalForcing::generalised_forces(ElementVectorsIn f_A_N_m, ElementVectorsIn m_A_Nm_m, double* Q) const noexcept {
+  const std::size_t ne = n_elements_;
+  for (std::size_t i = 0; i < n_blades_; ++i) {
+    // The load of each DOF along its positive displacement (header): f_z, -f_y (lag back), m_x.
+    const double* drive[3] = {f_A_N_m.z + i * ne, f_A_N_m.y + i * ne, m_A_Nm_m.x + i * ne};
+    const double sign[3] = {1.0, -1.0, 1.0};
+    for (std::size_t d = 0; d < 3; ++d)
+      for (std::size_t k = 0; k < n_modes_[d]; ++k) {
+        const double* ws = &weighted_shape_[(offset_[d] + k) * ne];
+        double s = 0.0;
+        for (std::size_t j = 0; j < ne; ++j) s += ws[j] * drive[d][j];
+        Q[index(i, static_cast<blade::Dof>(d), k)] = sign[d] * s;
+      }
+  }
+}
+
+}  // namespace rotorsim::rotor
