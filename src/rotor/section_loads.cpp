@@ -52,7 +52,7 @@ SectionModel::SectionModel(std::size_t n_blades, const std::vector<SectionProper
 }
 
 SectionWorkspace::SectionWorkspace(std::size_t n)
-    : alpha_rad(n, 0.0), mach(n, 0.0), speed_normal_m_s(n, 0.0), sweep_rad(n, 0.0), dynamic_pressure_Pa(n, 0.0),
+    : alpha_rad(n, 0.0), mach(n, 0.0), speed_normal_m_s(n, 0.0), dynamic_pressure_Pa(n, 0.0),
       cn(n, 0.0), cc(n, 0.0), cm(n, 0.0), cl(n, 0.0), cd(n, 0.0), cn_circulatory(n, 0.0), cn_impulsive(n, 0.0),
       f_aero_b(n), m_aero_b(n), df_b(n), dm_b(n) {}
 
@@ -62,14 +62,13 @@ void section_flow(const SectionModel& model, const SectionFlowInput& in, Section
   const double inv_a = 1.0 / in.speed_of_sound_m_s;
   const double half_rho = 0.5 * in.density_kg_m3;
   for (std::size_t p = 0; p < n; ++p) {
-    const double ux = in.u_air_b_m_s.x[p], uy = in.u_air_b_m_s.y[p], uz = in.u_air_b_m_s.z[p];
+    const double uy = in.u_air_b_m_s.y[p], uz = in.u_air_b_m_s.z[p];
     // Air from ahead is u_y < 0, so -u_y is the chordwise speed from the leading edge; + 0.0 turns a
     // -0.0 into +0.0, so that a section with no normal flow has alpha = 0, not pi (no jump in L-B's history).
     ws.alpha_rad[p] = std::atan2(uz, -uy + 0.0);
     const double vn = std::sqrt(uy * uy + uz * uz);  // independence principle: the normal-to-span speed
     ws.speed_normal_m_s[p] = vn;
     ws.mach[p] = vn * inv_a;
-    ws.sweep_rad[p] = std::atan2(ux, vn);
     ws.dynamic_pressure_Pa[p] = half_rho * vn * vn;
   }
 }

@@ -92,7 +92,7 @@ TEST(RotorSectionFlow, QuasiSteadyFlatPlateLiftMatchesThinAerofoilTheoryWithAndW
                   alpha_deg, u_radial, L, L_thin, err, tol);
       EXPECT_LT(err, tol);
       EXPECT_NEAR(s.ws.alpha_rad[0], a, 1e-15);
-      EXPECT_NEAR(s.ws.sweep_rad[0], std::atan2(u_radial, Vn), 1e-15);
+      EXPECT_NEAR(flow_sweep_rad(s.ux[0], s.ws.speed_normal_m_s[0]), std::atan2(u_radial, Vn), 1e-15);
       EXPECT_EQ(s.ws.f_aero_b.x[0], 0.0) << "flat plate cd = 0: no radial drag";
     }
 }
@@ -108,9 +108,9 @@ TEST(RotorSectionFlow, YawedFlowUsesTheNormalMachAndDynamicPressure) {
   const double L_hand = 0.5 * kRho * Vn * Vn * c * 2.0 * kPi * std::sin(a) / std::sqrt(1.0 - 0.09);
   const double err = test::rel_err(L, L_hand);
   std::printf("normal Mach %.4f (want 0.3), sweep %.3f deg (want 45): L = %.4f N/m, hand %.4f, rel err %.2e (tol %.0e)\n",
-              s.ws.mach[0], math::rad_to_deg(s.ws.sweep_rad[0]), L, L_hand, err, kTableTol);
+              s.ws.mach[0], math::rad_to_deg(flow_sweep_rad(s.ux[0], s.ws.speed_normal_m_s[0])), L, L_hand, err, kTableTol);
   EXPECT_NEAR(s.ws.mach[0], 0.3, 1e-15);
-  EXPECT_NEAR(s.ws.sweep_rad[0], 0.25 * kPi, 1e-15);
+  EXPECT_NEAR(flow_sweep_rad(s.ux[0], s.ws.speed_normal_m_s[0]), 0.25 * kPi, 1e-15);
   EXPECT_NEAR(s.ws.dynamic_pressure_Pa[0], 0.5 * kRho * Vn * Vn, 1e-9);
   EXPECT_LT(err, kTableTol);
 }
@@ -127,11 +127,11 @@ TEST(RotorSectionFlow, RadialFlowGivesNoTwoDimensionalLiftAndADragAlongTheTotalV
     s.run({Eigen::Vector3d(60.0, 0.0, 0.0), Eigen::Vector3d(-60.0, -0.0, 0.0)}, kRho, a_sound);
     for (int p = 0; p < 2; ++p) {
       std::printf("pure radial flow %+.0f m/s: alpha %.3g rad, V_n %.3g, sweep %.4f rad, f_b = (%g, %g, %g), m_x %g\n",
-                  s.ux[p], s.ws.alpha_rad[p], s.ws.speed_normal_m_s[p], s.ws.sweep_rad[p], s.ws.f_aero_b.x[p],
+                  s.ux[p], s.ws.alpha_rad[p], s.ws.speed_normal_m_s[p], flow_sweep_rad(s.ux[p], s.ws.speed_normal_m_s[p]), s.ws.f_aero_b.x[p],
                   s.ws.f_aero_b.y[p], s.ws.f_aero_b.z[p], s.ws.m_aero_b.x[p]);
       EXPECT_EQ(s.ws.alpha_rad[p], 0.0);
       EXPECT_EQ(s.ws.speed_normal_m_s[p], 0.0);
-      EXPECT_NEAR(std::abs(s.ws.sweep_rad[p]), 0.5 * kPi, 1e-15);
+      EXPECT_NEAR(std::abs(flow_sweep_rad(s.ux[p], s.ws.speed_normal_m_s[p])), 0.5 * kPi, 1e-15);
       EXPECT_EQ(s.ws.f_aero_b.x[p], 0.0);
       EXPECT_EQ(s.ws.f_aero_b.y[p], 0.0);
       EXPECT_EQ(s.ws.f_aero_b.z[p], 0.0);

@@ -16,7 +16,8 @@
 //                                 [-pi/2, pi/2] for its lags, aero/leishman_beddoes.cpp condition_alpha)
 //   V_n     = sqrt(u_y^2 + u_z^2) the speed normal to the span: the 2-D aerofoil sees only this
 //   M       = V_n / a,  q_n = rho V_n^2 / 2
-//   sweep   = atan2(u_x, V_n)     the yaw angle of the flow (u_x > 0: air moving outward)
+//   sweep   = atan2(u_x, V_n)     the yaw angle of the flow (u_x > 0: air moving outward); not used by
+//                                 the loads below, so not computed on the frame path (flow_sweep_rad)
 // Yawed flow: the independence (sweep) principle of swept-wing theory: the pressure loads of a yawed
 // section depend on the normal component alone, so alpha, Mach, the dynamic pressure and the L-B time
 // scales (speed_m_s = V_n) use V_n. The radial component adds no lift; its only effect kept here is the
@@ -46,6 +47,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -113,7 +115,7 @@ struct SectionWorkspace {
   std::size_t size() const noexcept { return alpha_rad.size(); }
 
   // section_flow
-  std::vector<double> alpha_rad, mach, speed_normal_m_s, sweep_rad, dynamic_pressure_Pa;
+  std::vector<double> alpha_rad, mach, speed_normal_m_s, dynamic_pressure_Pa;
   // the L-B coefficients of the last step
   std::vector<double> cn, cc, cm, cl, cd, cn_circulatory, cn_impulsive;
   // section_aero_loads: aerodynamic force (N/m) and moment about the elastic axis (N m/m), in b
@@ -122,7 +124,12 @@ struct SectionWorkspace {
   ElementVectorStore df_b, dm_b;
 };
 
-// alpha, Mach, V_n, sweep and q_n of every section into ws.
+// The yaw (sweep) angle of the flow at a section: u_x the radial component of the air velocity relative
+// to it (u_air_b_m_s.x), v_normal its V_n (ws.speed_normal_m_s). In (-pi/2, pi/2]; pi/2 for purely
+// radial flow. For diagnostics and yawed-flow extensions (e.g. a delayed dynamic stall).
+inline double flow_sweep_rad(double u_x_m_s, double v_normal_m_s) noexcept { return std::atan2(u_x_m_s, v_normal_m_s); }
+
+// alpha, Mach, V_n and q_n of every section into ws.
 void section_flow(const SectionModel& model, const SectionFlowInput& in, SectionWorkspace& ws) noexcept;
 
 // section_flow, then ONE lb.step(dt_s) of all n elements (lb.size() == model.size()), then f_aero^b and
