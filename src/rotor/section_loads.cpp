@@ -3,6 +3,7 @@
 #include "rotorsim/rotor/section_loads.hpp"
 
 #include "rotorsim/core/errors.hpp"
+#include "rotorsim/rotor/flow_angle.hpp"
 
 #include <cassert>
 #include <cmath>
@@ -65,7 +66,8 @@ void section_flow(const SectionModel& model, const SectionFlowInput& in, Section
     const double uy = in.u_air_b_m_s.y[p], uz = in.u_air_b_m_s.z[p];
     // Air from ahead is u_y < 0, so -u_y is the chordwise speed from the leading edge; + 0.0 turns a
     // -0.0 into +0.0, so that a section with no normal flow has alpha = 0, not pi (no jump in L-B's history).
-    ws.alpha_rad[p] = std::atan2(uz, -uy + 0.0);
+    // flow_atan2: atan2 within an ulp, branch-free so that this loop vectorises.
+    ws.alpha_rad[p] = flow_atan2(uz, -uy + 0.0);
     const double vn = std::sqrt(uy * uy + uz * uz);  // independence principle: the normal-to-span speed
     ws.speed_normal_m_s[p] = vn;
     ws.mach[p] = vn * inv_a;

@@ -7,6 +7,7 @@
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/rotations.hpp"
 #include "rotorsim/math/units.hpp"
+#include "rotorsim/rotor/flow_angle.hpp"
 #include "rotorsim/rotor/modal_forcing.hpp"
 #include "rotorsim/rotor/root_loads.hpp"
 #include "rotorsim/rotor/span_quadrature.hpp"
@@ -146,8 +147,9 @@ TEST(RotorSectionStage, WholeLoadStageAllocatesNothingAndRerunsBitIdentically) {
 }
 
 // One batch call against each element stepped alone through lb_step, with the L-B inputs formed by the
-// header's definitions (alpha = atan2(u_z, -u_y), V_n = |(u_y, u_z)|, M = V_n / a) computed here the same
-// way (the same operations in the same order, so the same bits): the coefficients must agree exactly
+// header's definitions (alpha = atan2(u_z, -u_y) by flow_atan2, tested against std::atan2 on its own,
+// V_n = |(u_y, u_z)|, M = V_n / a) computed here the same way (the same operations in the same order, so
+// the same bits): the coefficients must agree exactly
 // (LbBatch is bit-identical to lb_step by its own tests), and the forces and moments, formed here from
 // lb_step's coefficients by the header's formulas, to round-off (1e-14 relative).
 TEST(RotorSectionStage, OneBatchCallMatchesElementsSteppedOneAtATimeThroughLbStep) {
@@ -162,7 +164,7 @@ TEST(RotorSectionStage, OneBatchCallMatchesElementsSteppedOneAtATimeThroughLbSte
     section_aero_loads(rotor.model, rotor.flow(), kDt, lb, ws);
     for (std::size_t p = 0; p < kN; ++p) {
       const double uxp = rotor.ux[p], uy = rotor.uy[p], uz = rotor.uz[p];
-      const double alpha = std::atan2(uz, -uy + 0.0);
+      const double alpha = flow_atan2(uz, -uy + 0.0);  // = std::atan2 within an ulp (test_flow_angle.cpp)
       const double vn = std::sqrt(uy * uy + uz * uz);
       const double mach = vn * (1.0 / kSound);
       const double c = 0.27, y_qc = 0.02;
