@@ -8,8 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace rotorsim::rotor {
 namespace {
@@ -201,6 +203,50 @@ TEST(RotorSectionFlow, ReversedFlowGivesAlphaNearPiAndDragTowardsTheLeadingEdge)
       }
     }
   }
+}
+
+// Reversed flow is passed through, not around: the air's direction swept slowly through the trailing
+// edge (alpha from +170 deg through +-180 to -170 deg, wrapping at pi) in full L-B: the loads step by
+// about the same amount at the wrap as anywhere else on the sweep (the table is periodic and L-B's lags
+// see alpha reflected onto [-pi/2, pi/2], continuous through pi). Criterion: the largest step of the
+// force over the three steps around the wrap is below 2x the median step of the sweep (a jump to the
+// other branch would be a force change of order q c, ~100x the median step).
+TEST(RotorSectionFlow, ReversedFlowThroughPlusMinus180DegIsContinuousInFullLeishmanBeddoes) {
+  const aero::LbModel m = test::naca0012_model(aero::LbMode::Full);
+  const double c = 0.27, a_sound = 340.0, V = 50.0, dt = 0.002;
+  OneStep s(m, plain_section(c), 1);
+  const double phi0 = deg_to_rad(10.0);  // air direction measured from +y_b: alpha = pi - phi
+  s.run({Eigen::Vector3d(0.0, V * std::cos(phi0), V * std::sin(phi0))}, kRho, a_sound, dt);
+  const int n = 400;
+  std::vector<double> step(n, 0.0);
+  std::vector<double> alpha(n, 0.0);
+  double fy_prev = s.ws.f_aero_b.y[0], fz_prev = s.ws.f_aero_b.z[0];
+  for (int k = 0; k < n; ++k) {
+    const double phi = phi0 - deg_to_rad(20.0) * (k + 1) / n;  // 10 deg .. -10 deg
+    const double uy = V * std::cos(phi), uz = V * std::sin(phi), q = 0.0;
+    const double ux = 0.0;
+    const SectionFlowInput in{{&ux, &uy, &uz}, &q, kRho, a_sound};
+    section_aero_loads(s.model, in, dt, s.lb, s.ws);
+    step[static_cast<std::size_t>(k)] = std::hypot(s.ws.f_aero_b.y[0] - fy_prev, s.ws.f_aero_b.z[0] - fz_prev);
+    alpha[static_cast<std::size_t>(k)] = s.ws.alpha_rad[0];
+    fy_prev = s.ws.f_aero_b.y[0];
+    fz_prev = s.ws.f_aero_b.z[0];
+  }
+  int wrap = -1;
+  for (int k = 1; k < n; ++k)
+    if (alpha[static_cast<std::size_t>(k - 1)] > 0.0 && alpha[static_cast<std::size_t>(k)] < 0.0) wrap = k;
+  ASSERT_GT(wrap, 1);
+  std::vector<double> sorted = step;
+  std::sort(sorted.begin(), sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  const double at_wrap = std::max({step[static_cast<std::size_t>(wrap - 1)], step[static_cast<std::size_t>(wrap)],
+                                   step[static_cast<std::size_t>(wrap + 1)]});
+  std::printf("air direction swept 20 deg through the trailing edge in %d steps: alpha %.3f -> %.3f deg at the wrap; "
+              "largest force step there %.4f N/m, median step %.4f N/m, ratio %.2f (tol 2); q c = %.1f N/m\n",
+              n, math::rad_to_deg(alpha[static_cast<std::size_t>(wrap - 1)]),
+              math::rad_to_deg(alpha[static_cast<std::size_t>(wrap)]), at_wrap, median, at_wrap / median,
+              0.5 * kRho * V * V * c);
+  EXPECT_LT(at_wrap, 2.0 * median);
 }
 
 // Moment per unit span about the elastic axis: quarter-chord moment q c^2 cm plus the c/4 force's arm
