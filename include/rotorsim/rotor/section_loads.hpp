@@ -10,7 +10,7 @@
 //
 // Flow conditions, from u = the velocity of the AIR relative to the section in b (the caller forms it:
 // wind + Peters-He inflow + fuselage-induced velocity - element velocity, all resolved in b):
-//   alpha   = atan2(u_z, -u_y)   air from ahead (u_y < 0) and from below (u_z > 0): alpha > 0;
+//   alpha   = atan2(u_z, -u_y)   (rotor/flow_angle.hpp) air from ahead (u_y < 0) and from below (u_z > 0): alpha > 0;
 //                                 air from the trailing edge (u_y > 0): |alpha| near pi (reversed flow;
 //                                 the aerofoil tables cover -pi..pi and L-B reflects alpha onto
 //                                 [-pi/2, pi/2] for its lags, aero/leishman_beddoes.cpp condition_alpha)
@@ -35,7 +35,7 @@
 //   m_aero^b = ( q_n c^2 cm, 0, 0 ) + r_qc x f_aero^b,  r_qc = (0, y_qc, 0), y_qc the quarter chord's
 // distance ahead of the elastic axis (option moment_about_elastic_axis; off: the moment about c/4).
 //
-// D'Alembert (eqs 77-78, per unit span, in b; the [T_i^b]^-1 to O is the caller's, or rotate_to_A):
+// D'Alembert (eqs 77-78, per unit span, in b; the [T_i^b]^-1 to O is the caller's, or rotate_b_to_A):
 //   df^b = f_aero^b - m' a_p^b
 //   dm^b = m_aero^b - I_p' (theta_ddot, 0, 0) - m' (r_off x a_p^b),  r_off = (0, Y_offset, 0)
 // m' = rho A (kg/m), I_p' = rho I_p (kg m^2/m), a_p^b the absolute acceleration of the elastic-axis point
