@@ -25,13 +25,15 @@ inline aero::LbModel naca0012_model(aero::LbMode mode, bool shed_wake_lag = true
   return aero::LbModel(std::move(d.table), std::move(d.params), aero::LbOptions{mode, shed_wake_lag});
 }
 
-// n sections (one blade) with the same properties, each with its own air velocity in b.
+// n sections (n_blades blades of n / n_blades elements) with the same properties, each with its own
+// air velocity in b.
 struct OneStep {
   SectionModel model;
   SectionWorkspace ws;
   aero::LbBatch lb;
-  OneStep(const aero::LbModel& m, const SectionProperties& props, std::size_t n, SectionLoadOptions opt = {})
-      : model(1, std::vector<SectionProperties>(n, props), opt), ws(n), lb(m, n) {}
+  OneStep(const aero::LbModel& m, const SectionProperties& props, std::size_t n, SectionLoadOptions opt = {},
+          std::size_t n_blades = 1)
+      : model(n_blades, std::vector<SectionProperties>(n / n_blades, props), opt), ws(n), lb(m, n) {}
 
   // One stage step from the steady L-B state at the same flow (so quasi-steady and steady unsteady
   // runs agree); u_b[p] is the air velocity relative to section p in b.
