@@ -1,6 +1,7 @@
 // Validation of the modal forcing (rotor/modal_forcing.hpp) and the blade-root loads (rotor/root_loads.hpp,
 // eq 80): uniform loads on known shapes against their integrals, the sign conventions of flap, lag and
 // torsion, and the root moment of a uniform load.
+#include "rotorsim/blade/modal_analysis.hpp"
 #include "rotorsim/rotor/modal_forcing.hpp"
 #include "rotorsim/rotor/root_loads.hpp"
 #include "rotorsim/rotor/section_loads.hpp"
@@ -11,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -125,6 +127,61 @@ TEST(RotorModalForcing, NormalForceOnAPitchedSectionDrivesFlapByCosineAndLagBack
   EXPECT_NEAR(Q[mf.index(0, Dof::Flap, 0)], QF, 1e-12 * std::abs(QF));
   EXPECT_NEAR(Q[mf.index(0, Dof::Lag, 0)], QL, 1e-12 * std::abs(QL));
   EXPECT_NEAR(Q[mf.index(0, Dof::Torsion, 0)], QT, 1e-12 * std::abs(QT));
+}
+
+// The real modes of the blade module: a uniform rotating blade (e = 0.3 m, L = 4.6 m, 8 kg/m, EI 2e5 N m^2,
+// GJ 1e4, 44.4 rad/s), 6 modes per DOF sampled once with ModeSet::sample(stations) at 16 Gauss stations, a
+// uniform lift w, drag d aft and moment mu. Second route: the integral of each shape by 64-point Gauss
+// through the scalar sampler ModeSet::sample(k, r). Tolerance 1e-12 of the load x span: both Gauss rules
+// integrate the smooth assumed-function shapes to round-off (about 1e-15 measured). Tip-unity shapes: the first
+// mode of each DOF is positive along the span, so lift up, drag aft and a nose-up moment drive it positive.
+TEST(RotorModalForcing, BladeModuleModesSampledAtTheStationsGiveTheIntegralsOfTheirShapes) {
+  blade::BladeDescription b;
+  b.radius_m = kTip;
+  b.root_offset_m = kRoot;
+  b.omega_rad_s = 44.4;
+  b.stations.r_m = {kRoot, kTip};
+  b.stations.mass_kg_per_m = {8.0, 8.0};
+  b.stations.flap_EI_N_m2 = {2e5, 2e5};
+  b.stations.lag_EI_N_m2 = {2e5, 2e5};
+  b.stations.torsion_GJ_N_m2 = {1e4, 1e4};
+  b.stations.polar_inertia_kg_m = {0.03, 0.03};
+  b.stations.thickness_inertia_kg_m = {0.0, 0.0};
+  b.stations.cg_offset_m = {0.0, 0.0};
+  b.stations.pretwist_rad = {0.0, 0.0};
+  const blade::BladeModes modes = blade::ModalAnalysis(b, 20).solve(44.4, 6);
+  const SpanQuadrature q = gauss_quadrature(kRoot, kTip, 16), fine = gauss_quadrature(kRoot, kTip, 64);
+  const ModalForcing mf(1, q.weight_m, modes[Dof::Flap].sample(q.r_m), modes[Dof::Lag].sample(q.r_m),
+                        modes[Dof::Torsion].sample(q.r_m));
+  const std::size_t ne = q.r_m.size();
+  const double w = 250.0, d = 30.0, mu = 12.0;
+  ElementVectorStore f(ne), m(ne);
+  for (std::size_t j = 0; j < ne; ++j) {
+    f.y[j] = -d;
+    f.z[j] = w;
+    m.x[j] = mu;
+  }
+  std::vector<double> Q(mf.size());
+  mf.generalised_forces(f.in(), m.in(), Q.data());
+  double worst = 0.0;
+  for (const Dof dof : {Dof::Flap, Dof::Lag, Dof::Torsion}) {
+    const double load = dof == Dof::Flap ? w : dof == Dof::Lag ? d : mu;
+    for (std::size_t k = 0; k < mf.n_modes(dof); ++k) {
+      double integral = 0.0;
+      for (std::size_t j = 0; j < fine.r_m.size(); ++j)
+        integral += fine.weight_m[j] * modes[dof].sample(static_cast<int>(k), fine.r_m[j]).value;
+      const double want = load * integral, got = Q[mf.index(0, dof, k)];
+      const double err = std::abs(got - want) / (load * kSpan);
+      worst = std::max(worst, err);
+      std::printf("%s mode %zu (%.2f/rev): Q = %+.8e, load x integral of the shape %+.8e, err/(load L) %.1e (tol 1e-12)\n",
+                  blade::to_string(dof), k + 1, modes[dof].mode(static_cast<int>(k)).frequency_per_rev, got, want, err);
+      EXPECT_LT(err, 1e-12);
+      if (k == 0) {
+        EXPECT_GT(got, 0.0) << "first mode driven positive by lift up / drag aft / nose-up moment";
+      }
+    }
+  }
+  std::printf("worst %.1e\n", worst);
 }
 
 // Eq 80: a uniform load w (N/m) up along z_A on a straight blade of span L from the root gives the root
