@@ -113,12 +113,16 @@ void BM_RotorLoadStage(benchmark::State& state) {
       if (++k == kSteps) k = 0;
       continue;
     }
-    section_aero_loads(model, flow, kDt, lb, ws);
-    dalembert_loads(model, {{&ax[h], &ay[h], &az[h]}, &tdd[h]}, ws);
-    rotate_b_to_A(kN, R.data(), ws.df_b.in(), df_A.out());
-    rotate_b_to_A(kN, R.data(), ws.dm_b.in(), dm_A.out());
-    mf.generalised_forces(df_A.in(), dm_A.in(), Q.data());
-    blade_root_loads(kBlades, kElements, quad.weight_m.data(), r_A.in(), df_A.in(), dm_A.in(), root.data());
+    if (part != 4) {
+      section_aero_loads(model, flow, kDt, lb, ws);
+      dalembert_loads(model, {{&ax[h], &ay[h], &az[h]}, &tdd[h]}, ws);
+      rotate_b_to_A(kN, R.data(), ws.df_b.in(), df_A.out());
+      rotate_b_to_A(kN, R.data(), ws.dm_b.in(), dm_A.out());
+    }
+    if (part != 3) {
+      mf.generalised_forces(df_A.in(), dm_A.in(), Q.data());
+      blade_root_loads(kBlades, kElements, quad.weight_m.data(), r_A.in(), df_A.in(), dm_A.in(), root.data());
+    }
     benchmark::DoNotOptimize(Q.data());
     benchmark::DoNotOptimize(root.data());
     benchmark::ClobberMemory();
@@ -129,8 +133,9 @@ void BM_RotorLoadStage(benchmark::State& state) {
                                                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 // Args: L-B kernel (1 = AVX2, 0 = portable SSE2); part (0 = the whole stage, 1 = section_flow alone,
-// 2 = section_flow + the LbBatch step alone: the rest of the stage is the difference).
-BENCHMARK(BM_RotorLoadStage)->Args({1, 0})->Args({0, 0})->Args({1, 1})->Args({1, 2});
+// 2 = section_flow + the LbBatch step alone, 3 = the stage up to the loads in A_i, 4 = the modal forcing
+// and root loads alone).
+BENCHMARK(BM_RotorLoadStage)->Args({1, 0})->Args({0, 0})->Args({1, 1})->Args({1, 2})->Args({1, 3})->Args({1, 4});
 
 }  // namespace
 

@@ -37,9 +37,9 @@ ModalForcing::ModalForcing(std::size_t n_blades, const std::vector<double>& weig
   }
   weighted_shape_.resize(modes_per_blade_ * n_elements_);
   for (std::size_t d = 0; d < 3; ++d)
-    for (std::size_t k = 0; k < n_modes_[d]; ++k)
-      for (std::size_t j = 0; j < n_elements_; ++j)
-        weighted_shape_[(offset_[d] + k) * n_elements_ + j] =
+    for (std::size_t j = 0; j < n_elements_; ++j)
+      for (std::size_t k = 0; k < n_modes_[d]; ++k)
+        weighted_shape_[offset_[d] * n_elements_ + j * n_modes_[d] + k] =
             weight_m[j] * tables[d]->value(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(k));
 }
 
@@ -49,13 +49,19 @@ void ModalForcing::generalised_forces(ElementVectorsIn f_A_N_m, ElementVectorsIn
     // The load of each DOF along its positive displacement (header): f_z, -f_y (lag back), m_x.
     const double* drive[3] = {f_A_N_m.z + i * ne, f_A_N_m.y + i * ne, m_A_Nm_m.x + i * ne};
     const double sign[3] = {1.0, -1.0, 1.0};
-    for (std::size_t d = 0; d < 3; ++d)
-      for (std::size_t k = 0; k < n_modes_[d]; ++k) {
-        const double* ws = &weighted_shape_[(offset_[d] + k) * ne];
-        double s = 0.0;
-        for (std::size_t j = 0; j < ne; ++j) s += ws[j] * drive[d][j];
-        Q[index(i, static_cast<blade::Dof>(d), k)] = sign[d] * s;
+    for (std::size_t d = 0; d < 3; ++d) {
+      // Station by station into all modes at once: the modes' sums are independent (they vectorise and
+      // do not wait on one another), each still summed over the stations in order.
+      const std::size_t nk = n_modes_[d];
+      double* q = Q + index(i, static_cast<blade::Dof>(d), 0);
+      for (std::size_t k = 0; k < nk; ++k) q[k] = 0.0;
+      const double* ws = &weighted_shape_[offset_[d] * ne];
+      for (std::size_t j = 0; j < ne; ++j) {
+        const double g = drive[d][j];
+        for (std::size_t k = 0; k < nk; ++k) q[k] += ws[j * nk + k] * g;
       }
+      for (std::size_t k = 0; k < nk; ++k) q[k] *= sign[d];
+    }
   }
 }
 

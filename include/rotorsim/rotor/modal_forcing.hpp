@@ -61,7 +61,7 @@ class ModalForcing {
  private:
   std::size_t n_blades_ = 0, n_elements_ = 0, modes_per_blade_ = 0;
   std::array<std::size_t, 3> n_modes_{}, offset_{};
-  // w_j phi_k(r_j) of each mode of each DOF: [(offset_[d] + k) * n_elements + j].
+  // w_j phi_k(r_j) of each mode of each DOF, station-major within a DOF: [offset_[d] n_e + j n_modes_[d] + k].
   std::vector<double> weighted_shape_;
 };
 
