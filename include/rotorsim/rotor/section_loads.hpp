@@ -24,7 +24,10 @@
 // radial drag of the viscous force, which acts along the total velocity of the air and so has a
 // radial part D u_x / V_n with D = q_n c c_d (Johnson, Helicopter Theory, 1980, the blade-element
 // forces of the forward-flight chapter: F_r = D u_R / U, U the normal speed; cited from memory for the
-// form). Option YawedFlowDrag::None drops it (pure independence principle). Not modelled: the yawed-flow
+// form). c_d is L-B's total section drag: in attached flow mostly friction, which does act along the
+// total velocity; in stall it is mostly pressure drag, which acts normal to the surface and has no
+// spanwise part, so there the radial term is overstated (kept for simplicity, as in Johnson's form).
+// Option YawedFlowDrag::None drops it (pure independence principle). Not modelled: the yawed-flow
 // delay of dynamic stall and any cd(sweep) correction (both in the literature, neither in the paper).
 //
 // Section force per unit span in b, from L-B's normal (cn, chord-normal, + along z_b) and chord
