@@ -1,7 +1,11 @@
 // Closed-form solutions of one damped mode, q'' + 2 zeta w q' + w^2 q = f(t) (f = Q/M), written from the
 // textbook cases (underdamped, critical, overdamped, undamped, w = 0) independently of the propagator's
-// unified formulas in src/rotor/modal_response.cpp, and a one-line comparison printer.
+// unified formulas in src/rotor/modal_response.cpp, a one-line comparison printer, and the Bo105-like
+// blade's modes.
 #pragma once
+
+#include "rotorsim/blade/modal_analysis.hpp"
+#include "rotorsim/config/blade_config.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -95,6 +99,16 @@ inline double harmonic_from_rest_acceleration(double w, double zeta, double F, d
 inline bool report(const std::string& what, double error, double tolerance) {
   std::printf("  %-64s error %.3e (tol %.3e)%s\n", what.c_str(), error, tolerance, error <= tolerance ? "" : "  FAIL");
   return error <= tolerance;
+}
+
+// The Bo105-like blade's modes (config/blades/bo105.yaml, 6 per DOF at the nominal speed), solved once.
+inline const rotorsim::blade::BladeModes& bo105_modes() {
+  static const rotorsim::blade::BladeModes m = [] {
+    const auto desc =
+        rotorsim::config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
+    return rotorsim::blade::ModalAnalysis(desc, 20).solve(kOmegaRotor, 6);
+  }();
+  return m;
 }
 
 }  // namespace rotorsim::rotor::test

@@ -295,16 +295,6 @@ TEST(ModalPropagator, AgreesWithRk4AtAFineStepUnderTheSamePiecewiseLinearForcing
   }
 }
 
-namespace {
-const rotorsim::blade::BladeModes& bo105_modes() {
-  static const rotorsim::blade::BladeModes m = [] {
-    const auto desc =
-        rotorsim::config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
-    return rotorsim::blade::ModalAnalysis(desc, 20).solve(kOmegaRotor, 6);
-  }();
-  return m;
-}
-}  // namespace
 
 // The paper's claim: stable at 20 deg of azimuth. The Bo105 blade, 6 modes per DOF (up to w h ~ 8 for the
 // highest torsion mode), 4 blades, default 1 % damping, dt = 7.86 ms for 10 s (1272 steps).

@@ -34,14 +34,6 @@ ModalParameters mode(double w, double zeta, double mass, Dof dof = Dof::Flap, in
   return m;
 }
 
-const rotorsim::blade::BladeModes& bo105_modes() {
-  static const rotorsim::blade::BladeModes m = [] {
-    const auto desc =
-        rotorsim::config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
-    return rotorsim::blade::ModalAnalysis(desc, 20).solve(kOmegaRotor, 6);
-  }();
-  return m;
-}
 
 double max_coefficient_difference(const ModeTransition& a, const ModeTransition& b, double h) {
   // Dimensionless (time unit h, unit mass) as in the validation test.
