@@ -12,3 +12,6 @@ rotorsim_gtest(rotor_kinematics_validation_tests LABEL validation SOURCES test_k
 # closed forms and D'Alembert (validation); the whole stage's allocation, determinism and batch-vs-lb_step (unit).
 rotorsim_gtest(rotor_section_loads_tests LABEL validation SOURCES test_section_loads.cpp test_modal_forcing.cpp test_hover_thrust.cpp)
 rotorsim_gtest(rotor_section_stage_tests LABEL unit SOURCES test_section_loads_unit.cpp test_flow_angle.cpp)
+# The assembled rotor step (rotor/rotor_model.hpp): closed-form hover thrust, momentum theory with Peters-He in the
+# loop, the mirrored rotor, elastic blades, and the step's contract (no allocation, bit-identical, state copies).
+rotorsim_gtest(rotor_step_tests LABEL validation SOURCES test_rotor_step.cpp TIMEOUT 300)

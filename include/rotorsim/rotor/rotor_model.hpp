@@ -1,0 +1,190 @@
+// The assembled rotor: one call per frame (docs/rotor.md, "The frame step"). Model / State / Workspace
+// (../shared/STYLE.md): RotorModel is constant after set-up, RotorState a plain copyable value (save and
+// restore it to replay a frame bit for bit), RotorWorkspace the scratch, allocated once. rotor_step
+// allocates nothing.
+//
+// The stages of rotor_step, in the order of docs/rotor.md, at the instant t_n of the state:
+//  1. hub motion (eqs 54-56) once; per blade i at psi_i = psi + 2 pi i / N_b the root frame (eqs 57-59),
+//     root pitch theta0 + theta1c cos psi_i + theta1s sin psi_i with its rates (eq 64);
+//  2. elastic deflections and rates at the stations from the modal q, q_dot (shape tables sampled at
+//     set-up). The elastic ACCELERATION is not put into the kinematics: its part along each mode is the
+//     M q'' of the modal equation's left side (elastic_rates.hpp, "not counted twice"); the rest, the
+//     cross-coupling of q'' through large deflections, is left out (second order: q'' times a
+//     deflection angle). Every rigid-body and rotational acceleration is kept;
+//  3. element kinematics (eqs 60-74);
+//  4. local flow in b = wind + inflow (Peters-He at (r, psi), or the prescribed uniform ratio) + the
+//     fuselage-induced velocity - the element's velocity;
+//  5. section loads (one LbBatch step for all elements of all blades), D'Alembert (eqs 77-78), the
+//     generalised forces (loads resolved in A_i) and the root loads (eq 80);
+//  6. one exact FOH step of every mode, the end load extrapolated 2 Q(t_n) - Q(t_n - h) (docs/rotor.md);
+//  7. inflow: blade lift (the aerodynamic force's component along z_O, per unit span) -> Peters-He forcing
+//     -> one step of the wake states;
+//  8. hub loads from the root loads (eq 80 summed, the root offset's r_A x F), on the body about the CG
+//     (eqs 81-82), thrust, torque, power, multi-blade flap/lag coordinates (eqs 48-50).
+// Then the azimuth advances by Omega dt. The outputs are those at t_n (the loads from the state given).
+//
+// Fuselage-induced velocity: NOT computed here. RotorWorkspace::fuselage_induced_body_m_s is an input,
+// the velocity the fuselage induces at every element (blade-major, n_blades x n_elements, body axes,
+// m/s); it is zero after set-up and the caller (the aircraft, with the panel operator) writes it before
+// each rotor_step. The element positions for that operator: RotorWorkspace::r_p_O_m after a step (O of
+// the computational frame, see rotor_frames.hpp).
+//
+// Controls: theta(psi) = theta0 + theta1c cos psi + theta1s sin psi at the root (psi from x_O, aft, in the
+// direction of rotation), all in rad; held constant over the frame.
+// Rotor speed: constant (the modes and their transition coefficients are for options.omega_rad_s and
+// options.dt_s; rotor_step throws InputError for another dt).
+#pragma once
+
+#include "rotorsim/aero/airfoil_library.hpp"
+#include "rotorsim/aero/lb_batch.hpp"
+#include "rotorsim/aero/leishman_beddoes.hpp"
+#include "rotorsim/blade/blade_description.hpp"
+#include "rotorsim/blade/blade_modes.hpp"
+#include "rotorsim/inflow/peters_he.hpp"
+#include "rotorsim/rotor/element_arrays.hpp"
+#include "rotorsim/rotor/element_kinematics.hpp"
+#include "rotorsim/rotor/hub_loads.hpp"
+#include "rotorsim/rotor/modal_forcing.hpp"
+#include "rotorsim/rotor/modal_response.hpp"
+#include "rotorsim/rotor/root_loads.hpp"
+#include "rotorsim/rotor/section_loads.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace rotorsim::rotor {
+
+enum class ElementSpacing {
+  EqualAnnuli,  // edges at r_k^2 = r_0^2 + k (R^2 - r_0^2) / n: every element sweeps the same disc area
+  EqualWidth,
+};
+
+enum class InflowChoice {
+  PetersHe,          // options.peters_he (its stations, blade count and radius are set from the rotor's)
+  PrescribedUniform, // lambda = options.prescribed_inflow_ratio everywhere (validation)
+};
+
+// Plain options (config maps its keys onto them). SI units, radians.
+struct RotorOptions {
+  int n_blades = 4;
+  double radius_m = 4.91;
+  double root_offset_m = 0.0;    // eR: blade root (A_i origin, the flexible blade's start) from the shaft
+  double root_cutout_m = 1.0;    // first aerodynamic station edge (>= root_offset_m, < radius)
+  double chord_m = 0.27;
+  double linear_twist_rad = 0.0;  // pretwist theta_tw (r/R - 0.75): zero at 0.75 R, nose up positive
+  double omega_rad_s = 44.4;      // > 0; the direction is hub.rotation
+  HubGeometry hub;                // hub position from the CG (body), shaft tilt, rotation direction
+  double precone_rad = 0.0;
+  int n_elements = 20;
+  ElementSpacing spacing = ElementSpacing::EqualAnnuli;
+  // Section inertia (uniform; replaced by the description's tables when blade_description is given).
+  double mass_per_length_kg_m = 0.0;
+  double polar_inertia_per_length_kg_m = 0.0;
+  double cg_ahead_of_ea_m = 0.0;
+  double quarter_chord_ahead_of_ea_m = 0.0;
+  // Blade structure: the modes, or a description to solve (at omega_rad_s with 20 assumed functions),
+  // or neither: rigid blades (modes_per_dof must then be all 0).
+  std::optional<blade::BladeModes> blade_modes;
+  std::optional<blade::BladeDescription> blade_description;
+  std::array<int, 3> modes_per_dof = {6, 6, 6};  // indexed by blade::Dof; 0 drops the DOF
+  std::array<double, 3> damping_ratio = {0.01, 0.01, 0.01};
+  // Aerodynamics.
+  aero::AirfoilData airfoil = aero::flat_plate_airfoil(aero::IndicialForm::Compressible);
+  aero::LbOptions lb{};
+  SectionLoadOptions section{};
+  // Inflow.
+  InflowChoice inflow = InflowChoice::PetersHe;
+  inflow::PetersHeOptions peters_he{};
+  double prescribed_inflow_ratio = 0.0;  // positive down through the disc, over Omega R
+  // Air and step.
+  double density_kg_m3 = 1.225;
+  double speed_of_sound_m_s = 340.3;
+  double dt_s = 0.002;
+};
+
+// Constant data of the rotor, built once (allocates; throws InputError naming a bad number).
+class RotorModel {
+ public:
+  explicit RotorModel(const RotorOptions& options);
+  RotorModel(const RotorModel&) = delete;  // the LbBatch of a state points at lb_model
+  RotorModel& operator=(const RotorModel&) = delete;
+
+  const RotorOptions& options() const noexcept { return options_; }
+  int n_blades() const noexcept { return options_.n_blades; }
+  int n_elements() const noexcept { return options_.n_elements; }
+  std::size_t size() const noexcept { return static_cast<std::size_t>(n_blades() * n_elements()); }
+
+  RotorOptions options_;
+  HubModel hub;
+  BladeRootModel root;
+  std::vector<ElementStation> stations;   // n_elements
+  std::vector<double> r_m, width_m;       // element centres and widths (the quadrature)
+  blade::ShapeTable flap, lag, torsion;   // sampled at r_m once (0 columns for a dropped DOF)
+  Eigen::RowVectorXd tip_flap, tip_lag;   // shapes at R (multi-blade coordinates)
+  ModalResponseModel modal;
+  SectionModel sections;
+  std::unique_ptr<ModalForcing> forcing;
+  aero::LbModel lb_model;
+  std::optional<inflow::PetersHeModel> peters_he;
+};
+
+// A flight's rotor state: a plain value (copy to save, assign to restore: same continuation bit for bit).
+struct RotorState {
+  double psi_rad = 0.0;            // azimuth of blade 0 from x_O, in the direction of rotation
+  ModalState modal;                // q, q_dot: n_modes x n_blades
+  Eigen::MatrixXd Q_previous;      // generalised forces of the last step (the FOH end-load extrapolation)
+  bool has_Q_previous = false;
+  aero::LbBatch lb;                // the L-B state of every element (a value by its copy contract)
+  inflow::PetersHeState peters_he; // empty for the prescribed inflow
+};
+
+// Undeflected blades at rest at psi = 0, L-B at zero state, Peters-He with no circulation.
+RotorState make_rotor_state(const RotorModel& model);
+
+// Scratch of a step (allocated once), and the caller's fuselage input.
+struct RotorWorkspace {
+  explicit RotorWorkspace(const RotorModel& model);
+  // INPUT: velocity induced by the fuselage at every element, body axes, m/s (see the top of the file).
+  ElementVectorStore fuselage_induced_body_m_s;
+  // Diagnostics of the last step (also scratch).
+  ElementVectorStore r_p_O_m;  // element positions from the hub centre, computational O
+  std::vector<double> psi_blade_rad;
+  std::vector<BladeFrame> frames;
+  std::vector<Eigen::Matrix3d> R_A_from_O;  // per blade (A_i of eq 57, with the collective)
+  std::vector<Eigen::Matrix3d> R_b_from_A;
+  ElementVectorStore u_air_b, a_p_b, r_p_A, df_A, dm_A;
+  std::vector<double> pitch_rate_rad_s, theta_ddot_rad_s2;
+  SectionWorkspace sections;
+  Eigen::MatrixXd Q, Q_end;           // n_modes x n_blades
+  Eigen::MatrixXd lift_N_m;           // n_elements x n_blades
+  Eigen::MatrixXd lambda_elements;    // n_elements x n_blades
+  Eigen::VectorXd azimuth_rad;        // n_blades
+  std::vector<BladeRootLoads> root_A;
+  std::vector<double> flap_rad, lag_rad;  // equivalent tip angles per blade at t_n (eq 61 at R)
+  std::optional<inflow::PetersHeWorkspace> peters_he;
+};
+
+struct RotorInputs {
+  BodyMotion body;
+  double theta0_rad = 0.0, theta1c_rad = 0.0, theta1s_rad = 0.0;
+  Eigen::Vector3d wind_body_m_s = Eigen::Vector3d::Zero();  // air velocity over the ground, body axes
+};
+
+struct RotorOutputs {
+  BodyLoads body;                 // force and moment on the body, body axes, about the CG
+  Eigen::Vector3d force_on_hub_O_N = Eigen::Vector3d::Zero();   // true O (x aft, z up the shaft)
+  Eigen::Vector3d moment_on_hub_O_N_m = Eigen::Vector3d::Zero();
+  RotorPerformance performance{};  // thrust (up the shaft), torque, power
+  MultiBlade flap{}, lag{};        // equivalent tip angles (eq 61 at R), rad, eqs 48-50
+  double lambda_mean = 0.0;        // mean inflow ratio used this step (Peters-He lambda_m, or prescribed)
+};
+
+// One frame (see the top of the file). dt_s must equal options.dt_s. Allocates nothing.
+RotorOutputs rotor_step(const RotorModel& model, const RotorInputs& in, double dt_s, RotorState& state,
+                        RotorWorkspace& ws);
+
+}  // namespace rotorsim::rotor

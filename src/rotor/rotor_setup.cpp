@@ -1,0 +1,226 @@
+// Set-up of the assembled rotor (rotor_model.hpp): checks every number of RotorOptions, builds the
+// stations, samples the mode shapes once, the modal transitions, the section model, the L-B model and the
+// inflow model; the state and the workspace, sized once.
+#include "rotorsim/rotor/rotor_model.hpp"
+
+#include "rotorsim/blade/modal_analysis.hpp"
+#include "rotorsim/core/errors.hpp"
+#include "rotorsim/rotor/span_quadrature.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace rotorsim::rotor {
+namespace {
+
+void require(bool ok, const std::string& what, double value) {
+  if (!ok) throw InputError("rotor options: " + what + " (got " + std::to_string(value) + ")");
+}
+
+bool finite(double x) { return std::isfinite(x); }
+
+void check(const RotorOptions& o) {
+  require(o.n_blades >= 1 && o.n_blades <= 16, "n_blades must be 1..16", o.n_blades);
+  require(finite(o.radius_m) && o.radius_m > 0.0, "radius_m must be finite and > 0", o.radius_m);
+  require(finite(o.root_offset_m) && o.root_offset_m >= 0.0 && o.root_offset_m < o.radius_m,
+          "root_offset_m must be in [0, radius_m)", o.root_offset_m);
+  require(finite(o.root_cutout_m) && o.root_cutout_m >= o.root_offset_m && o.root_cutout_m < o.radius_m,
+          "root_cutout_m must be in [root_offset_m, radius_m)", o.root_cutout_m);
+  require(finite(o.chord_m) && o.chord_m > 0.0, "chord_m must be finite and > 0", o.chord_m);
+  require(finite(o.linear_twist_rad) && std::abs(o.linear_twist_rad) < 1.0, "linear_twist_rad must be finite, |.| < 1",
+          o.linear_twist_rad);
+  require(finite(o.omega_rad_s) && o.omega_rad_s > 0.0, "omega_rad_s must be finite and > 0", o.omega_rad_s);
+  require(finite(o.precone_rad) && std::abs(o.precone_rad) < 0.5, "precone_rad must be finite, |.| < 0.5",
+          o.precone_rad);
+  require(o.hub.hub_position_body_m.allFinite(), "hub position must be finite", o.hub.hub_position_body_m.norm());
+  require(finite(o.hub.shaft_tilt_forward_rad) && std::abs(o.hub.shaft_tilt_forward_rad) < 1.0,
+          "hub shaft tilt must be finite, |.| < 1", o.hub.shaft_tilt_forward_rad);
+  require(o.hub.psi_w_rad == 0.0, "hub psi_w_rad must be 0 (docs/rotor.md: O fixed to the hub)", o.hub.psi_w_rad);
+  require(o.n_elements >= 1 && o.n_elements <= 200, "n_elements must be 1..200", o.n_elements);
+  require(finite(o.mass_per_length_kg_m) && o.mass_per_length_kg_m >= 0.0, "mass_per_length_kg_m must be >= 0",
+          o.mass_per_length_kg_m);
+  require(finite(o.polar_inertia_per_length_kg_m) && o.polar_inertia_per_length_kg_m >= 0.0,
+          "polar_inertia_per_length_kg_m must be >= 0", o.polar_inertia_per_length_kg_m);
+  require(finite(o.cg_ahead_of_ea_m) && std::abs(o.cg_ahead_of_ea_m) < o.chord_m, "cg_ahead_of_ea_m must be within a chord",
+          o.cg_ahead_of_ea_m);
+  require(finite(o.quarter_chord_ahead_of_ea_m) && std::abs(o.quarter_chord_ahead_of_ea_m) < o.chord_m,
+          "quarter_chord_ahead_of_ea_m must be within a chord", o.quarter_chord_ahead_of_ea_m);
+  for (int d = 0; d < 3; ++d) {
+    require(o.modes_per_dof[static_cast<std::size_t>(d)] >= 0 && o.modes_per_dof[static_cast<std::size_t>(d)] <= 20,
+            "modes_per_dof must be 0..20", o.modes_per_dof[static_cast<std::size_t>(d)]);
+    require(finite(o.damping_ratio[static_cast<std::size_t>(d)]) && o.damping_ratio[static_cast<std::size_t>(d)] >= 0.0,
+            "damping_ratio must be finite and >= 0", o.damping_ratio[static_cast<std::size_t>(d)]);
+  }
+  const bool rigid = !o.blade_modes && !o.blade_description;
+  if (rigid)
+    require(o.modes_per_dof[0] == 0 && o.modes_per_dof[1] == 0 && o.modes_per_dof[2] == 0,
+            "modes_per_dof must be all 0 without blade_modes or blade_description (rigid blades)",
+            o.modes_per_dof[0] + o.modes_per_dof[1] + o.modes_per_dof[2]);
+  require(!(o.blade_modes && o.blade_description), "give blade_modes or blade_description, not both", 2.0);
+  if (o.blade_description) {
+    require(std::abs(o.blade_description->radius_m - o.radius_m) <= 1e-9 * o.radius_m,
+            "blade_description radius must equal radius_m", o.blade_description->radius_m);
+    require(std::abs(o.blade_description->root_offset_m - o.root_offset_m) <= 1e-9 * o.radius_m,
+            "blade_description root offset must equal root_offset_m", o.blade_description->root_offset_m);
+  }
+  require(o.inflow == InflowChoice::PetersHe || o.inflow == InflowChoice::PrescribedUniform, "unknown inflow choice",
+          static_cast<double>(o.inflow));
+  require(finite(o.prescribed_inflow_ratio) && std::abs(o.prescribed_inflow_ratio) < 1.0,
+          "prescribed_inflow_ratio must be finite, |.| < 1", o.prescribed_inflow_ratio);
+  require(finite(o.density_kg_m3) && o.density_kg_m3 > 0.0, "density_kg_m3 must be finite and > 0", o.density_kg_m3);
+  require(finite(o.speed_of_sound_m_s) && o.speed_of_sound_m_s > 0.0, "speed_of_sound_m_s must be finite and > 0",
+          o.speed_of_sound_m_s);
+  require(finite(o.dt_s) && o.dt_s > 0.0 && o.dt_s < 0.1, "dt_s must be in (0, 0.1)", o.dt_s);
+}
+
+std::vector<double> element_edges(const RotorOptions& o) {
+  const int n = o.n_elements;
+  std::vector<double> e(static_cast<std::size_t>(n) + 1);
+  const double r0 = o.root_cutout_m, R = o.radius_m;
+  for (int k = 0; k <= n; ++k) {
+    const double f = static_cast<double>(k) / n;
+    e[static_cast<std::size_t>(k)] =
+        o.spacing == ElementSpacing::EqualAnnuli ? std::sqrt(r0 * r0 + f * (R * R - r0 * r0)) : r0 + f * (R - r0);
+  }
+  e.back() = R;
+  return e;
+}
+
+// Linear interpolation in a blade table (clamped at its ends).
+double table_at(const std::vector<double>& r, const std::vector<double>& v, double x) {
+  if (x <= r.front()) return v.front();
+  for (std::size_t i = 1; i < r.size(); ++i)
+    if (x <= r[i]) return v[i - 1] + (v[i] - v[i - 1]) * (x - r[i - 1]) / (r[i] - r[i - 1]);
+  return v.back();
+}
+
+blade::ShapeTable empty_table(const std::vector<double>& r) {
+  blade::ShapeTable t;
+  t.r_m = r;
+  const auto n = static_cast<Eigen::Index>(r.size());
+  t.value = t.slope_per_m = t.curvature_per_m2 = Eigen::MatrixXd::Zero(n, 0);
+  return t;
+}
+
+blade::ShapeTable first_modes(const blade::ModeSet& set, int count, const std::vector<double>& r) {
+  blade::ShapeTable all = set.sample(r);
+  all.value = all.value.leftCols(count).eval();
+  all.slope_per_m = all.slope_per_m.leftCols(count).eval();
+  all.curvature_per_m2 = all.curvature_per_m2.leftCols(count).eval();
+  return all;
+}
+
+std::vector<SectionProperties> section_table(const RotorOptions& o, const std::vector<double>& r) {
+  std::vector<SectionProperties> s;
+  for (const double x : r) {
+    SectionProperties p{o.chord_m, o.quarter_chord_ahead_of_ea_m, o.mass_per_length_kg_m,
+                        o.polar_inertia_per_length_kg_m, o.cg_ahead_of_ea_m};
+    if (o.blade_description) {
+      const blade::BladeStations& t = o.blade_description->stations;
+      p.mass_per_length_kg_m = table_at(t.r_m, t.mass_kg_per_m, x);
+      p.polar_inertia_per_length_kg_m = table_at(t.r_m, t.polar_inertia_kg_m, x);
+      p.cg_ahead_of_ea_m = table_at(t.r_m, t.cg_offset_m, x);
+    }
+    s.push_back(p);
+  }
+  return s;
+}
+
+}  // namespace
+
+RotorModel::RotorModel(const RotorOptions& options)
+    : options_((check(options), options)),
+      hub(make_hub_model(options.hub)),
+      root(make_blade_root_model({options.root_offset_m, options.precone_rad, 0.0})),
+      sections(static_cast<std::size_t>(options.n_blades),
+               section_table(options, midpoint_quadrature(element_edges(options)).r_m), options.section),
+      lb_model(options.airfoil.table, options.airfoil.params, options.lb) {
+  const RotorOptions& o = options_;
+  const SpanQuadrature quad = midpoint_quadrature(element_edges(o));
+  r_m = quad.r_m;
+  width_m = quad.weight_m;
+  for (const double r : r_m) {
+    // The pretwist of the description's table when given, else the linear twist zero at 0.75 R.
+    const double twist = o.blade_description
+                             ? table_at(o.blade_description->stations.r_m, o.blade_description->stations.pretwist_rad, r)
+                             : o.linear_twist_rad * (r / o.radius_m - 0.75);
+    stations.push_back(make_element_station(r, o.root_offset_m, 0.0, twist));
+  }
+
+  ModalResponseOptions mo;
+  mo.n_blades = o.n_blades;
+  mo.dt_s = o.dt_s;
+  mo.modes_per_dof = o.modes_per_dof;
+  mo.damping_ratio = o.damping_ratio;
+  std::optional<blade::BladeModes> solved;
+  if (o.blade_description) {
+    const int most = std::max({o.modes_per_dof[0], o.modes_per_dof[1], o.modes_per_dof[2], 1});
+    solved = blade::ModalAnalysis(*o.blade_description, 20).solve(o.omega_rad_s, most);
+  }
+  const blade::BladeModes* modes = o.blade_modes ? &*o.blade_modes : (solved ? &*solved : nullptr);
+  const std::vector<double> tip{o.radius_m};
+  if (modes) {
+    require(std::abs(modes->omega_rad_s - o.omega_rad_s) <= 1e-9 * o.omega_rad_s,
+            "blade_modes must be solved at omega_rad_s", modes->omega_rad_s);
+    modal = make_modal_response_model(*modes, mo);
+    flap = first_modes((*modes)[blade::Dof::Flap], o.modes_per_dof[0], r_m);
+    lag = first_modes((*modes)[blade::Dof::Lag], o.modes_per_dof[1], r_m);
+    torsion = first_modes((*modes)[blade::Dof::Torsion], o.modes_per_dof[2], r_m);
+    tip_flap = first_modes((*modes)[blade::Dof::Flap], o.modes_per_dof[0], tip).value.row(0);
+    tip_lag = first_modes((*modes)[blade::Dof::Lag], o.modes_per_dof[1], tip).value.row(0);
+  } else {
+    modal = make_modal_response_model(std::vector<ModalParameters>{}, o.n_blades, o.dt_s);
+    flap = lag = torsion = empty_table(r_m);
+    tip_flap = tip_lag = Eigen::RowVectorXd::Zero(0);
+  }
+  forcing = std::make_unique<ModalForcing>(static_cast<std::size_t>(o.n_blades), width_m, flap, lag, torsion);
+
+  if (o.inflow == InflowChoice::PetersHe) {
+    inflow::PetersHeOptions p = o.peters_he;
+    p.n_blades = o.n_blades;
+    p.radius_m = o.radius_m;
+    p.element_rbar.clear();
+    p.element_width_rbar.clear();
+    for (std::size_t j = 0; j < r_m.size(); ++j) {
+      p.element_rbar.push_back(r_m[j] / o.radius_m);
+      p.element_width_rbar.push_back(width_m[j] / o.radius_m);
+    }
+    peters_he = inflow::make_peters_he_model(p);
+  }
+}
+
+RotorState make_rotor_state(const RotorModel& model) {
+  RotorState s{0.0, make_modal_state(model.modal),
+               Eigen::MatrixXd::Zero(model.modal.n_modes(), model.n_blades()), false,
+               aero::LbBatch(model.lb_model, model.size()), inflow::PetersHeState{}};
+  if (model.peters_he) s.peters_he = inflow::make_state(*model.peters_he);
+  return s;
+}
+
+RotorWorkspace::RotorWorkspace(const RotorModel& model)
+    : fuselage_induced_body_m_s(model.size()),
+      r_p_O_m(model.size()),
+      psi_blade_rad(static_cast<std::size_t>(model.n_blades())),
+      frames(static_cast<std::size_t>(model.n_blades())),
+      R_A_from_O(static_cast<std::size_t>(model.n_blades()), Eigen::Matrix3d::Identity()),
+      R_b_from_A(model.size(), Eigen::Matrix3d::Identity()),
+      u_air_b(model.size()),
+      a_p_b(model.size()),
+      r_p_A(model.size()),
+      df_A(model.size()),
+      dm_A(model.size()),
+      pitch_rate_rad_s(model.size()),
+      theta_ddot_rad_s2(model.size()),
+      sections(model.size()),
+      Q(Eigen::MatrixXd::Zero(model.modal.n_modes(), model.n_blades())),
+      Q_end(Eigen::MatrixXd::Zero(model.modal.n_modes(), model.n_blades())),
+      lift_N_m(Eigen::MatrixXd::Zero(model.n_elements(), model.n_blades())),
+      lambda_elements(Eigen::MatrixXd::Zero(model.n_elements(), model.n_blades())),
+      azimuth_rad(Eigen::VectorXd::Zero(model.n_blades())),
+      root_A(static_cast<std::size_t>(model.n_blades())),
+      flap_rad(static_cast<std::size_t>(model.n_blades())),
+      lag_rad(static_cast<std::size_t>(model.n_blades())) {
+  if (model.peters_he) peters_he.emplace(*model.peters_he);
+}
+
+}  // namespace rotorsim::rotor
