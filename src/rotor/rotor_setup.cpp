@@ -173,6 +173,15 @@ RotorModel::RotorModel(const RotorOptions& options)
     flap = lag = torsion = empty_table(r_m);
     tip_flap = tip_lag = Eigen::RowVectorXd::Zero(0);
   }
+  {
+    const int nl = o.modes_per_dof[1];
+    lag_softening = Eigen::MatrixXd::Zero(nl, nl);
+    for (int k = 0; k < nl; ++k)
+      for (int l = 0; l < nl; ++l)
+        for (std::size_t j = 0; j < r_m.size(); ++j)
+          lag_softening(k, l) += o.omega_rad_s * o.omega_rad_s * width_m[j] * sections.mass_per_length_kg_m()[j] *
+                                 lag.value(static_cast<Eigen::Index>(j), k) * lag.value(static_cast<Eigen::Index>(j), l);
+  }
   forcing = std::make_unique<ModalForcing>(static_cast<std::size_t>(o.n_blades), width_m, flap, lag, torsion);
 
   if (o.inflow == InflowChoice::PetersHe) {

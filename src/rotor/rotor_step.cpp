@@ -130,6 +130,10 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
   rotate_b_to_A(m.size(), ws.R_b_from_A.data(), ws.sections.df_b.in(), ws.df_A.out());
   rotate_b_to_A(m.size(), ws.R_b_from_A.data(), ws.sections.dm_b.in(), ws.dm_A.out());
   m.forcing->generalised_forces(ws.df_A.in(), ws.dm_A.in(), ws.Q.data());
+  const int l0 = m.modal.first[1], nl = m.modal.count[1];
+  for (int i = 0; i < nb; ++i)  // the lag softening counted once (rotor_model.hpp, stage 5)
+    for (int k = 0; k < nl; ++k)
+      for (int l = 0; l < nl; ++l) ws.Q(l0 + k, i) -= m.lag_softening(k, l) * st.modal.q(l0 + l, i);
   blade_root_loads(static_cast<std::size_t>(nb), static_cast<std::size_t>(ne), m.width_m.data(), ws.r_p_A.in(),
                    ws.df_A.in(), ws.dm_A.in(), ws.root_A.data());
 

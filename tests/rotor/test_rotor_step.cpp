@@ -4,6 +4,7 @@
 #include "alloc_counter.hpp"
 
 #include "rotorsim/aero/airfoil_library.hpp"
+#include "rotorsim/config/blade_config.hpp"
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/units.hpp"
 #include "rotorsim/rotor/rotor_model.hpp"
@@ -179,6 +180,122 @@ TEST(RotorStepContract, NoAllocationBitIdenticalRerunsAndStateCopies) {
   EXPECT_EQ(allocations, 0u);
   EXPECT_TRUE(identical);
   EXPECT_TRUE(replay);
+}
+
+// 3. Peters-He in the loop, hover, stiff blades: the converged mean inflow lambda_m against momentum theory
+// sqrt(C_T / 2) (issue 14's validation list) with C_T the step's mean thrust over the last revolution.
+// Tolerance: the issue's 1 %. Also printed: the disc-average of the element inflow (equal annuli: the plain
+// mean over the elements is the area average), which momentum theory's uniform inflow also predicts
+// (not asserted: Peters-He's radial distribution follows the loading).
+TEST(RotorStepPetersHe, HoverMeanInflowMatchesMomentumTheory) {
+  for (const double theta_deg : {5.0, 9.0}) {
+    RotorOptions o = stiff_hover_options(math::deg_to_rad(-8.0), 0.0);
+    o.inflow = InflowChoice::PetersHe;
+    o.peters_he.max_harmonic = 4;  // 33 states
+    o.peters_he.max_power = 8;
+    const RotorModel m(o);
+    RotorState st = make_rotor_state(m);
+    RotorWorkspace ws(m);
+    RotorInputs in;
+    in.theta0_rad = math::deg_to_rad(theta_deg);
+    const int rev = frames_per_rev(m);
+    const Mean mean = run(m, in, st, ws, 25 * rev, rev);  // 25 revolutions (3.5 s) to converge
+    const double R = 4.9, omega_R = 44.4 * R;
+    const double ct = mean.thrust_N / (1.225 * kPi * R * R * omega_R * omega_R);
+    const double lambda_momentum = std::sqrt(ct / 2.0);
+    const double err = std::abs(st.peters_he.lambda_m - lambda_momentum) / lambda_momentum;
+    const double disc_mean = ws.lambda_elements.mean();
+    std::printf("hover, Peters-He 33 states in the loop, theta_75 %.0f deg: C_T %.6f, lambda_m %.5f, momentum "
+                "sqrt(C_T/2) %.5f, rel err %.2e (tol 1e-2); element-mean inflow %.5f (%.1f %% of momentum, reported)\n",
+                theta_deg, ct, st.peters_he.lambda_m, lambda_momentum, err, disc_mean,
+                100.0 * disc_mean / lambda_momentum);
+    EXPECT_LT(err, 1e-2);
+  }
+}
+
+// 4. The mirrored rotor: a clockwise rotor in the mirror-image flight (body y -> -y: wind and hub position
+// (x, -y, z), body rates (-p, q, -r)) must give the mirror image of the anticlockwise rotor's hub loads:
+// force (Fx, -Fy, Fz), moment about the CG (-Mx, My, -Mz), the same thrust, torque and flapping. Both
+// directions are computed by one set of formulas through the mirrored O (rotor_frames.hpp), so the only
+// differences are round-off of the mirrors: tolerance 1e-12 of the load magnitude.
+TEST(RotorStepMirror, ClockwiseRotorInTheMirroredFlightGivesMirroredHubLoads) {
+  RotorOptions ccw = peters_he_options();
+  ccw.hub.hub_position_body_m = {0.1, 0.3, -1.5};
+  ccw.hub.shaft_tilt_forward_rad = math::deg_to_rad(3.0);
+  RotorOptions cw = ccw;
+  cw.hub.rotation = Rotation::ClockwiseFromAbove;
+  cw.hub.hub_position_body_m.y() = -ccw.hub.hub_position_body_m.y();
+  const RotorModel ma(ccw), mb(cw);
+  RotorState sa = make_rotor_state(ma), sb = make_rotor_state(mb);
+  RotorWorkspace wa(ma), wb(mb);
+  RotorInputs ia;
+  ia.theta0_rad = math::deg_to_rad(8.0);
+  ia.theta1c_rad = math::deg_to_rad(1.5);
+  ia.theta1s_rad = math::deg_to_rad(-3.0);
+  ia.wind_body_m_s = {-30.0, 5.0, 2.0};
+  ia.body.pqr_body_rad_s = {0.1, -0.05, 0.08};
+  ia.body.uvw_dot_body_m_s2 = {0.5, 0.7, -0.3};
+  RotorInputs ib = ia;
+  ib.wind_body_m_s.y() = -ia.wind_body_m_s.y();
+  ib.body.pqr_body_rad_s = {-ia.body.pqr_body_rad_s.x(), ia.body.pqr_body_rad_s.y(), -ia.body.pqr_body_rad_s.z()};
+  ib.body.uvw_dot_body_m_s2.y() = -ia.body.uvw_dot_body_m_s2.y();
+  const Eigen::Vector3d force_sign(1.0, -1.0, 1.0), moment_sign(-1.0, 1.0, -1.0);
+  double worst_force = 0.0, worst_moment = 0.0, scale_force = 0.0, scale_moment = 0.0, worst_perf = 0.0;
+  for (int n = 0; n < 400; ++n) {
+    const RotorOutputs a = rotor_step(ma, ia, 0.002, sa, wa), b = rotor_step(mb, ib, 0.002, sb, wb);
+    worst_force = std::max(worst_force, (b.body.force_N - force_sign.cwiseProduct(a.body.force_N)).norm());
+    worst_moment =
+        std::max(worst_moment, (b.body.moment_about_cg_N_m - moment_sign.cwiseProduct(a.body.moment_about_cg_N_m)).norm());
+    scale_force = std::max(scale_force, a.body.force_N.norm());
+    scale_moment = std::max(scale_moment, a.body.moment_about_cg_N_m.norm());
+    worst_perf = std::max({worst_perf, std::abs(a.performance.thrust_N - b.performance.thrust_N) / scale_force,
+                           std::abs(a.performance.torque_N_m - b.performance.torque_N_m) / scale_moment});
+  }
+  std::printf("mirrored rotor, 400 steps of forward flight with cyclic and body rates: body force mirror error %.1e "
+              "of %.4g N, moment %.1e of %.4g N m, thrust/torque %.1e (tol 1e-12 relative)\n",
+              worst_force / scale_force, scale_force, worst_moment / scale_moment, scale_moment, worst_perf);
+  EXPECT_LT(worst_force, 1e-12 * scale_force);
+  EXPECT_LT(worst_moment, 1e-12 * scale_moment);
+  EXPECT_LT(worst_perf, 1e-12);
+}
+
+// 5. Elastic blades: the Bo105-like blade of config/blades/bo105.yaml (an estimate, docs/validation/blade.md),
+// 6 flap, 6 lag and 4 torsion modes, full L-B, hover with Peters-He for 2 s: the response stays finite and
+// bounded (tip flap angle below 10 deg, lag below 5 deg: a hover rotor flaps by its coning, a few degrees).
+// Not 6 torsion modes: torsion modes 5-6 (1.2-1.7 krad/s, omega h = 2.4-3.3 at 2 ms) grow with full L-B
+// in the explicit loop (reported, docs/rotor.md; stable with quasi-steady aerodynamics).
+TEST(RotorStepElastic, Bo105BladesInHoverStayBoundedForTwoSeconds) {
+  RotorOptions o = peters_he_options();
+  o.blade_description = config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
+  o.radius_m = o.blade_description->radius_m;
+  o.root_offset_m = o.blade_description->root_offset_m;
+  o.root_cutout_m = 0.2 * o.radius_m;
+  o.omega_rad_s = o.blade_description->omega_rad_s;
+  o.modes_per_dof = {6, 6, 4};
+  o.airfoil = aero::flat_plate_airfoil(aero::IndicialForm::Compressible);
+  const RotorModel m(o);
+  RotorState st = make_rotor_state(m);
+  RotorWorkspace ws(m);
+  RotorInputs in;
+  in.theta0_rad = math::deg_to_rad(8.0);
+  double max_flap = 0.0, max_lag = 0.0, thrust_end = 0.0;
+  bool finite = true;
+  const int steps = static_cast<int>(2.0 / o.dt_s);
+  for (int n = 0; n < steps; ++n) {
+    const RotorOutputs out = rotor_step(m, in, o.dt_s, st, ws);
+    finite = finite && std::isfinite(out.performance.thrust_N) && out.body.force_N.allFinite() &&
+             out.body.moment_about_cg_N_m.allFinite() && st.modal.q.allFinite();
+    if (!finite) break;
+    max_flap = std::max(max_flap, std::abs(out.flap.collective) + std::hypot(out.flap.cos1, out.flap.sin1));
+    max_lag = std::max(max_lag, std::abs(out.lag.collective) + std::hypot(out.lag.cos1, out.lag.sin1));
+    thrust_end = out.performance.thrust_N;
+  }
+  std::printf("Bo105 elastic blades (6 flap, 6 lag, 4 torsion modes), full L-B, Peters-He, hover, theta0 8 deg, 2 s: finite %s, max tip flap %.3f deg "
+              "(tol 10), max tip lag %.3f deg (tol 5), thrust at 2 s %.0f N\n",
+              finite ? "yes" : "NO", math::rad_to_deg(max_flap), math::rad_to_deg(max_lag), thrust_end);
+  EXPECT_TRUE(finite);
+  EXPECT_LT(max_flap, math::deg_to_rad(10.0));
+  EXPECT_LT(max_lag, math::deg_to_rad(5.0));
 }
 
 TEST(RotorStepContract, BadOptionsNameTheNumber) {

@@ -15,7 +15,11 @@
 //  4. local flow in b = wind + inflow (Peters-He at (r, psi), or the prescribed uniform ratio) + the
 //     fuselage-induced velocity - the element's velocity;
 //  5. section loads (one LbBatch step for all elements of all blades), D'Alembert (eqs 77-78), the
-//     generalised forces (loads resolved in A_i) and the root loads (eq 80);
+//     generalised forces (loads resolved in A_i) and the root loads (eq 80). The lag modes' in-plane
+//     centrifugal softening -Omega^2 m w_L is in their frequencies (blade/modal_analysis.hpp) and in the
+//     exact centripetal acceleration of the deflected element: its projection (the same quadrature) is
+//     taken out of Q_lag so it counts once (without this a 0.7P lag mode has omega^2 - Omega^2 < 0 and
+//     diverges);
 //  6. one exact FOH step of every mode, the end load extrapolated 2 Q(t_n) - Q(t_n - h) (docs/rotor.md);
 //  7. inflow: blade lift (the aerodynamic force's component along z_O, per unit span) -> Peters-He forcing
 //     -> one step of the wake states;
@@ -126,6 +130,10 @@ class RotorModel {
   blade::ShapeTable flap, lag, torsion;   // sampled at r_m once (0 columns for a dropped DOF)
   Eigen::RowVectorXd tip_flap, tip_lag;   // shapes at R (multi-blade coordinates)
   ModalResponseModel modal;
+  // Omega^2 sum_j w_j m_j phi_k(r_j) phi_l(r_j) of the lag modes: the in-plane centrifugal softening that the
+  // modal frequencies already hold (blade/modal_analysis.hpp) and the exact kinematics' centripetal
+  // acceleration brings into the projected inertial loads again; subtracted from Q_lag (stage 5).
+  Eigen::MatrixXd lag_softening;
   SectionModel sections;
   std::unique_ptr<ModalForcing> forcing;
   aero::LbModel lb_model;
