@@ -25,7 +25,7 @@ RotorOptions stiff_hover_options(double theta_tw_rad, double lambda) {
   RotorOptions o;
   o.n_blades = 4;
   o.radius_m = 4.9;
-  o.root_offset_m = 0.0;
+  o.root_offset_m = 0.3;  // a root offset, so the hub moment's r_A x F is exercised
   o.root_cutout_m = 0.2 * 4.9;
   o.chord_m = 0.27;
   o.linear_twist_rad = theta_tw_rad;
@@ -76,6 +76,14 @@ double thrust_per_span(double x, double theta, double lambda, double rho, double
   const double q = 0.5 * rho * (ut * ut + up * up);
   return q * chord * 2.0 * kPi * std::sin(theta - phi) * std::cos(phi);
 }
+// Its in-plane part (the induced drag L sin(phi), against the rotation), whose moment r dD about the shaft is
+// the torque the rotor absorbs.
+double drag_per_span(double x, double theta, double lambda, double rho, double chord, double omega_R) {
+  const double ut = x * omega_R, up = lambda * omega_R;
+  const double phi = std::atan2(up, ut);
+  const double q = 0.5 * rho * (ut * ut + up * up);
+  return q * chord * 2.0 * kPi * std::sin(theta - phi) * std::sin(phi);
+}
 
 // 1. Stiff blades, uniform inflow, hover. The blade-element closed form with root cut-out e = r0/R and
 // linear twist theta = theta_75 + theta_tw (x - 0.75): dC_T = (sigma a / 2) (theta x^2 - lambda x) dx on
@@ -105,11 +113,17 @@ TEST(RotorStepHover, StiffRotorMeanThrustMatchesTheBladeElementClosedForm) {
       in.theta0_rad = theta75;
       const int rev = frames_per_rev(m);
       const Mean mean = run(m, in, st, ws, rev, rev);
-      double T_be = 0.0;  // (a) the plain integrand at the model's stations
+      double T_be = 0.0, Q_be = 0.0;  // (a) the plain integrands at the model's stations
       for (std::size_t j = 0; j < m.r_m.size(); ++j) {
-        const double x = m.r_m[j] / R;
-        T_be += 4 * m.width_m[j] * thrust_per_span(x, theta75 + theta_tw * (x - 0.75), lambda, 1.225, 0.27, omega_R);
+        const double x = m.r_m[j] / R, th = theta75 + theta_tw * (x - 0.75);
+        T_be += 4 * m.width_m[j] * thrust_per_span(x, th, lambda, 1.225, 0.27, omega_R);
+        Q_be += 4 * m.width_m[j] * m.r_m[j] * drag_per_span(x, th, lambda, 1.225, 0.27, omega_R);
       }
+      const double err_q = std::abs(mean.torque_N_m - Q_be) / Q_be;
+      std::printf("  torque %.2f N m against the blade-element r dD at the stations %.2f N m: rel err %.1e (tol 1e-5); "
+                  "power %.1f kW\n",
+                  mean.torque_N_m, Q_be, err_q, 1e-3 * mean.torque_N_m * 44.4);
+      EXPECT_LT(err_q, 1e-5);
       const double ct = mean.thrust_N / (1.225 * kPi * R * R * omega_R * omega_R);
       const double ct_closed = closed_form(lambda);
       const double err_be = std::abs(mean.thrust_N - T_be) / T_be, err = std::abs(ct - ct_closed) / ct_closed;
@@ -210,6 +224,30 @@ TEST(RotorStepPetersHe, HoverMeanInflowMatchesMomentumTheory) {
                 theta_deg, ct, st.peters_he.lambda_m, lambda_momentum, err, disc_mean,
                 100.0 * disc_mean / lambda_momentum);
     EXPECT_LT(err, 1e-2);
+  }
+}
+
+// Blade i sits at psi + 2 pi i / N_b (issue 14), psi from x_O (aft) in the direction of rotation. Checked by
+// physics, not by reading the azimuth back: in edgewise flight (air from ahead, no cyclic) the advancing blade,
+// at psi = 90 deg, sees the fastest air and lifts most, the retreating one (270 deg) least. At psi = 0, blade 1
+// must be the advancing one, for both rotation directions (a clockwise rotor advances on the left, still at its
+// own psi = 90 deg).
+TEST(RotorStepAzimuth, BladeOneAdvancesAtAQuarterTurnAhead) {
+  for (const Rotation dir : {Rotation::CounterClockwiseFromAbove, Rotation::ClockwiseFromAbove}) {
+    RotorOptions o = stiff_hover_options(0.0, 0.03);
+    o.hub.rotation = dir;
+    const RotorModel m(o);
+    RotorState st = make_rotor_state(m);
+    RotorWorkspace ws(m);
+    RotorInputs in;
+    in.theta0_rad = math::deg_to_rad(6.0);
+    in.wind_body_m_s = {-40.0, 0.0, 0.0};  // the aircraft flies forward at 40 m/s
+    rotor_step(m, in, o.dt_s, st, ws);  // at psi = 0
+    const double lift_1 = ws.root_A[1].force_N.z(), lift_3 = ws.root_A[3].force_N.z();
+    std::printf("%s rotor, mu = %.3f, psi = 0: root lift of blade 1 %.1f N, of blade 3 %.1f N (blade 1 must lift more)\n",
+                dir == Rotation::CounterClockwiseFromAbove ? "anticlockwise" : "clockwise", 40.0 / (44.4 * 4.9), lift_1,
+                lift_3);
+    EXPECT_GT(lift_1, 1.2 * lift_3);
   }
 }
 

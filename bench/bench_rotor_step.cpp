@@ -1,0 +1,60 @@
+// Benchmark of the whole rotor frame step (rotor_step, rotor/rotor_model.hpp) at the paper's reference
+// configuration: 4 blades x 20 elements (equal annuli), the Bo105-like blade of config/blades/bo105.yaml with
+// 6 modes per DOF, NACA 0012 through full Leishman-Beddoes (shed-wake lag off, as with dynamic inflow),
+// Peters-He with 33 states (argument: 33 or 62), forward flight at 30 m/s with cyclic. The fuselage-induced
+// velocity is the caller's (not in this step). Budget: 25 us per frame (issue 14); the Time column is us per frame. The state is restored to a
+// saved one every 200 frames (a plain assignment, no allocation) so the run stays on the same trajectory.
+#include "rotorsim/config/blade_config.hpp"
+#include "rotorsim/config/lb_parameters_file.hpp"
+#include "rotorsim/math/units.hpp"
+#include "rotorsim/rotor/rotor_model.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+namespace {
+
+using namespace rotorsim;
+using namespace rotorsim::rotor;
+
+void BM_RotorStep(benchmark::State& state) {
+  RotorOptions o;
+  o.blade_description =
+      config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
+  o.radius_m = o.blade_description->radius_m;
+  o.root_offset_m = o.blade_description->root_offset_m;
+  o.root_cutout_m = 0.2 * o.radius_m;
+  o.omega_rad_s = o.blade_description->omega_rad_s;
+  o.n_blades = 4;
+  o.n_elements = 20;
+  o.modes_per_dof = {6, 6, 6};
+  o.airfoil = config::load_airfoil(std::string(ROTORSIM_SOURCE_DIR) + "/config/airfoils/naca0012_lb.yaml");
+  o.lb = {aero::LbMode::Full, false};
+  o.inflow = InflowChoice::PetersHe;
+  const int states = static_cast<int>(state.range(0));
+  o.peters_he.max_harmonic = states == 62 ? 8 : 4;
+  o.peters_he.max_power = states == 62 ? 10 : 8;
+  const RotorModel m(o);
+  RotorState st = make_rotor_state(m);
+  RotorWorkspace ws(m);
+  RotorInputs in;
+  in.theta0_rad = math::deg_to_rad(8.0);
+  in.theta1s_rad = math::deg_to_rad(-2.0);
+  in.wind_body_m_s = {-30.0, 0.0, 0.0};
+  for (int n = 0; n < 100; ++n) rotor_step(m, in, o.dt_s, st, ws);
+  const RotorState saved = st;
+  int frame = 0;
+  for (auto _ : state) {
+    const RotorOutputs out = rotor_step(m, in, o.dt_s, st, ws);
+    benchmark::DoNotOptimize(out);
+    if (++frame == 200) {
+      frame = 0;
+      st = saved;
+    }
+  }
+}
+BENCHMARK(BM_RotorStep)->Arg(33)->Arg(62)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+BENCHMARK_MAIN();
