@@ -6,6 +6,8 @@
 #include "rotorsim/aero/airfoil_library.hpp"
 #include "rotorsim/config/blade_config.hpp"
 #include "rotorsim/core/errors.hpp"
+#include "rotorsim/blade/modal_analysis.hpp"
+#include "rotorsim/math/gauss_legendre.hpp"
 #include "rotorsim/math/units.hpp"
 #include "rotorsim/rotor/rotor_model.hpp"
 
@@ -334,6 +336,65 @@ TEST(RotorStepElastic, Bo105BladesInHoverStayBoundedForTwoSeconds) {
   EXPECT_TRUE(finite);
   EXPECT_LT(max_flap, math::deg_to_rad(10.0));
   EXPECT_LT(max_lag, math::deg_to_rad(5.0));
+}
+
+// 6. Flap response to cyclic, hover: the Bo105-like blade's flap modes (lag and torsion dropped, no structural
+// damping), quasi-steady flat plate, no collective, no inflow, against the centre-spring equivalent rotor of its
+// first flap mode, written from the blade-element picture: with w = phi(r) q, alpha = theta_c(psi) - phi q_dot /
+// (Omega r), lift (rho/2) a c (Omega r)^2 alpha on [r_c, R], projected on phi and divided by M Omega^2:
+//   q'' + D q' + nu^2 q = F theta_c(psi),   D = (rho a c / 2M) int phi^2 r dr  (= gamma/8 of the centre-spring
+//   rotor),  F = (rho a c / 2M) int phi r^2 dr,  nu = omega_1 / Omega (its lambda_beta),
+// so the 1P response q = q1c cos psi + q1s sin psi solves (nu^2 - 1) q1c + D q1s = F theta1c,
+// -D q1c + (nu^2 - 1) q1s = F theta1s. phi, M, omega_1 from the blade modal analysis (its input here);
+// integrals by 32-point Gauss. The step's tip flap (eq 61 at R, multi-blade 1c/1s) against q_tip / (R - eR)
+// (phi(R) = 1). Tolerances: the 5 % in amplitude and 3 deg in phase (the equivalent rotor leaves out
+// the higher flap modes' quasi-static share and the exact kinematics' second-order terms).
+TEST(RotorStepElastic, FirstHarmonicFlapResponseToCyclicMatchesTheCentreSpringEquivalentRotor) {
+  RotorOptions o = stiff_hover_options(0.0, 0.0);
+  o.blade_description = config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
+  o.radius_m = o.blade_description->radius_m;
+  o.root_offset_m = o.blade_description->root_offset_m;
+  o.root_cutout_m = 0.2 * o.radius_m;
+  o.omega_rad_s = o.blade_description->omega_rad_s;
+  o.modes_per_dof = {6, 0, 0};
+  o.damping_ratio = {0.0, 0.0, 0.0};
+  const RotorModel m(o);
+  const blade::BladeModes modes = blade::ModalAnalysis(*o.blade_description, 20).solve(o.omega_rad_s, 6);
+  const blade::ModeSet& flap = modes[blade::Dof::Flap];
+  const double M = flap.mode(0).generalised_mass, nu = flap.mode(0).frequency_rad_s / o.omega_rad_s;
+  const math::GaussLegendreRule g = math::gauss_legendre(32, o.root_cutout_m, o.radius_m);
+  double i_phi2_r = 0.0, i_phi_r2 = 0.0;
+  for (int k = 0; k < 32; ++k) {
+    const double r = g.nodes(k), phi = flap.sample(0, r).value;
+    i_phi2_r += g.weights(k) * phi * phi * r;
+    i_phi_r2 += g.weights(k) * phi * r * r;
+  }
+  const double half_rho_a_c = 0.5 * 1.225 * 2.0 * kPi * o.chord_m;
+  const double D = half_rho_a_c * i_phi2_r / M, F = half_rho_a_c * i_phi_r2 / M, span = o.radius_m - o.root_offset_m;
+  for (const auto& [t1c_deg, t1s_deg] : {std::pair{1.0, 0.0}, std::pair{0.0, -1.5}}) {
+    const double t1c = math::deg_to_rad(t1c_deg), t1s = math::deg_to_rad(t1s_deg);
+    const double a = nu * nu - 1.0, det = a * a + D * D;
+    const double q1c = F * (a * t1c - D * t1s) / det, q1s = F * (D * t1c + a * t1s) / det;
+    const double b1c_eq = q1c / span, b1s_eq = q1s / span;
+    RotorState st = make_rotor_state(m);
+    RotorWorkspace ws(m);
+    RotorInputs in;
+    in.theta1c_rad = t1c;
+    in.theta1s_rad = t1s;
+    RotorOutputs out;
+    for (int n = 0; n < 20 * frames_per_rev(m); ++n) out = rotor_step(m, in, o.dt_s, st, ws);
+    const double amp = std::hypot(out.flap.cos1, out.flap.sin1), amp_eq = std::hypot(b1c_eq, b1s_eq);
+    const double phase_err_deg =
+        math::rad_to_deg(std::remainder(std::atan2(out.flap.sin1, out.flap.cos1) - std::atan2(b1s_eq, b1c_eq), 2 * kPi));
+    const double amp_err = std::abs(amp - amp_eq) / amp_eq;
+    std::printf("flap response, hover, theta1c %.1f deg theta1s %.1f deg: equivalent rotor nu %.4f (lambda_beta), "
+                "gamma %.3f (8 D): beta1c %.4f beta1s %.4f deg; step beta1c %.4f beta1s %.4f deg; amplitude rel err %.2e "
+                "(tol 5e-2), phase err %.2f deg (tol 3)\n",
+                t1c_deg, t1s_deg, nu, 8.0 * D, math::rad_to_deg(b1c_eq), math::rad_to_deg(b1s_eq),
+                math::rad_to_deg(out.flap.cos1), math::rad_to_deg(out.flap.sin1), amp_err, phase_err_deg);
+    EXPECT_LT(amp_err, 5e-2);
+    EXPECT_LT(std::abs(phase_err_deg), 3.0);
+  }
 }
 
 TEST(RotorStepContract, BadOptionsNameTheNumber) {
