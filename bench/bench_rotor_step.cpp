@@ -1,6 +1,6 @@
 // Benchmark of the whole rotor frame step (rotor_step, rotor/rotor_model.hpp) at the paper's reference
 // configuration: 4 blades x 20 elements (equal annuli), the Bo105-like blade of config/blades/bo105.yaml with
-// 6 modes per DOF (or 6, 6, 4), NACA 0012 through full Leishman-Beddoes (shed-wake lag off, as with dynamic inflow),
+// 6 modes per DOF, NACA 0012 through full Leishman-Beddoes (shed-wake lag off, as with dynamic inflow),
 // Peters-He with 33 states (argument: 33 or 62), forward flight at 30 m/s with cyclic. The fuselage-induced
 // velocity is the caller's (not in this step). Budget: 25 us per frame (issue 14); the Time column is us per frame. The state is restored to a
 // saved one every 200 frames (a plain assignment, no allocation) so the run stays on the same trajectory.
@@ -18,10 +18,9 @@ namespace {
 using namespace rotorsim;
 using namespace rotorsim::rotor;
 
-// Arguments: Peters-He states (33, 62), torsion modes. With 6 torsion modes and full L-B the 5th-6th torsion
-// modes grow beyond about 1 s of flight at 2 ms (docs/rotor.md, open): that case times frames 100-300 from
-// the start, replayed; with 4 torsion modes (bounded) the rotor first flies 3 s, past the wake's start-up.
-int settle_frames(int torsion_modes) { return torsion_modes > 4 ? 100 : 1500; }
+// The rotor first flies 3 s (past the wake's start-up transient, in which Peters-He refactors its gain often),
+// then frames 1500-1700 are replayed. Arguments: Peters-He states (33, 62), torsion modes.
+constexpr int kSettleFrames = 1500;
 
 void BM_RotorStep(benchmark::State& state) {
   RotorOptions o;
@@ -47,7 +46,7 @@ void BM_RotorStep(benchmark::State& state) {
   in.theta0_rad = math::deg_to_rad(8.0);
   in.theta1s_rad = math::deg_to_rad(-2.0);
   in.wind_body_m_s = {-30.0, 0.0, 0.0};
-  for (int n = 0; n < settle_frames(o.modes_per_dof[2]); ++n) rotor_step(m, in, o.dt_s, st, ws);
+  for (int n = 0; n < kSettleFrames; ++n) rotor_step(m, in, o.dt_s, st, ws);
   const RotorState saved = st;
   int frame = 0;
   for (auto _ : state) {
@@ -59,7 +58,7 @@ void BM_RotorStep(benchmark::State& state) {
     }
   }
 }
-BENCHMARK(BM_RotorStep)->Args({33, 6})->Args({62, 6})->Args({33, 4})->Args({62, 4})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RotorStep)->Args({33, 6})->Args({62, 6})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 BENCHMARK_MAIN();

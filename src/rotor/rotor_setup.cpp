@@ -182,6 +182,9 @@ RotorModel::RotorModel(const RotorOptions& options)
           lag_softening(k, l) += o.omega_rad_s * o.omega_rad_s * width_m[j] * sections.mass_per_length_kg_m()[j] *
                                  lag.value(static_cast<Eigen::Index>(j), k) * lag.value(static_cast<Eigen::Index>(j), l);
   }
+  end_load_extrapolation = Eigen::VectorXd::Zero(modal.n_modes());
+  for (int k = 0; k < modal.n_modes(); ++k)
+    end_load_extrapolation(k) = modal.modes[static_cast<std::size_t>(k)].omega_rad_s * o.dt_s <= 1.0 ? 1.0 : 0.0;
   forcing = std::make_unique<ModalForcing>(static_cast<std::size_t>(o.n_blades), width_m, flap, lag, torsion);
 
   if (o.inflow == InflowChoice::PetersHe) {

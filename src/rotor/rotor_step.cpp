@@ -137,9 +137,12 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
   blade_root_loads(static_cast<std::size_t>(nb), static_cast<std::size_t>(ne), m.width_m.data(), ws.r_p_A.in(),
                    ws.df_A.in(), ws.dm_A.in(), ws.root_A.data());
 
-  // 6. Modal response: one exact FOH step, the end load extrapolated 2 Q(t_n) - Q(t_n - h).
+  // 6. Modal response: one exact FOH step, the end load extrapolated 2 Q(t_n) - Q(t_n - h) for omega h <= 1,
+  // held at Q(t_n) for the stiffer modes (rotor_model.hpp, stage 6).
   if (!st.has_Q_previous) st.Q_previous = ws.Q;
-  ws.Q_end = 2.0 * ws.Q - st.Q_previous;
+  for (int i = 0; i < nb; ++i)
+    for (int k = 0; k < m.modal.n_modes(); ++k)
+      ws.Q_end(k, i) = ws.Q(k, i) + m.end_load_extrapolation(k) * (ws.Q(k, i) - st.Q_previous(k, i));
   st.Q_previous = ws.Q;
   st.has_Q_previous = true;
   advance_modes(m.modal, ws.Q, ws.Q_end, st.modal);

@@ -300,10 +300,10 @@ TEST(RotorStepMirror, ClockwiseRotorInTheMirroredFlightGivesMirroredHubLoads) {
 }
 
 // 5. Elastic blades: the Bo105-like blade of config/blades/bo105.yaml (an estimate, docs/validation/blade.md),
-// 6 flap, 6 lag and 4 torsion modes, full L-B, hover with Peters-He for 2 s: the response stays finite and
-// bounded (tip flap angle below 10 deg, lag below 5 deg: a hover rotor flaps by its coning, a few degrees).
-// Not 6 torsion modes: torsion modes 5-6 (1.2-1.7 krad/s, omega h = 2.4-3.3 at 2 ms) grow with full L-B
-// in the explicit loop (reported, docs/rotor.md; stable with quasi-steady aerodynamics).
+// 6 modes per DOF, full L-B, hover with Peters-He for 2 s: the response stays finite and bounded (tip flap
+// angle below 10 deg, lag below 5 deg: a hover rotor flaps by its coning, a few degrees; tip torsion below
+// 5 deg). With the end load extrapolated for every mode, torsion modes 5-6 (omega h = 2.4-3.3) grew here
+// (rotor_model.hpp, stage 6).
 TEST(RotorStepElastic, Bo105BladesInHoverStayBoundedForTwoSeconds) {
   RotorOptions o = peters_he_options();
   o.blade_description = config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
@@ -311,14 +311,14 @@ TEST(RotorStepElastic, Bo105BladesInHoverStayBoundedForTwoSeconds) {
   o.root_offset_m = o.blade_description->root_offset_m;
   o.root_cutout_m = 0.2 * o.radius_m;
   o.omega_rad_s = o.blade_description->omega_rad_s;
-  o.modes_per_dof = {6, 6, 4};
+  o.modes_per_dof = {6, 6, 6};
   o.airfoil = aero::flat_plate_airfoil(aero::IndicialForm::Compressible);
   const RotorModel m(o);
   RotorState st = make_rotor_state(m);
   RotorWorkspace ws(m);
   RotorInputs in;
   in.theta0_rad = math::deg_to_rad(8.0);
-  double max_flap = 0.0, max_lag = 0.0, thrust_end = 0.0;
+  double max_flap = 0.0, max_lag = 0.0, max_twist = 0.0, thrust_end = 0.0;
   bool finite = true;
   const int steps = static_cast<int>(2.0 / o.dt_s);
   for (int n = 0; n < steps; ++n) {
@@ -329,13 +329,17 @@ TEST(RotorStepElastic, Bo105BladesInHoverStayBoundedForTwoSeconds) {
     max_flap = std::max(max_flap, std::abs(out.flap.collective) + std::hypot(out.flap.cos1, out.flap.sin1));
     max_lag = std::max(max_lag, std::abs(out.lag.collective) + std::hypot(out.lag.cos1, out.lag.sin1));
     thrust_end = out.performance.thrust_N;
+    for (int k = 0; k < m.modal.count[2]; ++k)
+      max_twist = std::max(max_twist, st.modal.q.row(m.modal.first[2] + k).cwiseAbs().maxCoeff());
   }
-  std::printf("Bo105 elastic blades (6 flap, 6 lag, 4 torsion modes), full L-B, Peters-He, hover, theta0 8 deg, 2 s: finite %s, max tip flap %.3f deg "
-              "(tol 10), max tip lag %.3f deg (tol 5), thrust at 2 s %.0f N\n",
-              finite ? "yes" : "NO", math::rad_to_deg(max_flap), math::rad_to_deg(max_lag), thrust_end);
+  std::printf("Bo105 elastic blades (6 modes per DOF), full L-B, Peters-He, hover, theta0 8 deg, 2 s: finite %s, max tip flap %.3f deg "
+              "(tol 10), max tip lag %.3f deg (tol 5), largest torsion modal coordinate %.3f deg (tol 5), thrust at 2 s %.0f N\n",
+              finite ? "yes" : "NO", math::rad_to_deg(max_flap), math::rad_to_deg(max_lag), math::rad_to_deg(max_twist),
+              thrust_end);
   EXPECT_TRUE(finite);
   EXPECT_LT(max_flap, math::deg_to_rad(10.0));
   EXPECT_LT(max_lag, math::deg_to_rad(5.0));
+  EXPECT_LT(max_twist, math::deg_to_rad(5.0));
 }
 
 // 6. Flap response to cyclic, hover: the Bo105-like blade's flap modes (lag and torsion dropped, no structural

@@ -20,7 +20,11 @@
 //     exact centripetal acceleration of the deflected element: its projection (the same quadrature) is
 //     taken out of Q_lag so it counts once (without this a 0.7P lag mode has omega^2 - Omega^2 < 0 and
 //     diverges);
-//  6. one exact FOH step of every mode, the end load extrapolated 2 Q(t_n) - Q(t_n - h) (docs/rotor.md);
+//  6. one exact FOH step of every mode, the end load extrapolated 2 Q(t_n) - Q(t_n - h) (docs/rotor.md) for
+//     the modes with omega h <= 1 and held at Q(t_n) for the stiffer ones: with full L-B the extrapolation
+//     made the Bo105 torsion modes 5-6 (omega h = 2.4-3.3 at 2 ms) grow (18 /s) in the explicit loop, the
+//     hold keeps them bounded (rotor_step_tests, Bo105 6/6/6); a mode with omega h > 1 sees the load's
+//     variation within a step unresolved anyway, so the extrapolation buys it no accuracy;
 //  7. inflow: blade lift (the aerodynamic force's component along z_O, per unit span) -> Peters-He forcing
 //     -> one step of the wake states;
 //  8. hub loads from the root loads (eq 80 summed, the root offset's r_A x F), on the body about the CG
@@ -134,6 +138,9 @@ class RotorModel {
   // modal frequencies already hold (blade/modal_analysis.hpp) and the exact kinematics' centripetal
   // acceleration brings into the projected inertial loads again; subtracted from Q_lag (stage 5).
   Eigen::MatrixXd lag_softening;
+  // Per mode: 1 where the end load of the FOH step is extrapolated, 2 Q(t_n) - Q(t_n - h) (omega h <= 1), 0 where
+  // it is held at Q(t_n) (omega h > 1). See stage 6 at the top of the file.
+  Eigen::VectorXd end_load_extrapolation;
   SectionModel sections;
   std::unique_ptr<ModalForcing> forcing;
   aero::LbModel lb_model;
