@@ -7,7 +7,9 @@
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/rotor/span_quadrature.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace rotorsim::rotor {
@@ -155,7 +157,11 @@ RotorModel::RotorModel(const RotorOptions& options)
   std::optional<blade::BladeModes> solved;
   if (o.blade_description) {
     const int most = std::max({o.modes_per_dof[0], o.modes_per_dof[1], o.modes_per_dof[2], 1});
-    solved = blade::ModalAnalysis(*o.blade_description, 20).solve(o.omega_rad_s, most);
+    try {
+      solved = blade::ModalAnalysis(*o.blade_description, 20).solve(o.omega_rad_s, most);
+    } catch (const std::invalid_argument& e) {  // the blade module's error for a non-physical blade
+      throw InputError(std::string("rotor options: blade_description: ") + e.what());
+    }
   }
   const blade::BladeModes* modes = o.blade_modes ? &*o.blade_modes : (solved ? &*solved : nullptr);
   const std::vector<double> tip{o.radius_m};

@@ -417,6 +417,19 @@ TEST(RotorStepContract, BadOptionsNameTheNumber) {
   o = stiff_hover_options(0.0, 0.05);
   o.density_kg_m3 = -1.0;
   EXPECT_THROW(RotorModel{o}, InputError);
+  o = stiff_hover_options(0.0, 0.05);
+  o.speed_of_sound_m_s = std::nan("");
+  EXPECT_THROW(RotorModel{o}, InputError);
+  o = stiff_hover_options(0.0, 0.05);
+  o.n_elements = 0;
+  EXPECT_THROW(RotorModel{o}, InputError);
+  o = stiff_hover_options(0.0, 0.05);
+  o.modes_per_dof = {1, 0, 0};
+  o.blade_description = config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
+  o.radius_m = o.blade_description->radius_m;
+  o.root_offset_m = o.blade_description->root_offset_m;
+  o.blade_description->stations.mass_kg_per_m[0] = -1.0;  // a non-physical blade: the blade module's error as InputError
+  EXPECT_THROW(RotorModel{o}, InputError);
   const RotorModel m(stiff_hover_options(0.0, 0.05));
   RotorState st = make_rotor_state(m);
   RotorWorkspace ws(m);
