@@ -11,6 +11,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <string>
 
 namespace {
@@ -49,6 +50,7 @@ void BM_RotorStep(benchmark::State& state) {
   for (int n = 0; n < kSettleFrames; ++n) rotor_step(m, in, o.dt_s, st, ws);
   const RotorState saved = st;
   int frame = 0;
+  const std::uint64_t refreshes_before = ws.peters_he->refresh_count;
   for (auto _ : state) {
     const RotorOutputs out = rotor_step(m, in, o.dt_s, st, ws);
     benchmark::DoNotOptimize(out);
@@ -57,6 +59,10 @@ void BM_RotorStep(benchmark::State& state) {
       st = saved;
     }
   }
+  // Peters-He refactors its gain when the skew X moved more than its tolerance: a cost that depends on the
+  // trajectory (reported so a change of the figure can be traced to it).
+  state.counters["gain_refreshes_per_frame"] =
+      static_cast<double>(ws.peters_he->refresh_count - refreshes_before) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_RotorStep)->Args({33, 6})->Args({62, 6})->Unit(benchmark::kMicrosecond);
 

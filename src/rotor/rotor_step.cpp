@@ -83,7 +83,9 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
     Eigen::Matrix3d R_C_from_A;
     R_C_from_A << 1.0, 0.0, 0.0, 0.0, cc, sc, 0.0, -sc, cc;
     ws.R_A_from_O[i] = R_C_from_A.transpose() * f.R_C_from_O;
-    const Eigen::Vector3d z_O_in_C = f.R_C_from_O.col(2);
+    const Eigen::Vector3d lambda_dir_C = -WR * f.R_C_from_O.col(2);  // a unit inflow ratio, down through the disc
+    const Eigen::Vector3d wind_C = f.R_C_from_O * wind_O;
+    const Eigen::Matrix3d R_C_from_body = f.R_C_from_O * m.hub.R_O_from_body;
     // Equivalent tip flap and lag angles (eq 61 at R) for the multi-blade coordinates.
     double w_tip_flap = 0.0, w_tip_lag = 0.0;
     for (int k = 0; k < m.modal.count[0]; ++k) w_tip_flap += m.tip_flap(k) * st.modal.q(m.modal.first[0] + k, i);
@@ -97,10 +99,9 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
       element_kinematics(f, m.stations[j], deflection(m, st.modal, i, j), k);
       // 4. Air velocity relative to the section: wind + inflow (down through the disc: -z_O) + fuselage - element.
       const double lambda = m.peters_he ? ws.lambda_elements(j, i) : o.prescribed_inflow_ratio;
-      const Eigen::Vector3d fus_O =
-          m.hub.R_O_from_body * Eigen::Vector3d(ws.fuselage_induced_body_m_s.x[p], ws.fuselage_induced_body_m_s.y[p],
-                                                ws.fuselage_induced_body_m_s.z[p]);
-      const Eigen::Vector3d air_C = f.R_C_from_O * (wind_O + fus_O) - (lambda * WR) * z_O_in_C;
+      const Eigen::Vector3d fus_body(ws.fuselage_induced_body_m_s.x[p], ws.fuselage_induced_body_m_s.y[p],
+                                     ws.fuselage_induced_body_m_s.z[p]);
+      const Eigen::Vector3d air_C = wind_C + R_C_from_body * fus_body + lambda * lambda_dir_C;
       const Eigen::Vector3d u_b = k.R_b_from_C * air_C - k.v_p_b_m_s;
       ws.u_air_b.x[p] = u_b.x();
       ws.u_air_b.y[p] = u_b.y();
@@ -110,7 +111,11 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
       ws.a_p_b.y[p] = k.a_p_b_m_s2.y();
       ws.a_p_b.z[p] = k.a_p_b_m_s2.z();
       ws.theta_ddot_rad_s2[p] = k.alpha_b_b_rad_s2.x();
-      ws.R_b_from_A[p] = k.R_b_from_C * R_C_from_A;
+      // R_b_from_C Rx(theta_c): columns (B0, c B1 - s B2, s B1 + c B2).
+      Eigen::Matrix3d& RbA = ws.R_b_from_A[p];
+      RbA.col(0) = k.R_b_from_C.col(0);
+      RbA.col(1) = cc * k.R_b_from_C.col(1) - sc * k.R_b_from_C.col(2);
+      RbA.col(2) = sc * k.R_b_from_C.col(1) + cc * k.R_b_from_C.col(2);
       const Eigen::Vector3d r_A = R_C_from_A.transpose() * k.r_p_C_m;
       ws.r_p_A.x[p] = r_A.x();
       ws.r_p_A.y[p] = r_A.y();
