@@ -3,6 +3,7 @@
 // off as for a rotor with dynamic inflow), D'Alembert (eqs 77-78), the rotation of df and dm to A_i, the
 // modal forcing of 6 modes per DOF and the blade-root loads (eq 80). Flow history precomputed, so only
 // the stage is timed. Reported per element (ns_per_element) and per stage call.
+#include "polynomial_modes.hpp"
 #include "rotorsim/aero/lb_batch.hpp"
 #include "rotorsim/config/lb_parameters_file.hpp"
 #include "rotorsim/math/rotations.hpp"
@@ -28,15 +29,7 @@ constexpr int kSteps = 71;  // 71 x 5.1 deg: a little over one revolution
 constexpr double kOmega = 44.4, kDt = 0.002, kRoot = 0.5, kTip = 4.9;
 
 blade::ShapeTable polynomial_modes(const std::vector<double>& r, int n_modes) {
-  blade::ShapeTable t;
-  t.r_m = r;
-  t.value.resize(static_cast<Eigen::Index>(r.size()), n_modes);
-  for (std::size_t j = 0; j < r.size(); ++j)
-    for (int k = 0; k < n_modes; ++k)
-      t.value(static_cast<Eigen::Index>(j), k) = std::pow((r[j] - kRoot) / (kTip - kRoot), k + 1);
-  t.slope_per_m = Eigen::MatrixXd::Zero(t.value.rows(), t.value.cols());
-  t.curvature_per_m2 = t.slope_per_m;
-  return t;
+  return rotorsim::test::polynomial_modes(r, n_modes, kRoot, kTip);
 }
 
 void BM_RotorLoadStage(benchmark::State& state) {

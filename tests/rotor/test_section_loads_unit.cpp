@@ -1,6 +1,7 @@
 // Unit tests of the rotor load stage: the whole stage (section flow, one LbBatch step, D'Alembert,
 // rotation to A, modal forcing, root loads) allocates nothing and reruns bit-identically; one batch call
 // gives the numbers of the elements stepped one at a time through lb_step; bad set-up data is rejected.
+#include "polynomial_modes.hpp"
 #include "section_loads_test_support.hpp"
 
 #include "alloc_counter.hpp"
@@ -72,15 +73,7 @@ struct Rotor {
 };
 
 blade::ShapeTable polynomial_modes(const std::vector<double>& r, int n_modes) {
-  blade::ShapeTable t;
-  t.r_m = r;
-  t.value.resize(static_cast<Eigen::Index>(r.size()), n_modes);
-  for (std::size_t j = 0; j < r.size(); ++j)
-    for (int k = 0; k < n_modes; ++k)
-      t.value(static_cast<Eigen::Index>(j), k) = std::pow((r[j] - kRoot) / (kTip - kRoot), k + 1);
-  t.slope_per_m = Eigen::MatrixXd::Zero(t.value.rows(), t.value.cols());
-  t.curvature_per_m2 = t.slope_per_m;
-  return t;
+  return rotorsim::test::polynomial_modes(r, n_modes, kRoot, kTip);
 }
 
 // The whole load stage for `steps` frames; everything it produced is appended to `trace` (whose
