@@ -3,6 +3,7 @@
 // blade_root_loads summed over the blades, against (1) a plain evaluation of the exact-geometry
 // blade-element integrand at the same stations, (2) the same integrand by 64-point Gauss-Legendre and
 // (3) the small-angle closed form C_T = (sigma a / 2) (theta/3 (1 - e^3) - lambda/2 (1 - e^2)).
+#include "blade_element_reference.hpp"
 #include "section_loads_test_support.hpp"
 
 #include "rotorsim/math/rotations.hpp"
@@ -21,15 +22,8 @@ namespace {
 
 using math::kPi;
 
-// Per unit span, a blade element at x = r/R in hover with uniform inflow ratio lambda (air moving down
-// through the disc at lambda Omega R) and pitch theta: U_T = Omega r, U_P = lambda Omega R,
-// phi = atan(U_P / U_T), alpha = theta - phi, lift q c 2 pi sin(alpha) normal to the air (the flat plate,
-// cd = 0), its vertical part L cos(phi). Written from the blade-element picture, not from the code.
 double thrust_per_span(double x, double theta, double lambda, double rho, double chord, double omega_R) {
-  const double ut = x * omega_R, up = lambda * omega_R;
-  const double phi = std::atan2(up, ut);
-  const double q = 0.5 * rho * (ut * ut + up * up);
-  return q * chord * 2.0 * kPi * std::sin(theta - phi) * std::cos(phi);
+  return reference::hover_element_loads(x, theta, lambda, rho, chord, omega_R).thrust_N_per_m;
 }
 
 TEST(RotorSectionStageHover, ThrustOfARigidRotorMatchesTheBladeElementIntegralAndTheClosedForm) {

@@ -351,24 +351,19 @@ TEST(ModalPropagator, TwentyDegreeAzimuthStepStaysBoundedFor10sWithTheBo105Modes
       f += F[k - 1] * std::cos(k * (kOmegaRotor * t + b * kPi / 2) + 0.1 * j);
     return f;
   };
-  auto exact = [&](int j, int b, double t) {
+  auto exact_qv = [&](int j, int b, double t) {
     const ModalParameters& p = model.modes[j];
-    double q = 0.0;
-    for (int k = 1; k <= 4; ++k)
-      q += harmonic_steady(p.omega_rad_s, p.damping_ratio, F[k - 1] / p.generalised_mass, k * kOmegaRotor,
-                           k * b * kPi / 2 + 0.1 * j, t)
-               .q;
-    return q;
+    QV sum{0.0, 0.0};
+    for (int k = 1; k <= 4; ++k) {
+      const QV term = harmonic_steady(p.omega_rad_s, p.damping_ratio, F[k - 1] / p.generalised_mass,
+                                      k * kOmegaRotor, k * b * kPi / 2 + 0.1 * j, t);
+      sum.q += term.q;
+      sum.v += term.v;
+    }
+    return sum;
   };
-  auto exact_v = [&](int j, int b, double t) {
-    const ModalParameters& p = model.modes[j];
-    double v = 0.0;
-    for (int k = 1; k <= 4; ++k)
-      v += harmonic_steady(p.omega_rad_s, p.damping_ratio, F[k - 1] / p.generalised_mass, k * kOmegaRotor,
-                           k * b * kPi / 2 + 0.1 * j, t)
-               .v;
-    return v;
-  };
+  auto exact = [&](int j, int b, double t) { return exact_qv(j, b, t).q; };
+  auto exact_v = [&](int j, int b, double t) { return exact_qv(j, b, t).v; };
   for (int b = 0; b < model.n_blades; ++b)
     for (int j = 0; j < model.n_modes(); ++j) {
       s.q(j, b) = exact(j, b, 0.0);

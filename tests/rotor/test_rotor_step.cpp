@@ -2,6 +2,7 @@
 // hover thrust (stiff blades, prescribed uniform inflow), momentum theory with Peters-He in the loop, the
 // mirror image of the rotor, and the step's contract (no allocation, bit-identical reruns, state copies).
 #include "alloc_counter.hpp"
+#include "blade_element_reference.hpp"
 
 #include "rotorsim/aero/airfoil_library.hpp"
 #include "rotorsim/config/blade_config.hpp"
@@ -67,24 +68,13 @@ int frames_per_rev(const RotorModel& m) {
   return static_cast<int>(std::lround(2.0 * kPi / (m.options().omega_rad_s * m.options().dt_s)));
 }
 
-// Per unit span, a blade element at x = r/R in hover with uniform inflow ratio lambda (air moving down
-// through the disc at lambda Omega R) and pitch theta: U_T = Omega r, U_P = lambda Omega R,
-// phi = atan(U_P / U_T), alpha = theta - phi, lift q c 2 pi sin(alpha) normal to the air (the flat plate,
-// cd = 0), its vertical part L cos(phi). The blade-element picture (as test_hover_thrust.cpp reasons),
-// evaluated here at the rotor's stations: not the code path of the step.
+// The blade-element reference (blade_element_reference.hpp), evaluated at the rotor's stations: not the
+// code path of the step.
 double thrust_per_span(double x, double theta, double lambda, double rho, double chord, double omega_R) {
-  const double ut = x * omega_R, up = lambda * omega_R;
-  const double phi = std::atan2(up, ut);
-  const double q = 0.5 * rho * (ut * ut + up * up);
-  return q * chord * 2.0 * kPi * std::sin(theta - phi) * std::cos(phi);
+  return reference::hover_element_loads(x, theta, lambda, rho, chord, omega_R).thrust_N_per_m;
 }
-// Its in-plane part (the induced drag L sin(phi), against the rotation), whose moment r dD about the shaft is
-// the torque the rotor absorbs.
 double drag_per_span(double x, double theta, double lambda, double rho, double chord, double omega_R) {
-  const double ut = x * omega_R, up = lambda * omega_R;
-  const double phi = std::atan2(up, ut);
-  const double q = 0.5 * rho * (ut * ut + up * up);
-  return q * chord * 2.0 * kPi * std::sin(theta - phi) * std::sin(phi);
+  return reference::hover_element_loads(x, theta, lambda, rho, chord, omega_R).drag_N_per_m;
 }
 
 // 1. Stiff blades, uniform inflow, hover. The blade-element closed form with root cut-out e = r0/R and
