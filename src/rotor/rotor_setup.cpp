@@ -205,6 +205,29 @@ RotorModel::RotorModel(const RotorOptions& options)
     }
     peters_he = inflow::make_peters_he_model(p);
   }
+
+  if (o.fuselage) {  // the operator must describe this rotor's disc (its lookups are in the hub's azimuth)
+    const panel::RotorDiscGrid& g = o.fuselage->grid();
+    const double tol_m = 1e-9 * o.radius_m;
+    require(std::abs(g.rotor_radius_m - o.radius_m) <= tol_m, "fuselage operator: grid radius must equal radius_m",
+            g.rotor_radius_m);
+    require((g.hub_position_m - o.hub.hub_position_body_m).norm() <= tol_m,
+            "fuselage operator: grid hub position must equal the rotor's hub position (distance, m)",
+            (g.hub_position_m - o.hub.hub_position_body_m).norm());
+    require(std::abs(g.shaft_tilt_forward_rad - o.hub.shaft_tilt_forward_rad) <= 1e-12,
+            "fuselage operator: grid shaft tilt must equal the rotor's (rad)", g.shaft_tilt_forward_rad);
+    require(g.counterclockwise_from_above == (o.hub.rotation == Rotation::CounterClockwiseFromAbove),
+            "fuselage operator: grid rotation direction must equal the rotor's (1 = anticlockwise from above)",
+            g.counterclockwise_from_above ? 1.0 : 0.0);
+    require(o.fuselage->n_radial() >= 1 && o.fuselage->n_azimuth() >= 2,
+            "fuselage operator: grid needs >= 1 radial station and >= 2 azimuths", o.fuselage->n_azimuth());
+    for (const double r : r_m) {
+      int index = -1;
+      for (int i = 0; i < o.fuselage->n_radial(); ++i)
+        if (std::abs(g.radial_stations_m[static_cast<std::size_t>(i)] - r) <= tol_m) index = i;
+      fuselage_radial_index.push_back(index);
+    }
+  }
 }
 
 RotorState make_rotor_state(const RotorModel& model) {
@@ -237,7 +260,8 @@ RotorWorkspace::RotorWorkspace(const RotorModel& model)
       azimuth_rad(Eigen::VectorXd::Zero(model.n_blades())),
       root_A(static_cast<std::size_t>(model.n_blades())),
       flap_rad(static_cast<std::size_t>(model.n_blades())),
-      lag_rad(static_cast<std::size_t>(model.n_blades())) {
+      lag_rad(static_cast<std::size_t>(model.n_blades())),
+      flap_rate_rad_s(static_cast<std::size_t>(model.n_blades())) {
   if (model.peters_he) peters_he.emplace(*model.peters_he);
 }
 

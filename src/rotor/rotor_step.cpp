@@ -68,6 +68,19 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
   // 1. Hub motion (eqs 54-56); the wind and the fuselage velocity go to the computational O.
   const HubMotion hub = hub_motion(m.hub, in.body);
   const Eigen::Vector3d wind_O = m.hub.R_O_from_body * in.wind_body_m_s;
+  const Eigen::Vector3d v_rel_hub_O = wind_O - hub.v_hub_O_m_s;  // air over the hub, computational O
+  const double mu = std::hypot(v_rel_hub_O.x(), v_rel_hub_O.y()) / WR;
+  const double lambda_f = -v_rel_hub_O.z() / WR;  // free stream down through the disc
+  if (o.fuselage) {  // the operator's onset of this frame (rotor_model.hpp, "Fuselage-induced velocity")
+    panel::FuselageOnset& fo = ws.fuselage_onset;
+    fo.v_air_body = in.wind_body_m_s - in.body.uvw_body_m_s;
+    fo.omega_body = in.body.pqr_body_rad_s;
+    const double lambda_wake = m.peters_he ? st.peters_he.lambda_m : o.prescribed_inflow_ratio;
+    fo.w_wake_m_s = lambda_wake * WR;
+    fo.wake_skew_rad = m.peters_he ? 2.0 * std::atan(st.peters_he.distortion.skew_x)
+                                   : std::atan2(mu, lambda_f + lambda_wake);
+    o.fuselage->prepare(fo);
+  }
   for (int i = 0; i < nb; ++i) {
     ws.psi_blade_rad[i] = wrap_2pi(st.psi_rad + kTwoPi * i / nb);  // psi_i = Omega t + 2 pi i / N_b
     ws.azimuth_rad(i) = ws.psi_blade_rad[i];
@@ -87,11 +100,16 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
     const Eigen::Vector3d wind_C = f.R_C_from_O * wind_O;
     const Eigen::Matrix3d R_C_from_body = f.R_C_from_O * m.hub.R_O_from_body;
     // Equivalent tip flap and lag angles (eq 61 at R) for the multi-blade coordinates.
-    double w_tip_flap = 0.0, w_tip_lag = 0.0;
-    for (int k = 0; k < m.modal.count[0]; ++k) w_tip_flap += m.tip_flap(k) * st.modal.q(m.modal.first[0] + k, i);
+    double w_tip_flap = 0.0, w_tip_lag = 0.0, w_tip_flap_dot = 0.0;
+    for (int k = 0; k < m.modal.count[0]; ++k) {
+      w_tip_flap += m.tip_flap(k) * st.modal.q(m.modal.first[0] + k, i);
+      w_tip_flap_dot += m.tip_flap(k) * st.modal.q_dot(m.modal.first[0] + k, i);
+    }
     for (int k = 0; k < m.modal.count[1]; ++k) w_tip_lag += m.tip_lag(k) * st.modal.q(m.modal.first[1] + k, i);
     ws.flap_rad[i] = std::asin(w_tip_flap * inv_span);
     ws.lag_rad[i] = std::asin(w_tip_lag * inv_span);
+    // d/dt asin(w / L) = w_dot / (L cos beta)
+    ws.flap_rate_rad_s[i] = w_tip_flap_dot * inv_span / std::cos(ws.flap_rad[i]);
     for (int j = 0; j < ne; ++j) {
       const std::size_t p = static_cast<std::size_t>(i * ne + j);
       // 2-3. Elastic deflection and element kinematics (eqs 60-74).
@@ -99,8 +117,16 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
       element_kinematics(f, m.stations[j], deflection(m, st.modal, i, j), k);
       // 4. Air velocity relative to the section: wind + inflow (down through the disc: -z_O) + fuselage - element.
       const double lambda = m.peters_he ? ws.lambda_elements(j, i) : o.prescribed_inflow_ratio;
-      const Eigen::Vector3d fus_body(ws.fuselage_induced_body_m_s.x[p], ws.fuselage_induced_body_m_s.y[p],
-                                     ws.fuselage_induced_body_m_s.z[p]);
+      Eigen::Vector3d fus_body = Eigen::Vector3d::Zero();
+      if (o.fuselage) {
+        const int ir = m.fuselage_radial_index[static_cast<std::size_t>(j)];
+        fus_body = ir >= 0 ? o.fuselage->induced_velocity(ws.fuselage_onset, ir, ws.psi_blade_rad[i])
+                           : o.fuselage->induced_velocity_at(ws.fuselage_onset, m.r_m[static_cast<std::size_t>(j)],
+                                                             ws.psi_blade_rad[i]);
+        ws.fuselage_induced_body_m_s.x[p] = fus_body.x();
+        ws.fuselage_induced_body_m_s.y[p] = fus_body.y();
+        ws.fuselage_induced_body_m_s.z[p] = fus_body.z();
+      }
       const Eigen::Vector3d air_C = wind_C + R_C_from_body * fus_body + lambda * lambda_dir_C;
       const Eigen::Vector3d u_b = k.R_b_from_C * air_C - k.v_p_b_m_s;
       ws.u_air_b.x[p] = u_b.x();
@@ -152,9 +178,17 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
   st.has_Q_previous = true;
   advance_modes(m.modal, ws.Q, ws.Q_end, st.modal);
 
-  // 7. Inflow: the aerodynamic force along z_O per unit span (thrust direction) drives Peters-He.
+  // 7. Inflow: the aerodynamic force along z_O per unit span (thrust direction) drives Peters-He, and the
+  // multi-blade flap rates the wake distortion (eqs 17-18): beta1c = (2/N) sum beta_i cos psi_i, so
+  // d/dt beta1c = (2/N) sum (beta_i' cos psi_i - Omega beta_i sin psi_i), and beta1s likewise.
   RotorOutputs out;
-  const Eigen::Vector3d v_rel_hub_O = wind_O - hub.v_hub_O_m_s;  // air over the hub, computational O
+  for (int i = 0; i < nb; ++i) {
+    const double c = std::cos(ws.psi_blade_rad[i]), s = std::sin(ws.psi_blade_rad[i]);
+    out.flap_1c_rate_rad_s += ws.flap_rate_rad_s[i] * c - W * ws.flap_rad[i] * s;
+    out.flap_1s_rate_rad_s += ws.flap_rate_rad_s[i] * s + W * ws.flap_rad[i] * c;
+  }
+  out.flap_1c_rate_rad_s *= 2.0 / nb;
+  out.flap_1s_rate_rad_s *= 2.0 / nb;
   for (int i = 0; i < nb; ++i) {
     const Eigen::Vector3d z_O_in_A = ws.R_A_from_O[i].col(2);
     for (int j = 0; j < ne; ++j) {
@@ -167,11 +201,13 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
     inflow::InflowInputs ii;
     ii.omega_rad_s = W;
     ii.density_kg_m3 = o.density_kg_m3;
-    ii.mu = std::hypot(v_rel_hub_O.x(), v_rel_hub_O.y()) / WR;
-    ii.lambda_f = -v_rel_hub_O.z() / WR;
+    ii.mu = mu;
+    ii.lambda_f = lambda_f;
     ii.wind_azimuth_rad = ii.mu > 0.0 ? wrap_2pi(std::atan2(v_rel_hub_O.y(), v_rel_hub_O.x())) : 0.0;
     ii.pitch_rate_bar = hub.omega_O_rad_s.y() / W;   // nose-up turns the aft (psi = 0) side down
     ii.roll_rate_bar = -hub.omega_O_rad_s.x() / W;   // moves the psi = 90 deg side down
+    ii.beta1c_rate_bar = out.flap_1c_rate_rad_s / W;  // beta1c > 0 raises the psi = 0 side
+    ii.beta1s_rate_bar = out.flap_1s_rate_rad_s / W;  // beta1s > 0 raises the psi = 90 deg side
     out.lambda_mean = st.peters_he.lambda_m;
     inflow::step(*m.peters_he, ii, ws.lift_N_m, ws.azimuth_rad, dt_s, st.peters_he, *ws.peters_he);
   } else {

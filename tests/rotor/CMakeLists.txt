@@ -15,3 +15,6 @@ rotorsim_gtest(rotor_section_stage_tests LABEL unit SOURCES test_section_loads_u
 # The assembled rotor step (rotor/rotor_model.hpp): closed-form hover thrust, momentum theory with Peters-He in the
 # loop, the mirrored rotor, elastic blades, and the step's contract (no allocation, bit-identical, state copies).
 rotorsim_gtest(rotor_step_tests LABEL validation SOURCES test_rotor_step.cpp TIMEOUT 300)
+# The fuselage coupling in the step (identity with the panel operator, the ROBIN up/downwash pattern, the grid
+# check) and the multi-blade flap rates that drive the wake distortion.
+rotorsim_gtest(rotor_coupling_tests LABEL validation SOURCES test_rotor_fuselage.cpp TIMEOUT 120)

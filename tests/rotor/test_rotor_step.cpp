@@ -391,31 +391,6 @@ TEST(RotorStepElastic, FirstHarmonicFlapResponseToCyclicMatchesTheCentreSpringEq
   }
 }
 
-// The fuselage-induced velocity is an input added to the air at each element: a uniform one of lambda Omega R
-// down the shaft (body +z, shaft not tilted) with no prescribed inflow must give the rotor of the prescribed
-// uniform inflow lambda (the identity test of issue 14's fuselage coupling, for a uniform field). Same
-// arithmetic up to the order of the additions: tolerance 1e-12 relative.
-TEST(RotorStepContract, FuselageInducedVelocityEntersAsTheLocalFlow) {
-  const double lambda = 0.04;
-  const RotorModel with_inflow(stiff_hover_options(math::deg_to_rad(-8.0), lambda));
-  const RotorModel without(stiff_hover_options(math::deg_to_rad(-8.0), 0.0));
-  RotorState sa = make_rotor_state(with_inflow), sb = make_rotor_state(without);
-  RotorWorkspace wa(with_inflow), wb(without);
-  for (std::size_t p = 0; p < without.size(); ++p) wb.fuselage_induced_body_m_s.z[p] = lambda * 44.4 * 4.9;
-  RotorInputs in;
-  in.theta0_rad = math::deg_to_rad(8.0);
-  in.theta1s_rad = math::deg_to_rad(-1.0);
-  double worst = 0.0, scale = 0.0;
-  for (int n = 0; n < 100; ++n) {
-    const RotorOutputs a = rotor_step(with_inflow, in, 0.002, sa, wa), b = rotor_step(without, in, 0.002, sb, wb);
-    worst = std::max(worst, (a.body.force_N - b.body.force_N).norm() + (a.body.moment_about_cg_N_m - b.body.moment_about_cg_N_m).norm());
-    scale = std::max(scale, a.body.force_N.norm());
-  }
-  std::printf("uniform fuselage-induced velocity lambda Omega R down vs prescribed inflow lambda = %.2f: largest load "
-              "difference %.1e of %.4g N (tol 1e-12 relative)\n", lambda, worst, scale);
-  EXPECT_LT(worst, 1e-12 * scale);
-}
-
 TEST(RotorStepContract, BadOptionsNameTheNumber) {
   RotorOptions o = stiff_hover_options(0.0, 0.05);
   o.root_cutout_m = 5.0;

@@ -26,16 +26,24 @@
 //     hold keeps them bounded (rotor_step_tests, Bo105 6/6/6); a mode with omega h > 1 sees the load's
 //     variation within a step unresolved anyway, so the extrapolation buys it no accuracy;
 //  7. inflow: blade lift (the aerodynamic force's component along z_O, per unit span) -> Peters-He forcing
-//     -> one step of the wake states;
+//     -> one step of the wake states, with the body's pitch and roll rates and the multi-blade flap rates
+//     (the tip-path plane's rotation) in the wake distortion (eqs 17-18);
 //  8. hub loads from the root loads (eq 80 summed, the root offset's r_A x F), on the body about the CG
 //     (eqs 81-82), thrust, torque, power, multi-blade flap/lag coordinates (eqs 48-50).
 // Then the azimuth advances by Omega dt. The outputs are those at t_n (the loads from the state given).
 //
-// Fuselage-induced velocity: NOT computed here. RotorWorkspace::fuselage_induced_body_m_s is an input,
-// the velocity the fuselage induces at every element (blade-major, n_blades x n_elements, body axes,
-// m/s); it is zero after set-up and the caller (the aircraft, with the panel operator) writes it before
-// each rotor_step. The element positions for that operator: RotorWorkspace::r_p_O_m after a step (O of
-// the computational frame, see rotor_frames.hpp).
+// Fuselage-induced velocity (paper §2.4.3, DESIGN.md "Fuselage flow"): with RotorOptions::fuselage set, stage 4
+// looks up the precomputed rotor-plane operator at every element's radius and blade azimuth, with the
+// onset of this frame: the air velocity relative to the body (wind - body velocity), the body rates, and
+// the wake's mean downwash lambda_m Omega R on the panels the wake column covers at the wake's skew
+// chi = 2 atan X (the wake-distortion skew state, so the fuselage sees the same delayed skew as the wake;
+// the prescribed ratio and chi = atan2(mu, lambda_f + lambda) for prescribed inflow). lambda_m is the
+// Peters-He disc mean, itself a first-order lag of the loading (the paper's "time-averaged" profile; its
+// small 4/rev ripple reaches the fuselage term as a ripple of a perturbation). The lookup is on the
+// operator's grid in the hub plane: the element's elastic deflection and precone are left out of the
+// position (centimetres against the body's distance). The result, body axes, m/s, is left in
+// RotorWorkspace::fuselage_induced_body_m_s (blade-major, n_blades x n_elements); without a fuselage it
+// stays zero.
 //
 // Controls: theta(psi) = theta0 + theta1c cos psi + theta1s sin psi at the root (psi from x_O, aft, in the
 // direction of rotation), all in rad; held constant over the frame.
@@ -49,6 +57,7 @@
 #include "rotorsim/blade/blade_description.hpp"
 #include "rotorsim/blade/blade_modes.hpp"
 #include "rotorsim/inflow/peters_he.hpp"
+#include "rotorsim/panel/rotor_plane_operator.hpp"
 #include "rotorsim/rotor/element_arrays.hpp"
 #include "rotorsim/rotor/element_kinematics.hpp"
 #include "rotorsim/rotor/hub_loads.hpp"
@@ -108,6 +117,9 @@ struct RotorOptions {
   InflowChoice inflow = InflowChoice::PetersHe;
   inflow::PetersHeOptions peters_he{};
   double prescribed_inflow_ratio = 0.0;  // positive down through the disc, over Omega R
+  // Fuselage: the rotor-plane operator of the body under the rotor (null: an isolated rotor). Its grid must
+  // be this rotor's (radius, hub position, shaft tilt, rotation direction; checked at set-up).
+  std::shared_ptr<const panel::RotorPlaneOperator> fuselage;
   // Air and step.
   double density_kg_m3 = 1.225;
   double speed_of_sound_m_s = 340.3;
@@ -145,6 +157,9 @@ class RotorModel {
   std::unique_ptr<ModalForcing> forcing;
   aero::LbModel lb_model;
   std::optional<inflow::PetersHeModel> peters_he;
+  // Per element: the operator's radial station at the element's radius (exact grid lookup), or -1 where
+  // the element lies between stations (radial interpolation). Empty without a fuselage.
+  std::vector<int> fuselage_radial_index;
 };
 
 // A flight's rotor state: a plain value (copy to save, assign to restore: same continuation bit for bit).
@@ -163,8 +178,9 @@ RotorState make_rotor_state(const RotorModel& model);
 // Scratch of a step (allocated once), and the caller's fuselage input.
 struct RotorWorkspace {
   explicit RotorWorkspace(const RotorModel& model);
-  // INPUT: velocity induced by the fuselage at every element, body axes, m/s (see the top of the file).
+  // Velocity induced by the fuselage at every element, body axes, m/s (see the top of the file).
   ElementVectorStore fuselage_induced_body_m_s;
+  panel::FuselageOnset fuselage_onset;  // the operator's onset of the last step
   // Diagnostics of the last step (also scratch).
   ElementVectorStore r_p_O_m;  // element positions from the hub centre, computational O
   std::vector<double> psi_blade_rad;
@@ -180,6 +196,7 @@ struct RotorWorkspace {
   Eigen::VectorXd azimuth_rad;        // n_blades
   std::vector<BladeRootLoads> root_A;
   std::vector<double> flap_rad, lag_rad;  // equivalent tip angles per blade at t_n (eq 61 at R)
+  std::vector<double> flap_rate_rad_s;    // their flap rates (from the modal rates)
   std::optional<inflow::PetersHeWorkspace> peters_he;
 };
 
@@ -196,6 +213,9 @@ struct RotorOutputs {
   RotorPerformance performance{};  // thrust (up the shaft), torque, power
   MultiBlade flap{}, lag{};        // equivalent tip angles (eq 61 at R), rad, eqs 48-50
   double lambda_mean = 0.0;        // mean inflow ratio used this step (Peters-He lambda_m, or prescribed)
+  // Time derivatives of the multi-blade flap coordinates beta1c, beta1s (rad/s) at t_n, from the modal
+  // rates: what eqs 17-18 of the wake distortion take (over Omega).
+  double flap_1c_rate_rad_s = 0.0, flap_1s_rate_rad_s = 0.0;
 };
 
 // One frame (see the top of the file). dt_s must equal options.dt_s. Allocates nothing.
