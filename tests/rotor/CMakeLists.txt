@@ -18,3 +18,4 @@ rotorsim_gtest(rotor_step_tests LABEL validation SOURCES test_rotor_step.cpp TIM
 # The fuselage coupling in the step (identity with the panel operator, the ROBIN up/downwash pattern, the grid
 # check) and the multi-blade flap rates that drive the wake distortion.
 rotorsim_gtest(rotor_coupling_tests LABEL validation SOURCES test_rotor_fuselage.cpp TIMEOUT 120)
+rotorsim_gtest(rotor_controls_tests LABEL unit SOURCES test_rotor_controls.cpp)
