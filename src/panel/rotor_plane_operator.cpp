@@ -25,20 +25,22 @@ Eigen::Vector3d disc_point_body(const RotorDiscGrid& g, double r, double psi) {
 
 Eigen::Vector3d shaft_down_body(const RotorDiscGrid& g) { return R_body_from_hub(g).col(2); }
 
-std::vector<char> wake_covered_panels(const std::vector<Panel>& panels, const RotorDiscGrid& g, double chi) {
+bool wake_covers_point(const RotorDiscGrid& g, double chi, const Eigen::Vector3d& p_body_m) {
   const Eigen::Matrix3d R = R_body_from_hub(g);
   const Eigen::Vector3d z_hub = R.col(2), x_hub = R.col(0);
-  const Eigen::Vector3d axis = std::cos(chi) * z_hub - std::sin(chi) * x_hub;
-  std::vector<char> covered(panels.size(), 0);
   const double c = std::cos(chi);
-  if (c < 1e-9) return covered;
-  for (std::size_t j = 0; j < panels.size(); ++j) {
-    const Eigen::Vector3d q = panels[j].centroid - g.hub_position_m;
-    const double depth = q.dot(z_hub);
-    if (depth <= 0.0) continue;
-    const Eigen::Vector3d on_disc = q - (depth / c) * axis;  // back along the column to the disc plane
-    covered[j] = on_disc.norm() <= g.rotor_radius_m ? 1 : 0;
-  }
+  if (c < 1e-9) return false;
+  const Eigen::Vector3d axis = c * z_hub - std::sin(chi) * x_hub;
+  const Eigen::Vector3d q = p_body_m - g.hub_position_m;
+  const double depth = q.dot(z_hub);
+  if (depth <= 0.0) return false;
+  const Eigen::Vector3d on_disc = q - (depth / c) * axis;  // back along the column to the disc plane
+  return on_disc.norm() <= g.rotor_radius_m;
+}
+
+std::vector<char> wake_covered_panels(const std::vector<Panel>& panels, const RotorDiscGrid& g, double chi) {
+  std::vector<char> covered(panels.size(), 0);
+  for (std::size_t j = 0; j < panels.size(); ++j) covered[j] = wake_covers_point(g, chi, panels[j].centroid) ? 1 : 0;
   return covered;
 }
 

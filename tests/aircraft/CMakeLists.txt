@@ -3,3 +3,4 @@
 # the ISA atmosphere against the standard's table.
 rotorsim_gtest(aircraft_rigid_body_tests LABEL validation SOURCES test_rigid_body.cpp test_atmosphere.cpp)
 rotorsim_gtest(aircraft_tail_rotor_tests LABEL validation SOURCES test_tail_rotor.cpp)
+rotorsim_gtest(aircraft_empennage_tests LABEL validation SOURCES test_empennage.cpp)

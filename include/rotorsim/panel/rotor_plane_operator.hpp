@@ -36,6 +36,8 @@ Eigen::Vector3d shaft_down_body(const RotorDiscGrid& grid);
 // skewed axis cos(chi) z_hub - sin(chi) x_hub (downstream, aft); only points below the disc plane count.
 // At chi -> 90 deg the column no longer reaches the body and only the free stream remains.
 std::vector<char> wake_covered_panels(const std::vector<Panel>& panels, const RotorDiscGrid& grid, double chi_rad);
+// The same test for one point (body axes): below the disc and inside the column swept along the skewed axis.
+bool wake_covers_point(const RotorDiscGrid& grid, double chi_rad, const Eigen::Vector3d& p_body_m);
 
 // Onset normal velocity of the wake downwash w (m/s, along shaft_down_body) on the covered panels.
 Eigen::VectorXd wake_onset_normal(const std::vector<Panel>& panels, const RotorDiscGrid& grid, double chi_rad,
