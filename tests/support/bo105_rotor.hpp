@@ -1,0 +1,44 @@
+// The Bo105 rotor of the rotor-step tests and benchmark (tests/rotor/test_rotor_step.cpp "Bo105BladesInHover",
+// bench/bench_rotor_step.cpp), written once for the tests that need the whole rotor: the elastic blade of
+// config/blades/bo105.yaml (an estimate, docs/validation/blade.md) at its own radius, root offset and rotor
+// speed, cut-out 0.2 R, 4 blades x 20 elements, Peters-He inflow with the named state preset, NACA 0012 through
+// full Leishman-Beddoes (shed-wake lag off: Peters-He carries the shed wake, docs/rotor.md).
+#pragma once
+
+#include "rotorsim/config/blade_config.hpp"
+#include "rotorsim/config/lb_parameters_file.hpp"
+#include "rotorsim/rotor/rotor_model.hpp"
+
+#include <array>
+#include <string>
+
+namespace rotorsim::test {
+
+// Peters-He with the highest harmonic M and radial power P (inflow/state_set.hpp: (4, 8) is the paper's 33-state
+// reference, (2, 3) has 6 states, (1, 2) 3), or M < 0 for the prescribed uniform inflow (ratio 0). modes: per DOF
+// (flap, lag, torsion).
+inline rotor::RotorOptions bo105_rotor_options(int max_harmonic, int max_power, std::array<int, 3> modes = {6, 6, 6}) {
+  rotor::RotorOptions o;
+  o.blade_description =
+      config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
+  o.radius_m = o.blade_description->radius_m;
+  o.root_offset_m = o.blade_description->root_offset_m;
+  o.root_cutout_m = 0.2 * o.radius_m;
+  o.omega_rad_s = o.blade_description->omega_rad_s;
+  o.n_blades = 4;
+  o.n_elements = 20;
+  o.chord_m = 0.27;
+  o.modes_per_dof = modes;
+  o.airfoil = config::load_airfoil(std::string(ROTORSIM_SOURCE_DIR) + "/config/airfoils/naca0012_lb.yaml");
+  o.lb = {aero::LbMode::Full, false};
+  if (max_harmonic >= 0) {
+    o.inflow = rotor::InflowChoice::PetersHe;
+    o.peters_he.max_harmonic = max_harmonic;
+    o.peters_he.max_power = max_power;
+  } else {
+    o.inflow = rotor::InflowChoice::PrescribedUniform;
+  }
+  return o;
+}
+
+}  // namespace rotorsim::test
