@@ -119,12 +119,17 @@ MarchResult march_to_periodic(const rotor::RotorModel& m, const rotor::RotorInpu
   }
   r.revolutions = k;
 
-  // The averaging window: round(K N) frames, equal weights (rotor_march.hpp).
-  const int window = static_cast<int>(std::lround(opt.averaging_revolutions * N));
+  // The averaging window: exactly K N frame intervals from the next frame, the trapezoidal integral of the
+  // per-frame outputs (linear between frames) divided by K N (rotor_march.hpp). Weights, for L = floor(K N) and
+  // phi = K N - L: 1/2 at frame 0, 1 at frames 1 .. L-1, 1/2 + phi - phi^2/2 at frame L and phi^2/2 at L + 1.
+  const double span = opt.averaging_revolutions * N;
+  const long L = static_cast<long>(std::floor(span));
+  const double phi = span - static_cast<double>(L);
+  const long window = phi > 0.0 ? L + 2 : L + 1;
   RevolutionAverages& a = r.averages;
-  const double w = 1.0 / window;
   const long start = n;
-  for (int f = 0; f < window; ++f) {
+  for (long f = 0; f < window; ++f) {
+    const double w = (f == 0 ? 0.5 : f < L ? 1.0 : f == L ? 0.5 + phi - 0.5 * phi * phi : 0.5 * phi * phi) / span;
     const double t_s = static_cast<double>(n) * dt;
     const rotor::RotorOutputs out = step();
     a.force_on_hub_O_N += w * out.force_on_hub_O_N;
@@ -141,7 +146,10 @@ MarchResult march_to_periodic(const rotor::RotorModel& m, const rotor::RotorInpu
     a.lag.sin1 += w * out.lag.sin1;
     a.lag.differential += w * out.lag.differential;
     a.lambda_mean += w * out.lambda_mean;
-    if (observer != nullptr) observer->frame(t_s, st, ws, out);
+    if (observer != nullptr) {
+      observer->frame_weight = w;
+      observer->frame(t_s, st, ws, out);
+    }
   }
   const rotor::RotorOptions& o = m.options();
   const double omega_R = o.omega_rad_s * o.radius_m;

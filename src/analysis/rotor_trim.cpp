@@ -282,7 +282,10 @@ RotorTrimResult trim_rotor(const rotor::RotorModel& model, const WindTunnelCondi
   ok(KINSetUserData(k.memory, &c), "KINSetUserData");
   ok(KINSetErrHandlerFn(k.memory, error_handler, &c), "KINSetErrHandlerFn");  // physics never prints
   ok(KINSetPrintLevel(k.memory, 0), "KINSetPrintLevel");
-  ok(KINSetFuncNormTol(k.memory, options.relative_tolerance), "KINSetFuncNormTol");
+  // The solver aims at half the tolerance: a second evaluation (the caller's check, another march) differs by
+  // the revolution-to-revolution scatter of the discrete rotor (rotor_march.hpp; measured up to 1.5e-4 of C_T
+  // at mu = 0.3), and stopping just under the tolerance left the hover trim's second march at 8.6e-4.
+  ok(KINSetFuncNormTol(k.memory, 0.5 * options.relative_tolerance), "KINSetFuncNormTol");
   ok(KINSetScaledStepTol(k.memory, 1e-9), "KINSetScaledStepTol");
   ok(KINSetNumMaxIters(k.memory, options.max_iterations), "KINSetNumMaxIters");
   ok(KINSetMaxSetupCalls(k.memory, options.max_setup_calls), "KINSetMaxSetupCalls");
@@ -322,8 +325,9 @@ RotorTrimResult trim_rotor(const rotor::RotorModel& model, const WindTunnelCondi
     r.controls = initial_guess;
     r.residual.setConstant(std::nan(""));
   }
-  r.converged = c.have_last && (flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK || flag == KIN_STEP_LT_STPTOL) &&
-                r.residual.cwiseAbs().maxCoeff() < options.relative_tolerance && r.march.periodic;
+  // Converged: the returned controls' residual meets the tolerance and their march was periodic, whatever
+  // KINSOL's flag (it may stop short of its own half-tolerance target, e.g. in a line search at the scatter).
+  r.converged = c.have_last && r.residual.cwiseAbs().maxCoeff() < options.relative_tolerance && r.march.periodic;
   if (r.converged) return r;
 
   std::ostringstream m;

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace rotorsim::analysis {
 namespace {
@@ -85,8 +86,8 @@ TEST(RotorMarch, StiffHoverAveragedThrustMatchesTheBladeElementClosedForm) {
 // with cyclic: the flap and lag respond, so the march must actually wait for the 1P periodicity. Checks: periodic
 // within the bound, error below the tolerance; continuing the march from its end state at the same controls
 // (a second, independent start) gives averages within the revolution-to-revolution scatter of the discrete rotor
-// (its frames do not divide a revolution: 70.76 frames, docs/analysis.md), asserted at 1e-3 of C_T and 2e-4 rad
-// of flapping (5x the scatter measured, which is 2e-4 in C_T and 3e-5 rad).
+// (its frames do not divide a revolution: 70.76 frames, docs/analysis.md), asserted at 1e-3 of C_T (the trim's
+// tolerance; measured 5e-5) and 2e-4 rad of flapping (twice the periodicity tolerance; measured 5e-6 rad).
 TEST(RotorMarch, ElasticRotorInForwardFlightReachesOnePerRevPeriodicity) {
   rotor::RotorOptions o = wind_tunnel_options(test::bo105_rotor_options(-1, 0));
   o.prescribed_inflow_ratio = 0.02;
@@ -116,8 +117,8 @@ TEST(RotorMarch, ElasticRotorInForwardFlightReachesOnePerRevPeriodicity) {
 }
 
 // Bounded: a tolerance no discrete rotor meets stops at max_revolutions, periodic = false, the error reported, no
-// exception; the frame count is the bound's: frames up to floor(max N) + 2 (the last sample's interpolation)
-// plus the window round(K N), N = 2 pi / (Omega dt).
+// exception; the frame count is the bound's: frames 0 .. floor(max N) + 2 (the last sample's interpolation)
+// plus the window's floor(K N) + 2 frames (trapezoid with a partial last interval), N = 2 pi / (Omega dt).
 TEST(RotorMarch, StopsAtMaxRevolutionsWhenNotPeriodic) {
   const rotor::RotorModel m(wind_tunnel_options(test::bo105_rotor_options(-1, 0, {6, 6, 0})));
   rotor::RotorState st = rotor::make_rotor_state(m);
@@ -130,44 +131,58 @@ TEST(RotorMarch, StopsAtMaxRevolutionsWhenNotPeriodic) {
   const MarchResult r =
       march_to_periodic(m, wind_tunnel_inputs({30.0, 0.0}, {math::deg_to_rad(8.0), 0.0, 0.0}), opt, st, ws);
   const double N = 2 * kPi / (m.options().omega_rad_s * m.options().dt_s);
-  const long expected_frames = static_cast<long>(std::floor(5 * N)) + 3 + std::lround(N);
+  const long window = static_cast<long>(std::floor(N)) + 2;  // N = 70.76 is not whole
+  const long expected_frames = static_cast<long>(std::floor(5 * N)) + 3 + window;
   std::printf("max_revolutions 5, tolerance 1e-15: periodic %s, revolutions %d, error %.2e rad, frames %ld (expected %ld)\n",
               r.periodic ? "yes" : "no", r.revolutions, r.periodicity_error_rad, r.frames, expected_frames);
   EXPECT_FALSE(r.periodic);
   EXPECT_EQ(r.revolutions, 5);
   EXPECT_GT(r.periodicity_error_rad, 0.0);
   EXPECT_EQ(r.frames, expected_frames);
-  EXPECT_EQ(r.averaging_frames, std::lround(N));
+  EXPECT_EQ(r.averaging_frames, window);
 }
 
-// The observer sees exactly the averaging window's frames, in order, one frame apart, and its mean of the
-// outputs is the march's average (the same frames, equal weights).
+// The observer sees exactly the averaging window's frames, in order, one frame apart; its frame weights are the
+// trapezoid's over exactly K revolutions, written out here: for K N = L + phi frame intervals, 1/2, 1, ..., 1,
+// 1/2 + phi - phi^2/2, phi^2/2 (over K N); they sum to 1 and the weighted mean of what it saw is the march's mean.
 struct Recorder : FrameObserver {
-  int count = 0;
-  double first_t = -1, last_t = -1, max_gap_error = 0, thrust_sum = 0;
+  std::vector<double> t, w, thrust;
   void frame(double t_s, const rotor::RotorState&, const rotor::RotorWorkspace&, const rotor::RotorOutputs& out) override {
-    if (count == 0) first_t = t_s;
-    else max_gap_error = std::max(max_gap_error, std::abs(t_s - last_t - 0.002));
-    last_t = t_s;
-    thrust_sum += out.performance.thrust_N;
-    ++count;
+    t.push_back(t_s);
+    w.push_back(frame_weight);
+    thrust.push_back(out.performance.thrust_N);
   }
 };
 
-TEST(RotorMarch, ObserverSeesTheAveragingFrames) {
+TEST(RotorMarch, ObserverSeesTheAveragingFramesWithTheTrapezoidWeights) {
   const rotor::RotorModel m(stiff_rotor(0.0, 0.05));
   rotor::RotorState st = rotor::make_rotor_state(m);
   rotor::RotorWorkspace ws(m);
   Recorder rec;
+  const MarchOptions opt;
   const MarchResult r =
-      march_to_periodic(m, wind_tunnel_inputs({20.0, 0.0}, {math::deg_to_rad(7.0), 0.0, 0.0}), MarchOptions{}, st, ws, &rec);
-  std::printf("observer: %d frames (window %d), t %.3f..%.3f s, mean thrust %.3f N vs march %.3f N\n", rec.count,
-              r.averaging_frames, rec.first_t, rec.last_t, rec.thrust_sum / rec.count, r.averages.thrust_N);
-  EXPECT_EQ(rec.count, r.averaging_frames);
-  EXPECT_NEAR(rec.last_t - rec.first_t, 0.002 * (rec.count - 1), 1e-9);
-  EXPECT_LT(rec.max_gap_error, 1e-12);
-  EXPECT_NEAR(rec.first_t, 0.002 * static_cast<double>(r.frames - r.averaging_frames), 1e-9);
-  EXPECT_NEAR(rec.thrust_sum / rec.count, r.averages.thrust_N, 1e-9 * std::abs(r.averages.thrust_N));
+      march_to_periodic(m, wind_tunnel_inputs({20.0, 0.0}, {math::deg_to_rad(7.0), 0.0, 0.0}), opt, st, ws, &rec);
+  const double KN = opt.averaging_revolutions * 2 * kPi / (44.4 * 0.002);
+  const std::size_t L = static_cast<std::size_t>(std::floor(KN));
+  const double phi = KN - static_cast<double>(L);
+  ASSERT_EQ(rec.t.size(), L + 2);
+  double worst_w = 0, sum_w = 0, mean = 0, worst_gap = 0;
+  for (std::size_t f = 0; f < rec.t.size(); ++f) {
+    const double expected = (f == 0 ? 0.5 : f < L ? 1.0 : f == L ? 0.5 + phi - 0.5 * phi * phi : 0.5 * phi * phi) / KN;
+    worst_w = std::max(worst_w, std::abs(rec.w[f] - expected));
+    sum_w += rec.w[f];
+    mean += rec.w[f] * rec.thrust[f];
+    if (f > 0) worst_gap = std::max(worst_gap, std::abs(rec.t[f] - rec.t[f - 1] - 0.002));
+  }
+  std::printf("observer: %zu frames (window %d; K N = %.3f), weights off by %.1e, sum %.15f, weighted mean %.4f N vs "
+              "march %.4f N\n",
+              rec.t.size(), r.averaging_frames, KN, worst_w, sum_w, mean, r.averages.thrust_N);
+  EXPECT_EQ(static_cast<int>(rec.t.size()), r.averaging_frames);
+  EXPECT_LT(worst_w, 1e-15);
+  EXPECT_NEAR(sum_w, 1.0, 1e-12);
+  EXPECT_LT(worst_gap, 1e-12);
+  EXPECT_NEAR(rec.t.front(), 0.002 * static_cast<double>(r.frames - r.averaging_frames), 1e-9);
+  EXPECT_NEAR(mean, r.averages.thrust_N, 1e-9 * std::abs(r.averages.thrust_N));
 }
 
 TEST(RotorMarch, BadOptionsNameTheField) {

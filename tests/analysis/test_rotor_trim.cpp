@@ -33,12 +33,11 @@ struct Checked {
 
 // Trims, prints, and marches again (the second evaluation).
 Checked trim_and_check(const rotor::RotorModel& m, double mu, double alpha_deg, const RotorTrimTarget& target,
-                       const char* label) {
+                       const char* label, RotorControls guess) {
   rotor::RotorState st = rotor::make_rotor_state(m);
   rotor::RotorWorkspace ws(m);
   const WindTunnelCondition c = condition_for_advance_ratio(m, mu, deg_to_rad(alpha_deg));
   const RotorTrimOptions opt;
-  const RotorControls guess{deg_to_rad(8.0), 0.0, deg_to_rad(-mu * 10.0)};  // a rough guess: forward cyclic with mu
   const auto t0 = std::chrono::steady_clock::now();
   const RotorTrimResult r = trim_rotor(m, c, target, opt, guess, st, ws);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -50,6 +49,8 @@ Checked trim_and_check(const rotor::RotorModel& m, double mu, double alpha_deg, 
               rad_to_deg(r.controls.theta0_rad), rad_to_deg(r.controls.theta1s_rad), rad_to_deg(r.controls.theta1c_rad),
               r.residual(0), r.residual(1), r.residual(2), opt.relative_tolerance, r.march.periodicity_error_rad,
               opt.march.periodicity_tolerance_rad, r.march.revolutions);
+  std::printf("  from the guess theta0 %.2f theta1s %.2f theta1c %.2f deg\n", rad_to_deg(guess.theta0_rad),
+              rad_to_deg(guess.theta1s_rad), rad_to_deg(guess.theta1c_rad));
   return {r, second, seconds};
 }
 
@@ -82,13 +83,18 @@ void expect_targets_hold(const Checked& k, const RotorTrimTarget& t) {
 
 const RotorTrimTarget kZeroFlapping{0.005, MomentTarget::Flapping, 0.0, 0.0};
 
-// Hover, zero flapping: by the rotor's axisymmetry (no wind) the cyclic must vanish. Tolerance from the trim's:
+// A rough first guess: 8 deg collective, forward cyclic growing with mu (theta1s = -10 mu deg).
+RotorControls rough_guess(double mu) { return {deg_to_rad(8.0), 0.0, deg_to_rad(-10.0 * mu)}; }
+
+// Hover, zero flapping: by the rotor's axisymmetry (no wind) the cyclic must vanish; the guess has cyclic
+// (theta1c 1 deg, theta1s -1.5 deg) so the trim has to remove it. Tolerance from the trim's:
 // the flapping is trimmed below 1e-3 rad, and the Bo105's flap response to cyclic in hover is about 0.93 rad/rad
 // (the centre-spring rotor of its first flap mode, nu 1.115, Lock number 5.07: gamma/8 / sqrt((nu^2-1)^2 +
 // (gamma/8)^2)), so |theta1c|, |theta1s| < 1e-3 / 0.93 = 1.1e-3 rad; asserted at 1.5e-3 rad (0.086 deg).
 TEST(RotorTrim, HoverZeroFlappingHasZeroCyclic) {
   const rotor::RotorModel m(wind_tunnel_options(test::bo105_rotor_options(4, 8)));
-  const Checked k = trim_and_check(m, 0.0, 0.0, kZeroFlapping, "hover, 33 states");
+  const Checked k = trim_and_check(m, 0.0, 0.0, kZeroFlapping, "hover, 33 states",
+                                   {deg_to_rad(8.0), deg_to_rad(1.0), deg_to_rad(-1.5)});
   expect_targets_hold(k, kZeroFlapping);
   std::printf("  hover symmetry: theta1c %.2e rad, theta1s %.2e rad (tol 1.5e-3 rad)\n", k.trim.controls.theta1c_rad,
               k.trim.controls.theta1s_rad);
@@ -98,7 +104,7 @@ TEST(RotorTrim, HoverZeroFlappingHasZeroCyclic) {
 
 TEST(RotorTrim, Mu01ZeroFlapping) {
   const rotor::RotorModel m(wind_tunnel_options(test::bo105_rotor_options(4, 8)));
-  expect_targets_hold(trim_and_check(m, 0.1, -2.0, kZeroFlapping, "mu 0.1, 33 states"), kZeroFlapping);
+  expect_targets_hold(trim_and_check(m, 0.1, -2.0, kZeroFlapping, "mu 0.1, 33 states", rough_guess(0.1)), kZeroFlapping);
 }
 
 // The reference configuration of the timing goal (issue 14: one isolated-rotor trim at mu = 0.2, goal <= 2 s):
@@ -106,7 +112,7 @@ TEST(RotorTrim, Mu01ZeroFlapping) {
 // shared); the rotor-step count is the machine-independent figure.
 TEST(RotorTrim, Mu02ZeroFlappingReferenceConfigurationTimed) {
   const rotor::RotorModel m(wind_tunnel_options(test::bo105_rotor_options(4, 8)));
-  const Checked k = trim_and_check(m, 0.2, -4.0, kZeroFlapping, "mu 0.2, 33 states (reference)");
+  const Checked k = trim_and_check(m, 0.2, -4.0, kZeroFlapping, "mu 0.2, 33 states (reference)", rough_guess(0.2));
   expect_targets_hold(k, kZeroFlapping);
   std::printf("  trim timing at mu 0.2: %.2f s wall for %ld rotor steps (%.1f us per step incl. the solver)\n", k.seconds,
               k.trim.frames, 1e6 * k.seconds / static_cast<double>(k.trim.frames));
@@ -114,33 +120,35 @@ TEST(RotorTrim, Mu02ZeroFlappingReferenceConfigurationTimed) {
 
 TEST(RotorTrim, Mu03ZeroFlapping) {
   const rotor::RotorModel m(wind_tunnel_options(test::bo105_rotor_options(4, 8)));
-  expect_targets_hold(trim_and_check(m, 0.3, -7.7, kZeroFlapping, "mu 0.3, 33 states"), kZeroFlapping);
+  expect_targets_hold(trim_and_check(m, 0.3, -7.7, kZeroFlapping, "mu 0.3, 33 states", rough_guess(0.3)), kZeroFlapping);
 }
 
 // Hub-moment targets: zero roll and pitch moments at mu = 0.2 (the moment trim of a hingeless rotor).
 TEST(RotorTrim, Mu02ZeroHubMoments) {
   const rotor::RotorModel m(wind_tunnel_options(test::bo105_rotor_options(4, 8)));
   const RotorTrimTarget t{0.005, MomentTarget::HubMoments, 0.0, 0.0};
-  expect_targets_hold(trim_and_check(m, 0.2, -4.0, t, "mu 0.2 zero hub moments, 33 states"), t);
+  expect_targets_hold(trim_and_check(m, 0.2, -4.0, t, "mu 0.2 zero hub moments, 33 states", rough_guess(0.2)), t);
 }
 
 // C_T = 0.05 is far beyond the NACA 0012 rotor's stall (C_T / sigma = 0.7; the aerofoil's cl_max ~ 1.5 allows
 // C_T / sigma ~ 0.25): an InputError whose message carries the target, the last iterate and the residuals,
-// within the trim's bounds (printed: the time and the marches). 6 Peters-He states (2, 3) and at most 40
-// revolutions per march to keep it short.
+// within the trim's bounds (printed: the time and the marches). 6 Peters-He states (2, 3), at most 40
+// revolutions per march and 40 marches to keep it short.
 TEST(RotorTrim, UnreachableThrustIsAnInputErrorWithTheResiduals) {
   const rotor::RotorModel m(wind_tunnel_options(test::bo105_rotor_options(2, 3)));
   rotor::RotorState st = rotor::make_rotor_state(m);
   rotor::RotorWorkspace ws(m);
   const RotorTrimTarget t{0.05, MomentTarget::Flapping, 0.0, 0.0};
   RotorTrimOptions opt;
-  opt.march.max_revolutions = 40;  // halves the bound (and the test's time); the defaults took 15 s, 91 marches
+  opt.march.max_revolutions = 40;  // a quarter of the default bound (the defaults took 15 s, 91 marches, 80 revs each)
+  opt.max_residual_evaluations = 40;
   const auto t0 = std::chrono::steady_clock::now();
   const std::string msg = test::input_error_message(
       [&] { trim_rotor(m, condition_for_advance_ratio(m, 0.2, deg_to_rad(-4.0)), t, opt, {deg_to_rad(8.0), 0, 0}, st, ws); });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("unreachable C_T 0.05: InputError after %.2f s wall (bounded by %d marches of at most %d revolutions)\n",
               seconds, opt.max_residual_evaluations, opt.march.max_revolutions);
+  EXPECT_FALSE(msg.empty());
   EXPECT_NE(msg.find("C_T = 0.05"), std::string::npos);
   EXPECT_NE(msg.find("residuals"), std::string::npos);
   EXPECT_NE(msg.find("Last iterate theta0"), std::string::npos);

@@ -12,10 +12,13 @@
 // coordinates between the samples of revolutions k-1 and k (rad), the paper's 1P-periodicity criterion.
 // The march stops after revolution k when k >= min_revolutions and the error < periodicity_tolerance_rad,
 // or when k = max_revolutions (then periodic = false, the error is reported; no exception: the caller
-// decides). Then the averaging window: the next round(averaging_revolutions * 2 pi / (Omega dt)) frames, each
-// weighted equally (a window within half a frame of whole revolutions: a ripple of amplitude A at N_b per rev
-// shifts the mean by at most about A / (2 x frames in the window x sin(pi N_b / frames per rev)), 0.4 % of A
-// for the Bo105 at 2 ms and two revolutions). Bounded: at most max_revolutions + 1 revolutions (the last
+// decides). Then the averaging window: exactly K = averaging_revolutions revolutions, K N frame intervals from the
+// next frame on, integrated by the trapezoidal rule on the per-frame outputs (linear between frames, the last
+// interval partial) and divided by K N. So the window is L + 2 frames (L = floor(K N); L + 1 when K N is whole),
+// the first and the last two weighted partially (FrameObserver::frame_weight). Rounding the window to whole
+// frames instead put up to half a frame of the N_b-per-rev ripple into the mean: +-4e-4 of C_T from march to
+// march at mu = 0.3 (Bo105, 70.76 frames per revolution), 40 % of the trim's tolerance; the trapezoid's error
+// is O((frame / ripple period)^2) of the ripple. Bounded: at most max_revolutions + 1 revolutions (the last
 // interpolation needs two frames more) plus the window.
 #pragma once
 
@@ -56,14 +59,17 @@ struct MarchResult {
   double periodicity_error_rad = 0;   // of the last revolution compared (see above)
   bool periodic = false;              // error < tolerance after at least min_revolutions
   long frames = 0;                    // rotor_step calls, the window included
-  int averaging_frames = 0;           // frames in the averaging window
+  int averaging_frames = 0;           // frames in the averaging window (see above)
 };
 
 // Called on every frame of the averaging window, after its rotor_step (t_s from the start of the march; the
 // state is the one after the step, the workspace and outputs those of the step, i.e. of the instant t_s).
+// frame_weight is set by the march before each call: the frame's weight in the window's means (trapezoidal, the
+// weights of a window sum to 1); an observer that averages what it sees uses it to match the march's means.
 class FrameObserver {
  public:
   virtual ~FrameObserver() = default;
+  double frame_weight = 0.0;
   virtual void frame(double t_s, const rotor::RotorState&, const rotor::RotorWorkspace&, const rotor::RotorOutputs&) = 0;
 };
 

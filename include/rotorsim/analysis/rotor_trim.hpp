@@ -14,8 +14,9 @@
 //   Flapping:   r1,2 = (beta1c, beta1s - targets) / s_b,   s_b = max(|target|, flapping_reference_rad), default
 //                 1 rad: the error of the tip-path-plane tilt in rad, i.e. the in-plane component of the
 //                 thrust it makes as a fraction of the thrust.
-// Converged when max |r_i| < relative_tolerance (KINSOL's scaled function norm, fnormtol) AND the last march
-// was periodic. Jacobian: forward differences of jacobian_step_rad in each control, each column marched from
+// Converged when max |r_i| < relative_tolerance at the returned controls AND their march was periodic; KINSOL
+// is asked for half that (fnormtol, the max norm of the scaled residuals) so that a second evaluation, which
+// differs by the discrete rotor's revolution-to-revolution scatter, still meets the tolerance. Jacobian: forward differences of jacobian_step_rad in each control, each column marched from
 // the state of the current iterate (copied; restored afterwards), re-formed every max_setup_calls iterations
 // (KINSetMaxSetupCalls; default 1, full Newton: at mu = 0.2 dC_T/dtheta0 grew 4x from a stalled first guess to
 // the trim, and the modified Newton's old Jacobian then cost twice the marches) or when the line search fails.
