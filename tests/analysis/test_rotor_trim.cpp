@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -128,6 +129,31 @@ TEST(RotorTrim, Mu02ZeroHubMoments) {
   const rotor::RotorModel m(wind_tunnel_options(test::bo105_rotor_options(4, 8)));
   const RotorTrimTarget t{0.005, MomentTarget::HubMoments, 0.0, 0.0};
   expect_targets_hold(trim_and_check(m, 0.2, -4.0, t, "mu 0.2 zero hub moments, 33 states", rough_guess(0.2)), t);
+}
+
+// Warm start: the marches continue from the state they are given. Trimming again from the trimmed state (the
+// first trim's controls as the guess) must then start periodic: the first march stops at min_revolutions and the
+// whole second trim costs a fraction of the first (a cold start needs 30+ revolutions for the wake alone). Asserted:
+// fewer than a third of the first trim's rotor steps, and the same controls within 0.01 deg (both below the
+// tolerance: the Jacobian of C_T in theta0 is ~17 per rad, so 1e-3 of C_T is 3e-3 deg of collective).
+TEST(RotorTrim, WarmStartContinuesFromTheTrimmedState) {
+  const rotor::RotorModel m(wind_tunnel_options(test::bo105_rotor_options(4, 8)));
+  rotor::RotorState st = rotor::make_rotor_state(m);
+  rotor::RotorWorkspace ws(m);
+  const WindTunnelCondition c = condition_for_advance_ratio(m, 0.2, deg_to_rad(-4.0));
+  const RotorTrimOptions opt;
+  const RotorTrimResult first = trim_rotor(m, c, kZeroFlapping, opt, rough_guess(0.2), st, ws);
+  const RotorTrimResult again = trim_rotor(m, c, kZeroFlapping, opt, first.controls, st, ws);
+  const double d0 = rad_to_deg(std::abs(again.controls.theta0_rad - first.controls.theta0_rad));
+  const double d1s = rad_to_deg(std::abs(again.controls.theta1s_rad - first.controls.theta1s_rad));
+  const double d1c = rad_to_deg(std::abs(again.controls.theta1c_rad - first.controls.theta1c_rad));
+  std::printf("warm start, mu 0.2: first trim %ld rotor steps (%d marches), again from its state %ld steps (%d marches, "
+              "%d iterations, last march %d revolutions); controls moved %.1e %.1e %.1e deg (tol 1e-2)\n",
+              first.frames, first.residual_evaluations, again.frames, again.residual_evaluations, again.iterations,
+              again.march.revolutions, d0, d1s, d1c);
+  EXPECT_TRUE(again.converged);
+  EXPECT_LT(3 * again.frames, first.frames);
+  EXPECT_LT(std::max({d0, d1s, d1c}), 1e-2);
 }
 
 // C_T = 0.05 is far beyond the NACA 0012 rotor's stall (C_T / sigma = 0.7; the aerofoil's cl_max ~ 1.5 allows
