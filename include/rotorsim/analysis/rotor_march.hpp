@@ -5,7 +5,7 @@
 // state is continued and left at the end of the march). Revolution k of the march ends at the azimuth
 // psi_start + 2 pi k; there the multi-blade coordinates of flap and lag (eqs 48-50: collective, 1c, 1s and
 // the differential, eight numbers) are sampled, so the sample azimuth is the same in every revolution
-// although a revolution is in general not a whole number of frames (Bo105 at 2 ms: 70.75 frames): the
+// although a revolution is in general not a whole number of frames (Bo105 at 2 ms: 70.76 frames): the
 // sample is the cubic (4-point Lagrange) interpolation in time of the per-frame coordinates of the two
 // frames before and the two after that azimuth (its error, O((Omega dt)^4) of the 4th derivative, is far
 // below the tolerance). The periodicity error of revolution k is the largest change of the eight
