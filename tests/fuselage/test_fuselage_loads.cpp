@@ -74,6 +74,24 @@ TEST(FuselageLoads, LoadsAreContinuousThroughTheBlend) {
   EXPECT_LT(worst, 1e-3);
 }
 
+// Beyond the blend (45 deg, both signs) the Z force is the table's, q k C_zf(45 deg), with k fixed by continuity at
+// +-20 deg, by hand: k = Z_poly(+-20 deg) / (q_ref C_zf(+-20 deg)), C_zf(+-20 deg) = -+0.15 and C_zf(+-45 deg) = -+(0.15 +
+// 25/40 x 1.15) (linear between 20 and 60 deg). Round-off: 1e-9 relative.
+TEST(FuselageLoads, BeyondTheBlendTheTableHoldsWithTheContinuityScale) {
+  const FuselageLoadsModel m = make_fuselage_loads_model(bo105());
+  const double q_ref = 0.5 * 1.225 * 30.48 * 30.48, q = 0.5 * 1.225 * 25.0 * 25.0;
+  for (const double sign : {1.0, -1.0}) {
+    const double a20 = sign * 20.0 * kDeg;
+    const double z20 = -51.1 - 1202.0 * a20 + 1515.7 * a20 * a20 - 604.2 * a20 * a20 * a20;
+    const double k = z20 / (q_ref * (-sign * 0.15));
+    const double expected = q * k * (-sign * (0.15 + 25.0 / 40.0 * 1.15));
+    const FuselageLoads l = fuselage_loads(m, velocity(25.0, sign * 45.0 * kDeg, 0.0), 1.225);
+    std::printf("alpha %+.0f deg: Z %.4f N, table with the continuity scale by hand %.4f N\n", sign * 45.0, l.force_N.z(),
+                expected);
+    EXPECT_NEAR(l.force_N.z(), expected, 1e-9 * std::abs(expected));
+  }
+}
+
 // Large angles: vertical descent (alpha = 90 deg, the air from below) pushes the fuselage up (Z < 0) with no axial
 // force (C_xf(90) = 0), climb (alpha = -90 deg) pushes it down; pure sideways flight to starboard gives a side
 // force to port and no X, Z, M (no flow in the plane of symmetry); at beta = 90 deg the Munk moment vanishes.

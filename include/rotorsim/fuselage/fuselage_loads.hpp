@@ -37,8 +37,8 @@ struct FuselagePolynomials {
 struct FuselageLoadsOptions {
   FuselagePolynomials polynomials;
   double density_reference_kg_m3 = 1.225;  // the density the polynomials were made at (q_ref = rho_ref V_ref^2 / 2)
-  double blend_start_rad = 0.349066;       // 20 deg: the polynomials' range [H]
-  double blend_end_rad = 0.523599;         // 30 deg [E]
+  double blend_start_rad = 20.0 * 3.14159265358979323846 / 180.0;  // the polynomials' range [H]
+  double blend_end_rad = 30.0 * 3.14159265358979323846 / 180.0;    // [E]
 };
 
 struct FuselageLoadsModel;
