@@ -4,3 +4,4 @@
 rotorsim_gtest(aircraft_rigid_body_tests LABEL validation SOURCES test_rigid_body.cpp test_atmosphere.cpp)
 rotorsim_gtest(aircraft_tail_rotor_tests LABEL validation SOURCES test_tail_rotor.cpp)
 rotorsim_gtest(aircraft_empennage_tests LABEL validation SOURCES test_empennage.cpp)
+rotorsim_gtest(aircraft_step_tests LABEL validation SOURCES test_aircraft_step.cpp TIMEOUT 120)

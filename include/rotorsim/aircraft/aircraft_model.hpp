@@ -1,0 +1,92 @@
+// The flying helicopter (issue 15 item 6, paper §2.5): the elastic main rotor, the tail rotor, the empennage and
+// the fuselage's own loads on a rigid body, one frame per call. Model / State / Workspace (../shared/STYLE.md):
+// AircraftModel is constant after set-up, AircraftState a plain copyable value (copy to save, assign to restore:
+// the same continuation bit for bit), AircraftWorkspace the scratch, allocated once. aircraft_step allocates
+// nothing and does no I/O.
+//
+// aircraft_step's stages, top to bottom, all at the state's instant t_n:
+//  1. controls: % of travel -> theta0, theta1s, theta1c (rotor/rotor_controls.hpp) and the tail collective;
+//  2. main rotor: one rotor_step (docs/rotor.md) with the body's motion at t_n. Its body accelerations are the
+//     rigid-body rates of the previous frame (the rates at t_n need the loads at t_n: a one-frame lag, 2 ms);
+//  3. tail rotor, empennage (with the main-rotor wake of this frame: lambda_m Omega R, skew 2 atan X), fuselage;
+//  4. rigid body: the sum of the loads about the CG, one RK4 step (aircraft/rigid_body.hpp). ALL loads are held
+//     over the four RK4 stages (the rotor is updated by its own discrete scheme once per frame, as issue 14's
+//     budget asks; holding the small airframe loads too keeps one evaluation of each per frame);
+//  5. outputs (the loads of t_n and the state at t_n + dt).
+// Wind: constant over the frame, earth axes (north, east, down), turned into body axes with the attitude at t_n.
+#pragma once
+
+#include "rotorsim/aircraft/empennage.hpp"
+#include "rotorsim/aircraft/rigid_body.hpp"
+#include "rotorsim/aircraft/tail_rotor.hpp"
+#include "rotorsim/fuselage/fuselage_loads.hpp"
+#include "rotorsim/rotor/rotor_controls.hpp"
+#include "rotorsim/rotor/rotor_model.hpp"
+
+#include <Eigen/Core>
+
+#include <memory>
+
+namespace rotorsim::aircraft {
+
+struct AircraftOptions {
+  rotor::RotorOptions main_rotor;  // its hub, air (density, speed of sound) and dt_s are the aircraft's
+  TailRotorOptions tail_rotor;
+  LiftingSurfaceOptions horizontal_stabiliser, vertical_fin;
+  fuselage::FuselageLoadsOptions fuselage;
+  MassProperties mass;
+  double gravity_m_s2 = 9.80665;
+  rotor::MainRotorRigging main_rigging;
+  rotor::ControlRange pedal;  // tail-rotor collective against pedal %
+};
+
+class AircraftModel {
+ public:
+  explicit AircraftModel(const AircraftOptions& options);  // InputError naming a bad number
+  AircraftModel(const AircraftModel&) = delete;
+  AircraftModel& operator=(const AircraftModel&) = delete;
+  const AircraftOptions& options() const noexcept { return options_; }
+  double dt_s() const noexcept { return options_.main_rotor.dt_s; }
+
+  AircraftOptions options_;
+  std::unique_ptr<const rotor::RotorModel> rotor;
+  TailRotorModel tail_rotor;
+  LiftingSurfaceModel horizontal_stabiliser, vertical_fin;
+  fuselage::FuselageLoadsModel fuselage;
+  RigidBodyModel body;
+  panel::RotorDiscGrid main_disc;  // the main rotor's disc for the wake on the empennage
+};
+
+struct PilotControls {
+  double collective_pct = 50.0, longitudinal_pct = 50.0, lateral_pct = 50.0, pedal_pct = 50.0;
+};
+
+struct AircraftState {
+  RigidBodyState body;
+  rotor::RotorState rotor;
+  TailRotorState tail_rotor;
+  RigidBodyRates last_rates{};  // rigid-body rates of the previous frame (the rotor's body accelerations)
+  double time_s = 0.0;
+};
+AircraftState make_aircraft_state(const AircraftModel& model, const RigidBodyState& body);
+
+struct AircraftWorkspace {
+  explicit AircraftWorkspace(const AircraftModel& model) : rotor(*model.rotor) {}
+  rotor::RotorWorkspace rotor;
+};
+
+struct AircraftOutputs {
+  BodyForces main_rotor, tail_rotor, horizontal_stabiliser, vertical_fin, fuselage, total;  // about the CG, body axes
+  rotor::RotorOutputs rotor;
+  TailRotorOutputs tail;
+  double theta0_rad = 0, theta1s_rad = 0, theta1c_rad = 0, tail_collective_rad = 0;
+  RigidBodyRates rates{};  // at t_n, with the loads of t_n
+};
+
+// One frame (see the top). dt_s must equal the model's. Throws InputError for controls outside [0, 100] %,
+// DivergenceError for a non-finite state.
+AircraftOutputs aircraft_step(const AircraftModel& model, const PilotControls& controls,
+                              const Eigen::Vector3d& wind_earth_m_s, double dt_s, AircraftState& state,
+                              AircraftWorkspace& ws);
+
+}  // namespace rotorsim::aircraft
