@@ -59,8 +59,9 @@ AircraftState make_aircraft_state(const AircraftModel& m, const RigidBodyState& 
   return s;
 }
 
-AircraftOutputs aircraft_step(const AircraftModel& m, const PilotControls& controls, const Eigen::Vector3d& wind_earth_m_s,
-                              double dt_s, AircraftState& st, AircraftWorkspace& ws) {
+AircraftOutputs aircraft_loads_frame(const AircraftModel& m, const PilotControls& controls,
+                                     const Eigen::Vector3d& wind_earth_m_s, double dt_s, AircraftState& st,
+                                     AircraftWorkspace& ws) {
   if (!(std::abs(dt_s - m.dt_s()) <= 1e-12 * m.dt_s()))
     throw InputError("aircraft_step: dt_s must equal the model's dt_s (the rotor's transitions are built for it)");
   if (!wind_earth_m_s.allFinite()) throw InputError("aircraft_step: wind must be finite");
@@ -107,12 +108,20 @@ AircraftOutputs aircraft_step(const AircraftModel& m, const PilotControls& contr
   const fuselage::FuselageLoads fl = fuselage::fuselage_loads(m.fuselage, b.uvw_m_s - wind_body, density);
   out.fuselage = {fl.force_N, fl.moment_N_m};
 
-  // 4. Rigid body: the loads of t_n held over the RK4 step.
   out.total = sum({&out.main_rotor, &out.tail_rotor, &out.horizontal_stabiliser, &out.vertical_fin, &out.fuselage});
+  if (!(out.total.force_N.allFinite() && out.total.moment_N_m.allFinite()))
+    throw DivergenceError("aircraft: non-finite loads at t = " + std::to_string(st.time_s) + " s");
   out.rates = rigid_body_rates(m.body, b, out.total);
+  st.time_s += dt_s;
+  return out;
+}
+
+AircraftOutputs aircraft_step(const AircraftModel& m, const PilotControls& controls, const Eigen::Vector3d& wind_earth_m_s,
+                              double dt_s, AircraftState& st, AircraftWorkspace& ws) {
+  const AircraftOutputs out = aircraft_loads_frame(m, controls, wind_earth_m_s, dt_s, st, ws);  // body still at t_n
+  // 4. Rigid body: the loads of t_n held over the RK4 step.
   rigid_body_rk4_step(m.body, out.total, dt_s, st.body);
   st.last_rates = out.rates;
-  st.time_s += dt_s;
   return out;
 }
 

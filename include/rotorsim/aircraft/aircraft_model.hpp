@@ -83,6 +83,13 @@ struct AircraftOutputs {
   RigidBodyRates rates{};  // at t_n, with the loads of t_n
 };
 
+// Stages 1-3 and the rigid-body rates of the summed loads, without advancing the body: the rotor, its wake and the
+// tail-rotor inflow advance one frame, the body state stays (for a trim that marches the rotor at a frozen flight
+// condition; state.last_rates is left as it is, so the rotor sees the body accelerations the caller put there).
+AircraftOutputs aircraft_loads_frame(const AircraftModel& model, const PilotControls& controls,
+                                     const Eigen::Vector3d& wind_earth_m_s, double dt_s, AircraftState& state,
+                                     AircraftWorkspace& ws);
+
 // One frame (see the top). dt_s must equal the model's. Throws InputError for controls outside [0, 100] %,
 // DivergenceError for a non-finite state.
 AircraftOutputs aircraft_step(const AircraftModel& model, const PilotControls& controls,
