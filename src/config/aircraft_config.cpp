@@ -68,33 +68,6 @@ RotationDirection parse_rotation(const ConfigNode& n, std::string_view key) {
                                      : RotationDirection::CounterClockwiseFromAbove;
 }
 
-MainRotorConfig parse_main_rotor(const ConfigNode& n) {
-  n.expect_keys({"n_blades", "radius_m", "chord_m", "omega_rad_s", "root_cutout_m", "linear_twist_deg",
-                 "precone_deg", "shaft_tilt_forward_deg", "hub_position_m", "rotation", "lift_slope_per_rad"});
-  MainRotorConfig r;
-  r.n_blades = n.integer("n_blades", 2, 8);
-  r.radius_m = n.number("radius_m", Range::positive());
-  r.chord_m = n.number("chord_m", Range::positive());
-  if (r.chord_m >= r.radius_m) n.fail_at("chord_m", fmt::format("a chord smaller than radius_m = {:g} m", r.radius_m),
-                                         fmt::format("{:g} m", r.chord_m));
-  r.omega_rad_s = n.number("omega_rad_s", Range::positive());
-  r.root_cutout_m = n.number("root_cutout_m", Range::non_negative());
-  if (r.root_cutout_m >= r.radius_m)
-    n.fail_at("root_cutout_m", fmt::format("a root cut-out smaller than radius_m = {:g} m", r.radius_m),
-              fmt::format("{:g} m", r.root_cutout_m));
-  r.linear_twist_rad = deg_to_rad(n.number("linear_twist_deg", Range::closed(-45.0, 45.0)));
-  r.precone_rad = deg_to_rad(n.number("precone_deg", Range::closed(-10.0, 10.0)));
-  r.shaft_tilt_forward_rad = deg_to_rad(n.number("shaft_tilt_forward_deg", Range::closed(-20.0, 20.0)));
-  r.hub_position_m = parse_vector3(n, "hub_position_m");
-  r.rotation = parse_rotation(n, "rotation");
-  r.lift_slope_per_rad = n.number("lift_slope_per_rad", Range::open_closed(0.0, 2.0 * M_PI * 1.5));
-  // Tip speed beyond Mach 1 at sea level is no helicopter rotor.
-  if (r.omega_rad_s * r.radius_m >= 340.0)
-    n.fail_at("omega_rad_s", "a tip speed omega_rad_s * radius_m below 340 m/s",
-              fmt::format("{:g} m/s", r.omega_rad_s * r.radius_m));
-  return r;
-}
-
 TailRotorConfig parse_tail_rotor(const ConfigNode& n) {
   n.expect_keys({"n_blades", "radius_m", "chord_m", "omega_rad_s", "linear_twist_deg", "delta3_deg",
                  "lift_slope_per_rad", "profile_drag_delta0", "profile_drag_delta2", "hub_position_m",
@@ -160,6 +133,33 @@ ControlsConfig parse_controls(const ConfigNode& n) {
 }
 
 }  // namespace
+
+MainRotorConfig parse_main_rotor(const ConfigNode& n) {
+  n.expect_keys({"n_blades", "radius_m", "chord_m", "omega_rad_s", "root_cutout_m", "linear_twist_deg",
+                 "precone_deg", "shaft_tilt_forward_deg", "hub_position_m", "rotation", "lift_slope_per_rad"});
+  MainRotorConfig r;
+  r.n_blades = n.integer("n_blades", 2, 8);
+  r.radius_m = n.number("radius_m", Range::positive());
+  r.chord_m = n.number("chord_m", Range::positive());
+  if (r.chord_m >= r.radius_m) n.fail_at("chord_m", fmt::format("a chord smaller than radius_m = {:g} m", r.radius_m),
+                                         fmt::format("{:g} m", r.chord_m));
+  r.omega_rad_s = n.number("omega_rad_s", Range::positive());
+  r.root_cutout_m = n.number("root_cutout_m", Range::non_negative());
+  if (r.root_cutout_m >= r.radius_m)
+    n.fail_at("root_cutout_m", fmt::format("a root cut-out smaller than radius_m = {:g} m", r.radius_m),
+              fmt::format("{:g} m", r.root_cutout_m));
+  r.linear_twist_rad = deg_to_rad(n.number("linear_twist_deg", Range::closed(-45.0, 45.0)));
+  r.precone_rad = deg_to_rad(n.number("precone_deg", Range::closed(-10.0, 10.0)));
+  r.shaft_tilt_forward_rad = deg_to_rad(n.number("shaft_tilt_forward_deg", Range::closed(-20.0, 20.0)));
+  r.hub_position_m = parse_vector3(n, "hub_position_m");
+  r.rotation = parse_rotation(n, "rotation");
+  r.lift_slope_per_rad = n.number("lift_slope_per_rad", Range::open_closed(0.0, 2.0 * M_PI * 1.5));
+  // Tip speed beyond Mach 1 at sea level is no helicopter rotor.
+  if (r.omega_rad_s * r.radius_m >= 340.0)
+    n.fail_at("omega_rad_s", "a tip speed omega_rad_s * radius_m below 340 m/s",
+              fmt::format("{:g} m/s", r.omega_rad_s * r.radius_m));
+  return r;
+}
 
 AircraftConfig load_aircraft_config(const std::string& path, std::vector<ConfigNode::Resolved>* resolved) {
   const ConfigNode root = ConfigNode::load_file(path);

@@ -1,2 +1,4 @@
 # Strict YAML reading: located messages, ranges, unknown keys, the resolved-values record.
 rotorsim_gtest(config_tests LABEL unit SOURCES test_config_node.cpp)
+# The rotor-only configuration and its mapping onto RotorOptions, the disc check, the tunnel fuselage.
+rotorsim_gtest(config_rotor_tests LABEL unit SOURCES test_rotor_config.cpp)

@@ -112,6 +112,8 @@ AircraftConfig load_aircraft_config(const std::string& path,
 // Parsers of the foundation's sections, reusable by stand-alone files.
 EnvironmentConfig parse_environment(const ConfigNode& node);
 MassConfig parse_mass(const ConfigNode& node);
+// The `main_rotor:` section (also read by load_rotor_config, config/rotor_config.hpp).
+MainRotorConfig parse_main_rotor(const ConfigNode& node);
 Eigen::Vector3d parse_vector3(const ConfigNode& node, std::string_view key);
 
 }  // namespace rotorsim::config
