@@ -229,7 +229,7 @@ void check_mesh_clear_of_disc(const panel::SurfaceMesh& mesh, const rotor::Rotor
 }
 
 RotorFuselageFlow build_wind_tunnel_fuselage(const RotorConfig& c, const rotor::RotorOptions& o,
-                                             const std::string& method) {
+                                             const std::string& method, const std::vector<double>& extra_radii_m) {
   panel::SurfaceMesh mesh = wind_tunnel_mesh(c);
   const FuselageMeshConfig& fm = *c.fuselage_mesh;
   check_mesh_clear_of_disc(mesh, o, fmt::format("{}: fuselage_mesh: '{}'", c.fuselage_mesh_location, fm.mesh_path));
@@ -254,6 +254,10 @@ RotorFuselageFlow build_wind_tunnel_fuselage(const RotorConfig& c, const rotor::
   }
   const panel::SourceBody body(std::move(panels), sm);
   out.op = std::make_shared<const panel::RotorPlaneOperator>(body, g);
+  if (!extra_radii_m.empty()) {
+    g.radial_stations_m = extra_radii_m;
+    out.points_op = std::make_shared<const panel::RotorPlaneOperator>(body, g);
+  }
   return out;
 }
 

@@ -91,6 +91,7 @@ void check_mesh_clear_of_disc(const panel::SurfaceMesh& mesh_body, const rotor::
 
 struct RotorFuselageFlow {
   std::shared_ptr<const panel::RotorPlaneOperator> op;
+  std::shared_ptr<const panel::RotorPlaneOperator> points_op;  // on extra_radii_m, when given
   panel::MeshReport mesh_report;
   std::size_t n_panels = 0;
 };
@@ -99,7 +100,10 @@ struct RotorFuselageFlow {
 // against the disc, panels, source body (method "direct" | "neumann"; empty = the file's), rotor-plane
 // operator on the rotor's own grid: hub position, shaft (body z), rotation direction, the element centres
 // as radial stations, the section's azimuth and skew counts. Throws InputError without a fuselage_mesh.
+// extra_radii_m (increasing, > 0): a second operator of the same body on the same grid but these radial
+// stations (e.g. the radii of `rotorsim rotor --points`, which may lie beyond the tip).
 RotorFuselageFlow build_wind_tunnel_fuselage(const RotorConfig& config, const rotor::RotorOptions& options,
-                                             const std::string& method = {});
+                                             const std::string& method = {},
+                                             const std::vector<double>& extra_radii_m = {});
 
 }  // namespace rotorsim::config
