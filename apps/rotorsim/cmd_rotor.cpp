@@ -35,6 +35,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -220,7 +221,7 @@ class PointsObserver {
     const double lambda_free = down.dot(in_.wind_body_m_s - in_.body.uvw_body_m_s) / WR;
     std::vector<Stats> out(pts_.size());
     for (std::size_t k = 0; k < pts_.size(); ++k) {
-      double s[5] = {0, 0, 0, 0, 0}, s2[5] = {0, 0, 0, 0, 0};
+      std::vector<std::array<double, 5>> values;
       const double r = pts_[k].r_over_R, psi = deg_to_rad(pts_[k].psi_deg);
       for (const Frame& f : ring_) {
         inflow::PetersHeState st;
@@ -234,16 +235,18 @@ class PointsObserver {
           const panel::FuselageOnset on = fuselage_onset(*op_, m_, in_, f.lambda_m);
           fus = down.dot(op_->induced_velocity_at(on, std::max(r, 1e-9) * m_.options().radius_m, psi)) / WR;
         }
-        const double v[5] = {wake, fus, wake + fus, lambda_free, wake + fus + lambda_free};
-        for (int q = 0; q < 5; ++q) {
-          s[q] += v[q];
-          s2[q] += v[q] * v[q];
-        }
+        values.push_back({wake, fus, wake + fus, lambda_free, wake + fus + lambda_free});
       }
-      const double n = static_cast<double>(ring_.size());
-      for (int q = 0; q < 5; ++q) {
-        out[k].mean[q] = s[q] / n;
-        out[k].std[q] = std::sqrt(std::max(0.0, s2[q] / n - out[k].mean[q] * out[k].mean[q]));
+      // Two passes (mean, then the spread about it): a constant column has a standard deviation of exactly 0.
+      const double n = static_cast<double>(values.size());
+      for (std::size_t q = 0; q < 5; ++q) {
+        const double v0 = values.front()[q];  // shift by the first value: exact for a constant column
+        double d = 0.0, v2 = 0.0;
+        for (const auto& v : values) d += (v[q] - v0) / n;
+        for (const auto& v : values) v2 += (v[q] - v0 - d) * (v[q] - v0 - d) / n;
+        const double m = v0 + d;
+        out[k].mean[q] = m;
+        out[k].std[q] = std::isfinite(m) ? std::sqrt(v2) : kNaN;
       }
     }
     return out;
@@ -530,7 +533,7 @@ void run_rotor(const RotorCliOptions& o) {
     throw InputError("rotorsim rotor: --mu and --speed-m-s: expected one of them (or neither: hover), got both");
   const double shaft_alpha_rad = deg_to_rad(parse_number("--shaft-alpha-deg", o.shaft_alpha_deg, {-90.0, 90.0}, "deg"));
   const bool have_mu = !o.mu.empty(), have_speed = !o.speed.empty();
-  const double mu_in = have_mu ? parse_number("--mu", o.mu, {0.0, 1.0, false, true}) : 0.0;
+  const double mu_in = have_mu ? parse_number("--mu", o.mu, {0.0, 1.0}) : 0.0;
   const double speed_in = have_speed ? parse_number("--speed-m-s", o.speed, {0.0, 300.0}, "m/s") : 0.0;
   if (have_mu && std::abs(std::cos(shaft_alpha_rad)) < 1e-9)
     bad_option("--mu", "no --mu at a shaft angle of +-90 deg (axial flow has no edgewise component: use --speed-m-s)",
@@ -548,8 +551,7 @@ void run_rotor(const RotorCliOptions& o) {
   double target_ct = 0.0, target_first = 0.0, target_second = 0.0;
   std::string target_kind;
   if (trim) {
-    target_ct = parse_number("--trim-ct", o.trim_ct, {0.0, 0.03, true, false});
-    if (!(target_ct > 0.0)) bad_option("--trim-ct", "a finite number in (0, 0.03)", fmt::format("{:g}", target_ct));
+    target_ct = parse_number("--trim-ct", o.trim_ct, {0.0, 0.03, true, true});
     if (!o.trim_moments.empty()) {
       const auto v = parse_list("--trim-moments", o.trim_moments, 2, {-1e7, 1e7}, "N m", "MX,MY: hub roll and pitch moments in N m");
       target_kind = "hub_moments_N_m";
@@ -593,6 +595,9 @@ void run_rotor(const RotorCliOptions& o) {
                                  march.max_revolutions, march.min_revolutions));
   [[maybe_unused]] int max_iterations = 30;
   if (!o.max_iterations.empty()) max_iterations = static_cast<int>(parse_number("--max-iterations", o.max_iterations, {1, 200}));
+
+  if (o.states != 0 && o.states != 15 && o.states != 33 && o.states != 47 && o.states != 62 && o.states != 96)
+    bad_option("--states", "a Peters-He preset 15, 33, 47, 62 or 96", std::to_string(o.states));
 
   // 2. The configuration and what depends on it.
   const config::RotorConfig cfg = config::load_rotor_config(o.config);
@@ -779,7 +784,7 @@ const CommandRegistration kRotor{"rotor", 45, [](CLI::App& app) {
   auto* c = app.add_subcommand("rotor", "Isolated elastic rotor in a wind tunnel: prescribed controls or trim; hub loads, "
                                         "flapping, inflow at disc points, blade moments (docs/rotor_cli.md)");
   c->add_option("--config", o->config, "Rotor or aircraft YAML (e.g. config/model_rotor_robin.yaml, config/bo105.yaml)")->required();
-  c->add_option("--mu", o->mu, "Advance ratio V cos(alpha_s)/(Omega R), in (0, 1] (default: hover, V = 0)");
+  c->add_option("--mu", o->mu, "Advance ratio V cos(alpha_s)/(Omega R), in [0, 1] (default 0: hover)");
   c->add_option("--speed-m-s", o->speed, "Tunnel speed in m/s, [0, 300] (instead of --mu)");
   c->add_option("--shaft-alpha-deg", o->shaft_alpha_deg, "Shaft angle alpha_s in deg, nose-up (aft tilt) positive, [-90, 90]")->required();
   c->add_option("--omega-rad-s", o->omega, "Rotor speed in rad/s (default the config's; the modes are solved at it)");
