@@ -17,6 +17,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 namespace rotorsim::config {
 namespace {
 
@@ -42,7 +44,8 @@ std::string robin_variant(const std::string& from, const std::string& to) {
   replace("mesh: ../meshes/robin_900.obj", "mesh: " + kSource + "/meshes/robin_900.obj");
   replace("blade_airfoil_file: airfoils/naca0012_lb.yaml", "blade_airfoil_file: " + kSource + "/config/airfoils/naca0012_lb.yaml");
   if (!from.empty()) replace(from, to);
-  const std::string path = std::string(ROTORSIM_BINARY_DIR) + "/rotor_config_variant.yaml";
+  // One file per process: ctest runs the tests of this file in parallel processes.
+  const std::string path = std::string(ROTORSIM_BINARY_DIR) + "/rotor_config_variant_" + std::to_string(::getpid()) + ".yaml";
   std::ofstream(path) << t;
   return path;
 }
@@ -156,7 +159,7 @@ TEST(RotorConfig, BadValuesAreLocatedErrors) {
       EXPECT_EQ(m, "(no error)");
     } else {
       EXPECT_NE(m.find(c.expected), std::string::npos) << m;
-      EXPECT_NE(m.find("rotor_config_variant.yaml:"), std::string::npos) << m;
+      EXPECT_NE(m.find("rotor_config_variant_"), std::string::npos) << m;
     }
   }
 }
