@@ -96,7 +96,7 @@ fuselage_mesh:                     # the ROBIN body (src/panel/robin.cpp generat
     n_azimuth: 72                  # 5 deg
     n_skew: 19                     # 0..90 deg in 5 deg steps
 
-rotor_model:                       # discretisation (each key optional; these are the defaults)
+rotor_model:                       # discretisation (each key optional; defaults 20, equal_annuli, 6/6/6, 0.01, 0.002 s)
   n_elements: 20
   element_spacing: equal_annuli
   modes_per_dof: {flap: 6, lag: 6, torsion: 6}
