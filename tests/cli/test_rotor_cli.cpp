@@ -243,25 +243,73 @@ TEST(RotorCli, BadPointsFileNamesTheLine) {
   std::remove(pts.c_str());
 }
 
-// The ROBIN body raised by 0.2 m: the disc plane passes through the pylon; refused at set-up, exit 2.
-TEST(RotorCli, BodyMeshCuttingTheDiscIsRefused) {
+// A copy of config/model_rotor_robin.yaml with `from` replaced by `to` (its relative paths made absolute).
+std::string robin_variant(const std::string& name, const std::string& from, const std::string& to) {
   std::string t = read(std::string(ROTORSIM_SOURCE_DIR) + "/config/model_rotor_robin.yaml");
   auto replace = [&t](const std::string& a, const std::string& b) {
     const auto at = t.find(a);
-    ASSERT_NE(at, std::string::npos) << a;
-    t.replace(at, a.size(), b);
+    EXPECT_NE(at, std::string::npos) << a;
+    if (at != std::string::npos) t.replace(at, a.size(), b);
   };
   replace("mesh: ../meshes/robin_900.obj", std::string("mesh: ") + ROTORSIM_SOURCE_DIR + "/meshes/robin_900.obj");
   replace("blade_airfoil_file: airfoils/", std::string("blade_airfoil_file: ") + ROTORSIM_SOURCE_DIR + "/config/airfoils/");
-  replace("z: 0.326508}", "z: 0.126508}");
-  const std::string cfg = tmp("low_hub.yaml");
+  replace(from, to);
+  const std::string cfg = tmp(name);
   std::ofstream(cfg) << t;
+  return cfg;
+}
+
+// The ROBIN body raised by 0.2 m: the disc plane passes through the pylon; refused at set-up, exit 2.
+TEST(RotorCli, BodyMeshCuttingTheDiscIsRefused) {
+  const std::string cfg = robin_variant("low_hub.yaml", "z: 0.326508}", "z: 0.126508}");
   const auto r = run_cli("rotor --config " + cfg + " --states 15 --shaft-alpha-deg 0 --controls-deg 6,0,0 --fuselage direct");
   std::printf("exit %d: %s", r.exit_code, r.err.c_str());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("fuselage_mesh: '"), std::string::npos);
   EXPECT_NE(r.err.find("expected a body mesh clear of the rotor disc"), std::string::npos);
   std::remove(cfg.c_str());
+}
+
+// The mirror image: the rotor over the ROBIN body moved 0.3 m to starboard, and the rotor turning the other
+// way over the body moved 0.3 m to port (the ROBIN mesh is mirror-symmetric, panel/robin.hpp; fuselage on,
+// forward flight, cyclic). The body off the centre line makes the fuselage flow asymmetric, so a lookup in
+// the wrong azimuth direction would put the body on the wrong side and break the mirror. Seen from the blades (azimuth in the direction of rotation) nothing changes:
+// thrust, torque, power and the multi-blade coordinates are equal; in O (x aft, y starboard, z up) the side
+// force and the moment about x change sign, the moment about z (the torque reaction) too, the pitch moment
+// stays. Tolerance 1e-6 relative to the thrust (the JSON's 10 significant digits; the body is mirror-
+// symmetric to round-off).
+TEST(RotorCli, ClockwiseRotorOverRobinIsTheMirrorImage) {
+  const std::string body = "translation_m: {x: 0.705744, y: 0.0, z: 0.326508}";
+  std::string cw = robin_variant("cw0.yaml", "rotation: counterclockwise_from_above", "rotation: clockwise_from_above");
+  {
+    std::string t = read(cw);
+    t.replace(t.find(body), body.size(), "translation_m: {x: 0.705744, y: -0.3, z: 0.326508}");
+    cw = tmp("cw.yaml");
+    std::ofstream(cw) << t;
+    std::remove(tmp("cw0.yaml").c_str());
+  }
+  const std::string ccw = robin_variant("ccw.yaml", body, "translation_m: {x: 0.705744, y: 0.3, z: 0.326508}");
+  const std::string args = " --states 15 --min-revolutions 3 --max-revolutions 6 --periodicity-tolerance-deg 5 --mu 0.2 "
+                           "--shaft-alpha-deg -4 --controls-deg 7,-2,1 --fuselage direct --json";
+  const auto a = run_cli("rotor --config " + ccw + args), b = run_cli("rotor --config " + cw + args);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const std::string expr =
+      "d['performance']['thrust_N'], d['performance']['torque_N_m'], d['performance']['power_W'], "
+      "*d['hub']['force_O_N'], *d['hub']['moment_O_N_m'], d['flap']['collective_deg'], d['flap']['cos1_deg'], "
+      "d['flap']['sin1_deg'], d['lag']['cos1_deg'], d['lag']['sin1_deg']";
+  const std::vector<double> p = json_values(a.out, expr), q = json_values(b.out, expr);
+  ASSERT_EQ(p.size(), 14u);
+  ASSERT_EQ(q.size(), 14u);
+  const double sign[14] = {1, 1, 1, 1, -1, 1, -1, 1, -1, 1, 1, 1, 1, 1};
+  const double tol = 1e-6;
+  for (std::size_t k = 0; k < 14; ++k) {
+    const double scale = k < 9 ? std::abs(p[k < 3 ? k : (k < 6 ? 0 : 1)]) : 1.0;  // forces by thrust, moments by torque, angles in deg
+    std::printf("  [%zu] ccw %.9g  cw %.9g  (sign %+g)\n", k, p[k], q[k], sign[k]);
+    EXPECT_NEAR(q[k], sign[k] * p[k], tol * std::max(scale, 1.0)) << k;
+  }
+  std::remove(cw.c_str());
+  std::remove(ccw.c_str());
 }
 
 }  // namespace
