@@ -16,15 +16,9 @@
 #include "rotorsim/panel/rotor_plane_operator.hpp"
 #include "rotorsim/rotor/rotor_model.hpp"
 
-#if __has_include("rotorsim/analysis/rotor_march.hpp")
 #include "rotorsim/analysis/rotor_march.hpp"
 #include "rotorsim/analysis/rotor_trim.hpp"
 #include "rotorsim/analysis/wind_tunnel.hpp"
-#define ROTORSIM_ROTOR_HAVE_TRIM 1
-#else
-#include "rotor_march_interim.hpp"  // until src/analysis lands: march only, no trim
-#define ROTORSIM_ROTOR_HAVE_TRIM 0
-#endif
 #if __has_include("rotorsim/rotor/blade_moments.hpp")
 #include "rotorsim/rotor/blade_moments.hpp"
 #define ROTORSIM_ROTOR_HAVE_BLADE_MOMENTS 1
@@ -108,59 +102,6 @@ struct RotorCliOptions {
   std::string min_revolutions, max_revolutions, tolerance_deg, averaging_revolutions, max_iterations;
 };
 
-// ---- the fuselage onset from the rotor's own state (the wake downwash and skew from Peters-He) -------------
-// The panel operator's inputs for a frame: the air relative to the body, the body rates, the time-averaged
-// wake downwash w = lambda_m Omega R along the shaft and the wake skew chi = atan(mu / (lambda_f + lambda_m))
-// (paper §2.4.3: the time-averaged induced velocity on the panels the skewed wake covers).
-panel::FuselageOnset fuselage_onset(const panel::RotorPlaneOperator& op, const rotor::RotorModel& m,
-                                    const rotor::RotorInputs& in, double lambda_m) {
-  panel::FuselageOnset on;
-  on.v_air_body = in.wind_body_m_s - in.body.uvw_body_m_s;
-  on.omega_body = in.body.pqr_body_rad_s;
-  const double WR = m.options().omega_rad_s * m.options().radius_m;
-  const Eigen::Vector3d n = panel::shaft_down_body(op.grid());
-  const double lambda_f = n.dot(on.v_air_body) / WR;
-  const double mu = (on.v_air_body - n.dot(on.v_air_body) * n).norm() / WR;
-  on.w_wake_m_s = lambda_m * WR;
-  on.wake_skew_rad = std::atan2(mu, lambda_f + lambda_m);
-  op.prepare(on);
-  return on;
-}
-
-// RotorOptions::fuselage (the lead's change: rotor_step does the per-element lookup itself) when it exists.
-template <class Options>
-bool attach_fuselage(Options& o, const std::shared_ptr<const panel::RotorPlaneOperator>& op) {
-  if constexpr (requires(Options& x, const std::shared_ptr<const panel::RotorPlaneOperator>& p) { x.fuselage = p; }) {
-    o.fuselage = op;
-    return true;
-  } else {
-    return false;
-  }
-}
-
-#if !ROTORSIM_ROTOR_HAVE_TRIM
-// Interim (no RotorOptions::fuselage yet): the caller fills the fuselage-induced velocity at every element
-// before each step, as rotor_model.hpp documents for the caller of rotor_step.
-struct FuselagePreStep final : analysis::PreStep {
-  const panel::RotorPlaneOperator* op = nullptr;
-  void before(const rotor::RotorModel& m, const rotor::RotorInputs& in, const rotor::RotorState& st,
-              rotor::RotorWorkspace& ws) override {
-    const panel::FuselageOnset on = fuselage_onset(*op, m, in, st.peters_he.lambda_m);
-    const int nb = m.n_blades(), ne = m.n_elements();
-    for (int i = 0; i < nb; ++i) {
-      const double psi = st.psi_rad + math::kTwoPi * i / nb;
-      for (int j = 0; j < ne; ++j) {
-        const Eigen::Vector3d v = op->induced_velocity(on, j, psi);  // the grid's stations are the elements'
-        const auto p = static_cast<std::size_t>(i * ne + j);
-        ws.fuselage_induced_body_m_s.x[p] = v.x();
-        ws.fuselage_induced_body_m_s.y[p] = v.y();
-        ws.fuselage_induced_body_m_s.z[p] = v.z();
-      }
-    }
-  }
-};
-#endif
-
 // ---- --points: r_over_R,psi_deg rows ------------------------------------------------------------------------
 struct DiscPoint {
   double r_over_R, psi_deg;
@@ -199,18 +140,18 @@ std::vector<DiscPoint> read_points(const std::string& path) {
   return pts;
 }
 
-// Time-averaged normal-flow ratios at the points over the averaging revolutions (a FrameObserver keeping the
-// last frames' Peters-He states; evaluated at the end).
+// Time-averaged normal-flow ratios at the points over the march's averaging window (a FrameObserver: it sees
+// the window's frames with their trapezoidal weights, keeps their Peters-He states and fuselage onsets, and
+// evaluates the points at the end). The fuselage term: the points' operator (same body and grid as the
+// rotor's, the points' radii) with the onset the rotor step used in that frame (RotorWorkspace::fuselage_onset:
+// the air, the body rates, lambda_m Omega R on the covered panels at the wake-distortion skew).
 class PointsObserver {
  public:
   PointsObserver(const rotor::RotorModel& m, std::vector<DiscPoint> pts, const panel::RotorPlaneOperator* op,
-                 const rotor::RotorInputs& in, std::size_t capacity)
-      : m_(m), pts_(std::move(pts)), op_(op), in_(in), capacity_(capacity) {}
-  void frame(const rotor::RotorState& st) {
-    Frame f{st.peters_he.alpha, st.peters_he.beta, st.peters_he.lambda_m};
-    if (ring_.size() < capacity_) ring_.push_back(std::move(f));
-    else ring_[next_ % capacity_] = std::move(f);
-    ++next_;
+                 double lambda_freestream)
+      : m_(m), pts_(std::move(pts)), op_(op), lambda_free_(lambda_freestream) {}
+  void frame(double weight, const rotor::RotorState& st, const rotor::RotorWorkspace& ws) {
+    frames_.push_back({st.peters_he.alpha, st.peters_he.beta, st.peters_he.lambda_m, ws.fuselage_onset, weight});
   }
   struct Stats {
     double mean[5], std[5];  // wake, fuselage, induced, freestream, total
@@ -218,32 +159,30 @@ class PointsObserver {
   std::vector<Stats> finish() const {
     const double WR = m_.options().omega_rad_s * m_.options().radius_m;
     const Eigen::Vector3d down = op_ ? panel::shaft_down_body(op_->grid()) : Eigen::Vector3d::UnitZ();
-    const double lambda_free = down.dot(in_.wind_body_m_s - in_.body.uvw_body_m_s) / WR;
+    double wsum = 0.0;
+    for (const Frame& f : frames_) wsum += f.weight;
     std::vector<Stats> out(pts_.size());
     for (std::size_t k = 0; k < pts_.size(); ++k) {
       std::vector<std::array<double, 5>> values;
       const double r = pts_[k].r_over_R, psi = deg_to_rad(pts_[k].psi_deg);
-      for (const Frame& f : ring_) {
+      for (const Frame& f : frames_) {
         inflow::PetersHeState st;
         st.alpha = f.alpha;
         st.beta = f.beta;
         st.lambda_m = f.lambda_m;
         // Peters-He's expansion holds on the disc only: beyond the tip the wake column is not defined (NaN).
         const double wake = r <= 1.0 ? inflow::inflow_at(*m_.peters_he, st, r, psi) : kNaN;
-        double fus = 0.0;
-        if (op_) {
-          const panel::FuselageOnset on = fuselage_onset(*op_, m_, in_, f.lambda_m);
-          fus = down.dot(op_->induced_velocity_at(on, std::max(r, 1e-9) * m_.options().radius_m, psi)) / WR;
-        }
-        values.push_back({wake, fus, wake + fus, lambda_free, wake + fus + lambda_free});
+        const double fus =
+            op_ ? down.dot(op_->induced_velocity_at(f.onset, std::max(r, 1e-6) * m_.options().radius_m, psi)) / WR : 0.0;
+        values.push_back({wake, fus, wake + fus, lambda_free_, wake + fus + lambda_free_});
       }
-      // Two passes (mean, then the spread about it): a constant column has a standard deviation of exactly 0.
-      const double n = static_cast<double>(values.size());
+      // Weighted mean and standard deviation, two passes about the first value (a constant column: exactly 0).
       for (std::size_t q = 0; q < 5; ++q) {
-        const double v0 = values.front()[q];  // shift by the first value: exact for a constant column
+        const double v0 = values.front()[q];
         double d = 0.0, v2 = 0.0;
-        for (const auto& v : values) d += (v[q] - v0) / n;
-        for (const auto& v : values) v2 += (v[q] - v0 - d) * (v[q] - v0 - d) / n;
+        for (std::size_t i = 0; i < values.size(); ++i) d += frames_[i].weight * (values[i][q] - v0) / wsum;
+        for (std::size_t i = 0; i < values.size(); ++i)
+          v2 += frames_[i].weight * (values[i][q] - v0 - d) * (values[i][q] - v0 - d) / wsum;
         const double m = v0 + d;
         out[k].mean[q] = m;
         out[k].std[q] = std::isfinite(m) ? std::sqrt(v2) : kNaN;
@@ -252,20 +191,20 @@ class PointsObserver {
     return out;
   }
   const std::vector<DiscPoint>& points() const { return pts_; }
-  std::size_t frames() const { return ring_.size(); }
+  std::size_t frames() const { return frames_.size(); }
 
  private:
   struct Frame {
     Eigen::VectorXd alpha, beta;
     double lambda_m;
+    panel::FuselageOnset onset;
+    double weight;
   };
   const rotor::RotorModel& m_;
   std::vector<DiscPoint> pts_;
   const panel::RotorPlaneOperator* op_;
-  rotor::RotorInputs in_;
-  std::size_t capacity_;
-  std::vector<Frame> ring_;
-  std::size_t next_ = 0;
+  double lambda_free_;
+  std::vector<Frame> frames_;
 };
 
 // ---- --loads-out: blade 0's moments vs azimuth over the last revolution ------------------------------------
@@ -279,8 +218,8 @@ struct MomentSample {
 
 class LoadsObserver {
  public:
-  LoadsObserver(const rotor::RotorModel& m, std::vector<double> stations_m, std::size_t capacity)
-      : m_(m), stations_m_(std::move(stations_m)), capacity_(capacity) {
+  LoadsObserver(const rotor::RotorModel& m, std::vector<double> stations_m)
+      : m_(m), stations_m_(std::move(stations_m)) {
 #if ROTORSIM_ROTOR_HAVE_BLADE_MOMENTS
     bm_ = std::make_unique<rotor::BladeMomentModel>(m, stations_m_);
     bw_ = std::make_unique<rotor::BladeMomentWorkspace>(*bm_);
@@ -290,8 +229,9 @@ class LoadsObserver {
   static constexpr bool kStations = ROTORSIM_ROTOR_HAVE_BLADE_MOMENTS;
   void frame(double t_s, const rotor::RotorState& st, const rotor::RotorWorkspace& ws) {
     MomentSample s;
-    // The workspace refers to t_n = t_s - dt (the step's loads), blade 0 at Omega t_n (unwrapped).
-    s.psi_rad = (t_s - m_.options().dt_s) * m_.options().omega_rad_s;
+    // The workspace and outputs are those of the step, of the instant t_s (rotor_march.hpp); blade 0's azimuth
+    // there (wrapped by the step) is unwrapped from the march's time.
+    s.psi_rad = t_s * m_.options().omega_rad_s;
 #if ROTORSIM_ROTOR_HAVE_BLADE_MOMENTS
     // blade_moments_from_loads wants the modal state at t_n: the state after the previous frame.
     if (!have_previous_) {
@@ -312,17 +252,10 @@ class LoadsObserver {
     const Eigen::Vector3d M = ws.root_A[0].moment_Nm;
     s.M_A.emplace_back(-M.y(), -M.z(), M.x());
 #endif
-    if (ring_.size() < capacity_) ring_.push_back(std::move(s));
-    else ring_[next_ % capacity_] = std::move(s);
-    ++next_;
+    samples_.push_back(std::move(s));
   }
-  // Samples in time order.
-  std::vector<MomentSample> samples() const {
-    std::vector<MomentSample> v;
-    for (std::size_t i = 0; i < ring_.size(); ++i)
-      v.push_back(ring_[ring_.size() < capacity_ ? i : (next_ + i) % capacity_]);
-    return v;
-  }
+  // The averaging window's samples in time order.
+  const std::vector<MomentSample>& samples() const { return samples_; }
   std::vector<double> written_stations_m() const {
     return kStations ? stations_m_ : std::vector<double>{m_.options().root_offset_m};
   }
@@ -330,9 +263,7 @@ class LoadsObserver {
  private:
   const rotor::RotorModel& m_;
   std::vector<double> stations_m_;
-  std::size_t capacity_;
-  std::vector<MomentSample> ring_;
-  std::size_t next_ = 0;
+  std::vector<MomentSample> samples_;
 #if ROTORSIM_ROTOR_HAVE_BLADE_MOMENTS
   std::unique_ptr<rotor::BladeMomentModel> bm_;
   std::unique_ptr<rotor::BladeMomentWorkspace> bw_;
@@ -347,7 +278,7 @@ class Observers final : public analysis::FrameObserver {
   PointsObserver* points = nullptr;
   LoadsObserver* loads = nullptr;
   void frame(double t_s, const rotor::RotorState& st, const rotor::RotorWorkspace& ws, const rotor::RotorOutputs&) override {
-    if (points) points->frame(st);
+    if (points) points->frame(frame_weight, st, ws);
     if (loads) loads->frame(t_s, st, ws);
   }
 };
@@ -384,7 +315,10 @@ std::string harmonics_path(const std::string& loads_path) {
 // Azimuth table (one revolution of blade 0) and the harmonic table; returns the peak-to-peak vibratory flap
 // moment per station for the summary.
 void write_loads(const std::string& path, const LoadsObserver& obs, const rotor::RotorModel& m) {
-  const std::vector<MomentSample> s = obs.samples();
+  const std::vector<MomentSample>& s = obs.samples();
+  if (s.size() < 2 * kMaxHarmonic + 2)
+    throw InputError(fmt::format("rotorsim rotor: --loads-out: expected at least {} frames in the averaging window for 8 "
+                                 "harmonics, got {}", 2 * kMaxHarmonic + 2, s.size()));
   const std::vector<double> st = obs.written_stations_m();
   const int nb = m.n_blades();
   std::vector<double> psi;
@@ -399,8 +333,11 @@ void write_loads(const std::string& path, const LoadsObserver& obs, const rotor:
   const double R = m.options().radius_m;
   std::FILE* f = open_out(path, "--loads-out");
   std::fprintf(f, "psi_deg,r_over_R,flap_N_m,lag_N_m,torsion_N_m,flap_vibratory_N_m,lag_vibratory_N_m,torsion_vibratory_N_m\n");
+  // The table: the last revolution of the window (the fit above used the whole window, K revolutions).
+  const double psi_end = s.back().psi_rad;
   for (std::size_t k = 0; k < st.size(); ++k)
     for (const auto& x : s) {
+      if (x.psi_rad <= psi_end - math::kTwoPi) continue;
       const double p = std::fmod(x.psi_rad, math::kTwoPi);
       std::fprintf(f, "%.4f,%.6g,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e\n", rad_to_deg(p), st[k] / R, x.M_A[k](0), x.M_A[k](1),
                    x.M_A[k](2), fits[k][0].vibratory(x.psi_rad, nb), fits[k][1].vibratory(x.psi_rad, nb),
@@ -473,8 +410,10 @@ void print_summary(const RunSummary& r) {
              rad_to_deg(a.flap.collective), rad_to_deg(a.flap.cos1), rad_to_deg(a.flap.sin1), rad_to_deg(a.flap.differential));
   fmt::print("  lag  (tip, eq 61): zeta0 = {:.4f} deg, zeta1c = {:.4f} deg, zeta1s = {:.4f} deg, zetad = {:.4f} deg\n",
              rad_to_deg(a.lag.collective), rad_to_deg(a.lag.cos1), rad_to_deg(a.lag.sin1), rad_to_deg(a.lag.differential));
-  fmt::print("  march: {} revolutions, 1P periodicity error {:.3e} deg ({})\n", r.march.revolutions,
-             rad_to_deg(r.march.periodicity_error_rad), r.march.periodic ? "periodic" : "NOT periodic");
+  fmt::print("  march: {} revolutions to 1P periodicity, error {:.3e} deg ({}); averages over the next {} frames "
+             "({} rotor steps in all)\n",
+             r.march.revolutions, rad_to_deg(r.march.periodicity_error_rad), r.march.periodic ? "periodic" : "NOT periodic",
+             r.march.averaging_frames, r.march.frames);
   if (r.trimmed)
     fmt::print("  trim to C_T = {} with {} ({:g}, {:g}): {} after {} iterations ({} residual evaluations), residuals "
                "{:.3e}, {:.3e}, {:.3e}\n",
@@ -511,8 +450,10 @@ void print_json(const RunSummary& r) {
                    json_number(a.thrust_N), json_number(a.torque_N_m), json_number(a.power_W), json_number(a.thrust_coefficient),
                    json_number(a.roll_moment_coefficient), json_number(a.pitch_moment_coefficient), json_number(a.lambda_mean));
   s += fmt::format("  \"flap\": {},\n  \"lag\": {},\n", mbc(a.flap), mbc(a.lag));
-  s += fmt::format("  \"march\": {{\"revolutions\": {}, \"periodicity_error_deg\": {}, \"periodic\": {}}},\n", r.march.revolutions,
-                   json_number(rad_to_deg(r.march.periodicity_error_rad)), r.march.periodic ? "true" : "false");
+  s += fmt::format("  \"march\": {{\"revolutions\": {}, \"periodicity_error_deg\": {}, \"periodic\": {}, \"averaging_frames\": {}, "
+                   "\"frames\": {}}},\n",
+                   r.march.revolutions, json_number(rad_to_deg(r.march.periodicity_error_rad)), r.march.periodic ? "true" : "false",
+                   r.march.averaging_frames, r.march.frames);
   if (r.trimmed)
     s += fmt::format("  \"trim\": {{\"target_thrust_coefficient\": {}, \"target\": {}, \"target_values\": [{}, {}], "
                      "\"converged\": {}, \"iterations\": {}, \"residual_evaluations\": {}, \"residual\": {}}}\n",
@@ -531,13 +472,10 @@ void run_rotor(const RotorCliOptions& o) {
   // 1. Options that need no configuration: strict numbers, exclusive groups.
   if (!o.mu.empty() && !o.speed.empty())
     throw InputError("rotorsim rotor: --mu and --speed-m-s: expected one of them (or neither: hover), got both");
-  const double shaft_alpha_rad = deg_to_rad(parse_number("--shaft-alpha-deg", o.shaft_alpha_deg, {-90.0, 90.0}, "deg"));
+  const double shaft_alpha_rad = deg_to_rad(parse_number("--shaft-alpha-deg", o.shaft_alpha_deg, {-90.0, 90.0, true, true}, "deg"));
   const bool have_mu = !o.mu.empty(), have_speed = !o.speed.empty();
   const double mu_in = have_mu ? parse_number("--mu", o.mu, {0.0, 1.0}) : 0.0;
   const double speed_in = have_speed ? parse_number("--speed-m-s", o.speed, {0.0, 300.0}, "m/s") : 0.0;
-  if (have_mu && std::abs(std::cos(shaft_alpha_rad)) < 1e-9)
-    bad_option("--mu", "no --mu at a shaft angle of +-90 deg (axial flow has no edgewise component: use --speed-m-s)",
-               fmt::format("{:g}", mu_in));
   const bool trim = !o.trim_ct.empty();
   if (trim == !o.controls_deg.empty())
     throw InputError(fmt::format("rotorsim rotor: --trim-ct and --controls-deg: expected exactly one of them, got {}",
@@ -580,7 +518,7 @@ void run_rotor(const RotorCliOptions& o) {
   if (!o.plot.empty() && o.loads_out.empty() && o.inflow_out.empty())
     throw InputError("rotorsim rotor: --plot: expected with --loads-out or --inflow-out (what it plots), got neither");
   analysis::MarchOptions march;
-  if (!o.min_revolutions.empty()) march.min_revolutions = static_cast<int>(parse_number("--min-revolutions", o.min_revolutions, {1, 1000}));
+  if (!o.min_revolutions.empty()) march.min_revolutions = static_cast<int>(parse_number("--min-revolutions", o.min_revolutions, {2, 1000}));
   if (!o.max_revolutions.empty()) march.max_revolutions = static_cast<int>(parse_number("--max-revolutions", o.max_revolutions, {1, 1000}));
   if (!o.averaging_revolutions.empty())
     march.averaging_revolutions = static_cast<int>(parse_number("--averaging-revolutions", o.averaging_revolutions, {1, 100}));
@@ -653,21 +591,10 @@ void run_rotor(const RotorCliOptions& o) {
     points_op = fus.points_op;
     fmt::print(stderr, "rotorsim rotor: {} panels\n", fus.n_panels);
   }
-  bool fuselage_in_step = false;
-  if (fus.op) fuselage_in_step = attach_fuselage(options, fus.op);
+  options.fuselage = fus.op;  // null: the isolated rotor (rotor_step does the per-element lookup itself)
   const rotor::RotorModel model(options);
   rotor::RotorState state = make_rotor_state(model);
   rotor::RotorWorkspace ws(model);
-#if !ROTORSIM_ROTOR_HAVE_TRIM
-  FuselagePreStep pre;
-  if (fus.op && !fuselage_in_step) {
-    pre.op = fus.op.get();
-    analysis::interim_pre_step() = &pre;
-  }
-#else
-  if (fus.op && !fuselage_in_step)
-    throw InputError("rotorsim rotor: --fuselage: this build's rotor step takes no fuselage operator (RotorOptions::fuselage)");
-#endif
 
   RunSummary sum;
   sum.config = o.config;
@@ -679,17 +606,19 @@ void run_rotor(const RotorCliOptions& o) {
   sum.mu = analysis::advance_ratio(model, condition);
   sum.omega_rad_s = options.omega_rad_s;
   sum.radius_m = options.radius_m;
-  sum.lambda_freestream = -condition.speed_m_s * std::sin(shaft_alpha_rad) / WR;
+  sum.lambda_freestream = analysis::freestream_inflow_ratio(model, condition);
 
   // 4. Trim (or prescribed controls), then the march with the observers at the final controls.
   if (trim) {
-#if ROTORSIM_ROTOR_HAVE_TRIM
     analysis::RotorTrimTarget target;
     target.thrust_coefficient = target_ct;
     if (target_kind == "hub_moments_N_m") {
+      // The trim's moment targets are coefficients M / (rho pi R^2 (Omega R)^2 R), roll and pitch in the body's
+      // sense (rotor_march.hpp), as --trim-moments.
+      const double q = options.density_kg_m3 * math::kPi * options.radius_m * options.radius_m * WR * WR * options.radius_m;
       target.kind = analysis::MomentTarget::HubMoments;
-      target.first = target_first;
-      target.second = target_second;
+      target.first = target_first / q;
+      target.second = target_second / q;
     } else {
       target.kind = analysis::MomentTarget::Flapping;
       target.first = deg_to_rad(target_first);
@@ -713,9 +642,6 @@ void run_rotor(const RotorCliOptions& o) {
     controls = tr.controls;
     fmt::print(stderr, "rotorsim rotor: trim {} after {} iterations, residuals {:.3e}, {:.3e}, {:.3e}\n",
                tr.converged ? "converged" : "did NOT converge", tr.iterations, tr.residual(0), tr.residual(1), tr.residual(2));
-#else
-    throw InputError("rotorsim rotor: --trim-ct: the isolated-rotor trim (src/analysis) is not in this build yet; use --controls-deg");
-#endif
   }
   sum.mode = trim ? "trim" : "prescribed";
   sum.target_ct = target_ct;
@@ -724,25 +650,20 @@ void run_rotor(const RotorCliOptions& o) {
   sum.target_second = target_second;
   sum.controls = controls;
   const rotor::RotorInputs inputs = analysis::wind_tunnel_inputs(condition, controls);
-  const auto per_rev = static_cast<std::size_t>(std::max(1L, std::lround(math::kTwoPi / (options.omega_rad_s * options.dt_s))));
   std::unique_ptr<PointsObserver> pobs;
   std::unique_ptr<LoadsObserver> lobs;
   Observers obs;
   if (!points.empty()) {
-    pobs = std::make_unique<PointsObserver>(model, points, points_op.get(), inputs,
-                                            per_rev * static_cast<std::size_t>(march.averaging_revolutions));
+    pobs = std::make_unique<PointsObserver>(model, points, points_op.get(), sum.lambda_freestream);
     obs.points = pobs.get();
   }
   if (!stations_m.empty()) {
-    lobs = std::make_unique<LoadsObserver>(model, stations_m, per_rev);
+    lobs = std::make_unique<LoadsObserver>(model, stations_m);
     obs.loads = lobs.get();
   }
   fmt::print(stderr, "rotorsim rotor: marching to 1P-periodic ({} to {} revolutions, tolerance {:g} deg)...\n", march.min_revolutions,
              march.max_revolutions, rad_to_deg(march.periodicity_tolerance_rad));
   sum.march = analysis::march_to_periodic(model, inputs, march, state, ws, &obs);
-#if !ROTORSIM_ROTOR_HAVE_TRIM
-  analysis::interim_pre_step() = nullptr;
-#endif
   if (!std::isfinite(sum.march.averages.thrust_N))
     throw DivergenceError("rotorsim rotor: the rotor diverged (non-finite hub loads)");
 
@@ -786,7 +707,7 @@ const CommandRegistration kRotor{"rotor", 45, [](CLI::App& app) {
   c->add_option("--config", o->config, "Rotor or aircraft YAML (e.g. config/model_rotor_robin.yaml, config/bo105.yaml)")->required();
   c->add_option("--mu", o->mu, "Advance ratio V cos(alpha_s)/(Omega R), in [0, 1] (default 0: hover)");
   c->add_option("--speed-m-s", o->speed, "Tunnel speed in m/s, [0, 300] (instead of --mu)");
-  c->add_option("--shaft-alpha-deg", o->shaft_alpha_deg, "Shaft angle alpha_s in deg, nose-up (aft tilt) positive, [-90, 90]")->required();
+  c->add_option("--shaft-alpha-deg", o->shaft_alpha_deg, "Shaft angle alpha_s in deg, nose-up (aft tilt) positive, (-90, 90)")->required();
   c->add_option("--omega-rad-s", o->omega, "Rotor speed in rad/s (default the config's; the modes are solved at it)");
   c->add_option("--trim-ct", o->trim_ct, "Trim to this thrust coefficient T/(rho pi R^2 (Omega R)^2), (0, 0.03)");
   c->add_option("--trim-moments", o->trim_moments, "With --trim-ct: hub roll,pitch moments MX,MY in N m (body axes: roll right-down +, pitch nose-up +)");

@@ -116,8 +116,8 @@ rotor::RotorOptions wind_tunnel_rotor_options(const RotorConfig& c, int peters_h
   o.chord_m = m.chord_m;
   o.linear_twist_rad = m.linear_twist_rad;  // the blade table's pretwist takes precedence (rotor_setup.cpp)
   o.omega_rad_s = omega_rad_s > 0.0 ? omega_rad_s : m.omega_rad_s;
-  o.hub.hub_position_body_m = m.hub_position_m;
-  o.hub.shaft_tilt_forward_rad = 0.0;  // the tunnel's body axes are the shaft's (see the header)
+  o.hub.hub_position_body_m = Eigen::Vector3d::Zero();  // the tunnel's body origin is the hub (see the header)
+  o.hub.shaft_tilt_forward_rad = 0.0;                   // and its axes are the shaft's
   o.hub.rotation = m.rotation == RotationDirection::ClockwiseFromAbove ? rotor::Rotation::ClockwiseFromAbove
                                                                        : rotor::Rotation::CounterClockwiseFromAbove;
   o.precone_rad = m.precone_rad;
@@ -164,14 +164,13 @@ panel::SurfaceMesh wind_tunnel_mesh(const RotorConfig& c) {
   T.rotation_rad = c.fuselage_mesh->rotation_rad;
   T.translation_m = c.fuselage_mesh->translation_m;
   panel::SurfaceMesh mesh = load_mesh(c.fuselage_mesh->mesh_path, T);
-  // The shaft tilted forward by gamma on the body is the body turned nose-up by gamma about the hub in
-  // shaft axes: an active rotation about +y (x forward -> (cos gamma, 0, -sin gamma), z down).
-  const double g = c.main_rotor.shaft_tilt_forward_rad;
-  if (g != 0.0) {
-    const Eigen::Matrix3d Ry = Eigen::AngleAxisd(g, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    const Eigen::Vector3d& hub = c.main_rotor.hub_position_m;
-    for (Eigen::Vector3d& v : mesh.vertices) v = hub + Ry * (v - hub);
-  }
+  // The tunnel's body axes: origin at the hub, z down the shaft. The shaft tilted forward by gamma on the
+  // body is the body turned nose-up by gamma about the hub in shaft axes: an active rotation about +y
+  // (x forward -> (cos gamma, 0, -sin gamma), z down).
+  const Eigen::Matrix3d Ry =
+      Eigen::AngleAxisd(c.main_rotor.shaft_tilt_forward_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Vector3d& hub = c.main_rotor.hub_position_m;
+  for (Eigen::Vector3d& v : mesh.vertices) v = Ry * (v - hub);
   return mesh;
 }
 

@@ -114,7 +114,7 @@ TEST(RotorCli, SummaryCarriesUnits) {
   std::printf("exit %d\n%s", r.exit_code, r.out.c_str());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* s : {"theta0 = 5.0000 deg", "hub force, O axes", " N\n", "N m", "power", " W;", "C_T = ", "beta1c",
-                        "zeta1s", "periodicity error", "(periodic)", "mu = 0.00000"})
+                        "zeta1s", "1P periodicity, error", "(periodic)", "mu = 0.00000"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
   EXPECT_NE(r.err.find("marching to 1P-periodic"), std::string::npos);  // progress on stderr
 }
@@ -175,6 +175,58 @@ TEST(RotorCli, PointsAndLoadsFiles) {
   for (const auto& f : {pts, inflow, loads, tmp("loads_harmonics.csv")}) std::remove(f.c_str());
 }
 
+// Trim to C_T* = 0.006 with zero first-harmonic flapping at mu = 0.2, alpha_s = -4 deg: the reported (final
+// re-march) C_T within 0.1 % of the target and beta1c, beta1s within 1e-3 rad (the trim's relative tolerance:
+// rotor_trim.hpp scales the flapping by 1 rad); C_T recomputed from the thrust as in the prescribed test.
+TEST(RotorCli, TrimToThrustAndZeroFlapping) {
+  const auto r = run_cli("rotor --config config/model_rotor_robin.yaml --states 15 --mu 0.2 --shaft-alpha-deg -4 "
+                         "--trim-ct 0.006 --json");
+  std::printf("exit %d\n%s%s", r.exit_code, r.out.c_str(), r.err.c_str());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto v = json_values(r.out, "d['trim']['converged'], d['trim']['iterations'], d['performance']['thrust_coefficient'], "
+                                    "d['flap']['cos1_deg'], d['flap']['sin1_deg'], d['mode'] == 'trim', d['march']['periodic']");
+  ASSERT_EQ(v.size(), 7u);
+  EXPECT_EQ(v[0], 1.0);
+  EXPECT_GE(v[1], 1.0);
+  EXPECT_NEAR(v[2], 0.006, 1e-3 * 0.006);
+  const double rad_deg = 180.0 / 3.14159265358979323846;
+  EXPECT_LT(std::abs(v[3]), 1e-3 * rad_deg);
+  EXPECT_LT(std::abs(v[4]), 1e-3 * rad_deg);
+  EXPECT_EQ(v[5], 1.0);
+  EXPECT_EQ(v[6], 1.0);
+  EXPECT_NE(r.err.find("trimming to C_T = 0.006"), std::string::npos);  // progress on stderr
+}
+
+// Trim to hub moments given in N m (body axes: roll 5 N m right side down, pitch -3 N m nose down): the
+// command converts them to the trim's coefficients; the final hub moments in body axes meet them within
+// 1e-3 T* R (the trim's tolerance on a moment: rotor_trim.hpp, s_M = C_T*), T* = C_T* rho pi R^2 (Omega R)^2.
+TEST(RotorCli, TrimToHubMomentsInNewtonMetres) {
+  const auto r = run_cli("rotor --config config/model_rotor_robin.yaml --states 15 --mu 0.2 --shaft-alpha-deg -4 "
+                         "--trim-ct 0.006 --trim-moments 5,-3 --json");
+  std::printf("exit %d\n%s", r.exit_code, r.out.c_str());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto v = json_values(r.out, "d['trim']['converged'], *d['hub']['moment_body_N_m'], d['condition']['omega_rad_s'], "
+                                    "d['condition']['radius_m']");
+  ASSERT_EQ(v.size(), 6u);
+  EXPECT_EQ(v[0], 1.0);
+  const double pi = 3.14159265358979323846, R = v[5], WR = v[4] * v[5];
+  const double tol = 1e-3 * 0.006 * 1.225 * pi * R * R * WR * WR * R;
+  std::printf("roll %.4f N m (target 5), pitch %.4f N m (target -3), tolerance %.3f N m\n", v[1], v[2], tol);
+  EXPECT_NEAR(v[1], 5.0, tol);
+  EXPECT_NEAR(v[2], -3.0, tol);
+}
+
+// A thrust beyond stall: the trim gives up within its bounds; exit 2 with the target, the last iterate and the
+// residuals named.
+TEST(RotorCli, UnreachableThrustIsExitCode2WithTheLastIterate) {
+  const auto r = run_cli("rotor --config config/model_rotor_robin.yaml --states 15 --mu 0.1 --shaft-alpha-deg 0 "
+                         "--trim-ct 0.029 --max-iterations 3 --max-revolutions 20");
+  std::printf("exit %d: %s", r.exit_code, r.err.c_str());
+  EXPECT_EQ(r.exit_code, 2);
+  for (const char* s : {"target not reached", "C_T = 0.029", "Last iterate theta0 = ", "residuals"})
+    EXPECT_NE(r.err.find(s), std::string::npos) << s;
+}
+
 struct BadRun {
   const char* name;
   std::string args;
@@ -199,7 +251,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadRun{"mu_range", "--mu 1.5 --shaft-alpha-deg 0 --controls-deg 6,0,0", "--mu: expected a finite number in [0, 1], got 1.5"},
         BadRun{"mu_and_speed", "--mu 0.1 --speed-m-s 10 --shaft-alpha-deg 0 --controls-deg 6,0,0", "--mu and --speed-m-s"},
         BadRun{"speed_inf", "--speed-m-s inf --shaft-alpha-deg 0 --controls-deg 6,0,0", "--speed-m-s: expected a finite number in [0, 300] m/s, got 'inf'"},
-        BadRun{"alpha_range", "--shaft-alpha-deg 95 --controls-deg 6,0,0", "--shaft-alpha-deg: expected a finite number in [-90, 90] deg, got 95"},
+        BadRun{"alpha_range", "--shaft-alpha-deg 95 --controls-deg 6,0,0", "--shaft-alpha-deg: expected a finite number in (-90, 90) deg, got 95"},
         BadRun{"alpha_missing", "--controls-deg 6,0,0", "--shaft-alpha-deg is required"},
         BadRun{"omega_supersonic", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --omega-rad-s 400", "--omega-rad-s: expected a rotor speed in (0, 395.073) rad/s"},
         BadRun{"neither_mode", "--shaft-alpha-deg 0", "--trim-ct and --controls-deg: expected exactly one of them, got neither"},
@@ -220,8 +272,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadRun{"points_missing_file", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --points no_such.csv --inflow-out o.csv", "no_such.csv: expected a readable CSV file"},
         BadRun{"plot_without_output", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --plot p.png", "--plot: expected with --loads-out or --inflow-out"},
         BadRun{"revolutions_not_integer", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --max-revolutions 2.5", "--max-revolutions: expected an integer, got '2.5'"},
+        BadRun{"min_revolutions_one", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --min-revolutions 1", "--min-revolutions: expected a finite number in [2, 1000], got 1"},
         BadRun{"revolutions_order", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --min-revolutions 9 --max-revolutions 5", "--min-revolutions: expected at most --max-revolutions = 5, got 9"},
-        BadRun{"not_periodic", "--states 15 --shaft-alpha-deg 0 --controls-deg 6,0,0 --min-revolutions 1 --max-revolutions 2",
+        BadRun{"not_periodic", "--states 15 --shaft-alpha-deg 0 --controls-deg 6,0,0 --min-revolutions 2 --max-revolutions 2",
                "the march did not reach 1P periodicity in"}),
     [](const ::testing::TestParamInfo<BadRun>& p) { return std::string(p.param.name); });
 

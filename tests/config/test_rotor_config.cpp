@@ -103,6 +103,15 @@ TEST(RotorConfig, Bo105AircraftFileIsAcceptedAsARotorFile) {
   EXPECT_EQ(o.root_offset_m, 0.37);
   EXPECT_NEAR(c.main_rotor.shaft_tilt_forward_rad, math::deg_to_rad(3.0), 1e-15);
   EXPECT_EQ(o.hub.shaft_tilt_forward_rad, 0.0);  // carried by the fuselage in the tunnel
+  EXPECT_EQ(o.hub.hub_position_body_m, Eigen::Vector3d::Zero());  // the hub is the tunnel's body origin
+  // The body moved with it: the Bo105 stand-in mesh's hub station (meshes/README.md) lands at the origin, so
+  // the nose (the mesh's most forward point) is ahead of the hub by about the fuselage's nose-to-hub length.
+  const panel::SurfaceMesh mesh = wind_tunnel_mesh(c);
+  double x_max = -1e9;
+  for (const auto& v : mesh.vertices) x_max = std::max(x_max, v.x());
+  std::printf("Bo105 stand-in in the tunnel: nose %.3f m ahead of the hub\n", x_max);
+  EXPECT_GT(x_max, 2.0);
+  EXPECT_LT(x_max, 4.0);
   EXPECT_EQ(o.n_elements, 20);                   // no rotor_model section: the defaults
   EXPECT_EQ(o.dt_s, 0.002);
 }
@@ -219,7 +228,7 @@ TEST(RotorConfig, ShaftTiltTurnsTheBodyAboutTheHub) {
   untilted.main_rotor.shaft_tilt_forward_rad = 0.0;
   const panel::SurfaceMesh body = wind_tunnel_mesh(untilted);
   ASSERT_EQ(tunnel.vertices.size(), body.vertices.size());
-  const Eigen::Vector3d hub = c.main_rotor.hub_position_m;
+  const Eigen::Vector3d hub = Eigen::Vector3d::Zero();  // the tunnel's body origin is the hub
   double worst_len = 0.0, worst_angle = 0.0;
   for (std::size_t i = 0; i < body.vertices.size(); ++i) {
     const Eigen::Vector3d a = body.vertices[i] - hub, b = tunnel.vertices[i] - hub;

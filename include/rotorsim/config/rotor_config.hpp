@@ -66,12 +66,12 @@ struct AirConfig {
 };
 AirConfig air_of(const EnvironmentConfig& environment);
 
-// The isolated rotor in a wind tunnel (BRIEF_S3 conventions): RotorOptions of the configuration with
-// the shaft along body z (hub.shaft_tilt_forward_rad = 0, so that analysis::wind_tunnel_inputs' body wind
-// V (-cos alpha_s, 0, -sin alpha_s) is the tunnel's wind at shaft angle alpha_s), the hub at
-// main_rotor.hub_position_m, rotation, blade description, aerofoil, Peters-He, ISA air, discretisation.
-// The configuration's shaft tilt is carried by the fuselage instead (wind_tunnel_fuselage turns the body
-// about the hub by it). peters_he_states != 0 replaces the file's truncation by that preset (15, 33, 47,
+// The isolated rotor in a wind tunnel (BRIEF_S3 conventions, analysis::wind_tunnel_options): RotorOptions of
+// the configuration in the tunnel's body axes, origin at the hub and z down the shaft (hub at the body origin,
+// hub.shaft_tilt_forward_rad = 0, so that analysis::wind_tunnel_inputs' body wind V (-cos alpha_s, 0,
+// -sin alpha_s) is the tunnel's wind at shaft angle alpha_s), with the rotation, blade description, aerofoil,
+// Peters-He, ISA air and discretisation of the file. The configuration's hub position and shaft tilt are
+// carried by the fuselage instead (wind_tunnel_mesh moves the body so). peters_he_states != 0 replaces the file's truncation by that preset (15, 33, 47,
 // 62, 96); omega_rad_s > 0 replaces the rotor speed (the modes are then solved at it).
 rotor::RotorOptions wind_tunnel_rotor_options(const RotorConfig& config, int peters_he_states = 0,
                                               double omega_rad_s = 0.0);
@@ -81,7 +81,8 @@ rotor::RotorOptions wind_tunnel_rotor_options(const RotorConfig& config, int pet
 std::vector<double> element_centres_m(const rotor::RotorOptions& options);
 
 // The body mesh of a `fuselage_mesh:` section in the tunnel's body axes: the file's mesh->body transform,
-// then turned about the hub by the configuration's shaft tilt (the shaft becomes body z).
+// then moved so that the hub (main_rotor.hub_position_m) is the origin and turned about it by the
+// configuration's shaft tilt (the shaft becomes body z).
 panel::SurfaceMesh wind_tunnel_mesh(const RotorConfig& config);
 
 // Throws InputError when the mesh crosses the rotor disc: the hub plane normal to the shaft, over the
