@@ -6,3 +6,7 @@ target_compile_definitions(cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsi
 rotorsim_gtest(rotor_cli_tests LABEL unit SOURCES test_rotor_cli.cpp)
 add_dependencies(rotor_cli_tests rotorsim_cli)
 target_compile_definitions(rotor_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
+# `rotorsim rotor` validation: the fuselage's effect on the trimmed lateral cyclic (issue 14, fuselage coupling).
+rotorsim_gtest(rotor_cli_validation LABEL validation SOURCES test_rotor_cli_validation.cpp)
+add_dependencies(rotor_cli_validation rotorsim_cli)
+target_compile_definitions(rotor_cli_validation PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
