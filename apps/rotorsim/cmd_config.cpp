@@ -1,7 +1,9 @@
-// `rotorsim config check FILE`: validates an aircraft file and prints the resolved configuration.
+// `rotorsim config check [--rotor] FILE`: validates an aircraft file (or, with --rotor, a rotor file for
+// `rotorsim rotor`, config/rotor_config.hpp) and prints the resolved configuration.
 #include "command_registry.hpp"
 
 #include "rotorsim/config/aircraft_config.hpp"
+#include "rotorsim/config/rotor_config.hpp"
 
 #include <fmt/format.h>
 
@@ -61,9 +63,18 @@ const CommandRegistration kConfig{"config", 10, [](CLI::App& app) {
   auto* check = config->add_subcommand(
       "check", "Validate FILE; print every resolved value with its unit (exit 0 valid, 2 invalid)");
   auto file = std::make_shared<std::string>();
+  auto rotor = std::make_shared<bool>(false);
   check->add_option("FILE", *file, "Aircraft YAML file, e.g. config/bo105.yaml")->required();
-  check->callback([file] {
+  check->add_flag("--rotor", *rotor, "FILE is a rotor file for `rotorsim rotor` (e.g. config/model_rotor_robin.yaml)");
+  check->callback([file, rotor] {
     std::vector<config::ConfigNode::Resolved> resolved;
+    if (*rotor) {
+      const config::RotorConfig r = config::load_rotor_config(*file, &resolved);
+      fmt::print("{}: valid rotor configuration '{}' ({} values)\n", *file, r.name, resolved.size());
+      print_resolved(resolved);
+      set_exit_code(kExitOk);
+      return;
+    }
     const config::AircraftConfig a = config::load_aircraft_config(*file, &resolved);
     fmt::print("{}: valid aircraft configuration '{}' ({} values)\n", *file, a.name, resolved.size());
     print_resolved(resolved);

@@ -523,7 +523,7 @@ void run_rotor(const RotorCliOptions& o) {
   if (!o.averaging_revolutions.empty())
     march.averaging_revolutions = static_cast<int>(parse_number("--averaging-revolutions", o.averaging_revolutions, {1, 100}));
   if (!o.tolerance_deg.empty())
-    march.periodicity_tolerance_rad = deg_to_rad(parse_number("--periodicity-tolerance-deg", o.tolerance_deg, {0.0, 10.0, true, false}));
+    march.periodicity_tolerance_rad = deg_to_rad(parse_number("--periodicity-tolerance-deg", o.tolerance_deg, {0.0, 10.0, true, true}));
   for (const auto& [name, text] : {std::pair{"--min-revolutions", o.min_revolutions}, {"--max-revolutions", o.max_revolutions},
                                    {"--averaging-revolutions", o.averaging_revolutions}})
     if (!text.empty() && std::floor(std::strtod(text.c_str(), nullptr)) != std::strtod(text.c_str(), nullptr))

@@ -227,6 +227,16 @@ TEST(RotorCli, UnreachableThrustIsExitCode2WithTheLastIterate) {
     EXPECT_NE(r.err.find(s), std::string::npos) << s;
 }
 
+TEST(RotorCli, ConfigCheckOfTheRotorFile) {
+  const auto r = run_cli("config check --rotor config/model_rotor_robin.yaml");
+  std::printf("exit %d; first line: %s\n", r.exit_code, r.out.substr(0, r.out.find('\n')).c_str());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("valid rotor configuration 'model_rotor_robin'"), std::string::npos);
+  EXPECT_NE(r.out.find("rotor_model.dt_s"), std::string::npos);
+  EXPECT_NE(r.out.find("= 0.0004 s\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("main_rotor.omega_rad_s"), std::string::npos);
+}
+
 struct BadRun {
   const char* name;
   std::string args;
