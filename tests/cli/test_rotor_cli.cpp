@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -242,6 +243,9 @@ struct BadRun {
   std::string args;
   std::string message;  // expected in stderr
 };
+
+// The test's name in listings (not the struct's bytes).
+void PrintTo(const BadRun& b, std::ostream* os) { *os << b.name; }
 
 class RotorCliBadInput : public ::testing::TestWithParam<BadRun> {};
 
