@@ -247,7 +247,26 @@ AircraftTrimResult trim_aircraft(const aircraft::AircraftModel& model, const Fli
   settings.function_norm_tolerance = 0.5 * options.relative_tolerance;  // as the rotor trim (header)
   settings.max_iterations = options.max_iterations;
   settings.max_setup_calls = options.max_setup_calls;
-  const detail::NewtonOutcome o = detail::kinsol_newton(c, vector_from(guess), settings);
+  // Warm start: a guess whose march already meets KINSOL's target (half the tolerance, periodic) is the trim, after
+  // one march. (KINSOL accepts an initial guess only below 0.01 fnormtol: re-trimming a trimmed state cost a Newton
+  // step, 8 marches, 13814 frames at 80 kt.) Otherwise KINSOL starts from the state this march left.
+  detail::NewtonOutcome o;
+  bool accepted = false;
+  try {
+    Eigen::VectorXd f(6);
+    const Eigen::VectorXd u0 = vector_from(guess);
+    if (c.evaluate(u0, f, true) == detail::Evaluation::Done && f.cwiseAbs().maxCoeff() < settings.function_norm_tolerance &&
+        c.last_march.rotor.periodic) {
+      o.have_last = true;
+      o.last_u = u0;
+      o.last_f = f;
+      o.reason = "the guess meets the tolerance";
+      accepted = true;
+    }
+  } catch (const DivergenceError&) {
+    ++c.diverged;  // KINSOL's first evaluation will meet it again and say so
+  }
+  if (!accepted) o = detail::kinsol_newton(c, vector_from(guess), settings);
 
   AircraftTrimResult r;
   r.condition = condition;

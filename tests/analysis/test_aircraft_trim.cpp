@@ -234,17 +234,44 @@ TEST(AircraftTrim, HoverFortyAndEightyKnotsSweep) {
   const Eigen::Matrix<double, 6, 1> moved = (vector_of(again.point) - vector_of(sweep[2].point)).cwiseAbs();
   const double moved_pct = moved.head<4>().maxCoeff(), moved_deg = rad_to_deg(moved.tail<2>().maxCoeff());
   std::printf("warm start: 80 kt again from its trimmed state: %d iterations, %d marches, %ld frames (the first trim: %ld; "
-              "its last march %d revolutions); the point moved by %.1e %% and %.1e deg (tol 0.01 each: the second march's "
-              "scatter, 1e-4 a_ref, over the Jacobian's 0.42 a_ref per %%)\n",
+              "its last march %d revolutions); the point moved by %g %% and %g deg (expected 0: the guess "
+              "accepted)\n",
               again.iterations, again.residual_evaluations, again.frames, sweep[2].frames, again.march.rotor.revolutions,
               moved_pct, moved_deg);
-  // KINSOL accepts an initial guess only below 0.01 fnormtol, so one Newton step (1 + 6 Jacobian marches + 1) is
-  // expected; the warm start shows in the frames: no march restarts the wake.
+  // The trim accepts a guess whose first march meets half the tolerance: one march, of min_revolutions (the
+  // state continued: no wake restarted), and the point unchanged.
   EXPECT_TRUE(again.converged);
-  EXPECT_LE(again.iterations, 1);
-  EXPECT_LT(again.frames, sweep[2].frames / 2);
-  EXPECT_LT(moved_pct, 0.01);
-  EXPECT_LT(moved_deg, 0.01);
+  EXPECT_EQ(again.iterations, 0);
+  EXPECT_EQ(again.residual_evaluations, 1);
+  EXPECT_EQ(again.march.rotor.revolutions, opt.march.min_revolutions);
+  EXPECT_EQ(moved_pct, 0.0);
+  EXPECT_EQ(moved_deg, 0.0);
+}
+
+// A climbing, sideslipping turn at 60 kt (gamma 3 deg, beta 2 deg, 0.05 rad/s to starboard) from a cold rotor:
+// the condition's velocity and rates enter the residual (the turn's p, q, r and the gravity of the attitudes);
+// converged, and the test's own march at the trimmed point is near zero. The roll attitude is printed beside the
+// coordinated-turn bank atan(V Psi_dot / g) (not asserted: the level-flight roll of the tail rotor, sideslip and the
+// rotor's own trim roll enter too).
+TEST(AircraftTrim, ClimbingSideslippingTurnAtSixtyKnots) {
+  const aircraft::AircraftModel m(trim_options());
+  aircraft::AircraftState st = aircraft::make_aircraft_state(m, {});
+  aircraft::AircraftWorkspace ws(m);
+  const FlightCondition c{60.0 * kKnot, deg_to_rad(3.0), deg_to_rad(2.0), 0.05};
+  const auto t0 = std::chrono::steady_clock::now();
+  const AircraftTrimResult r = trim_aircraft(m, c, {}, {}, st, ws);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  print_trim("climbing turn", r);
+  std::printf("  %.2f s wall; roll %.2f deg, the coordinated-turn bank atan(V Psi_dot / g) = %.2f deg; body rates p q r "
+              "%.4f %.4f %.4f rad/s\n", seconds, rad_to_deg(r.point.roll_rad),
+              rad_to_deg(std::atan(c.airspeed_m_s * c.turn_rate_rad_s / 9.80665)), r.body.pqr_rad_s.x(),
+              r.body.pqr_rad_s.y(), r.body.pqr_rad_s.z());
+  check_own_march(m, r, st);
+  const Eigen::Vector3d ve = earth_velocity(r.body);
+  std::printf("  trimmed body state through R^T: climb angle %.6f deg (3), sideslip %.6f deg (2)\n",
+              rad_to_deg(std::asin(-ve.z() / ve.norm())), rad_to_deg(std::asin(r.body.uvw_m_s.y() / r.body.uvw_m_s.norm())));
+  EXPECT_NEAR(std::asin(-ve.z() / ve.norm()), c.flight_path_rad, 1e-12);
+  EXPECT_NEAR(std::asin(r.body.uvw_m_s.y() / r.body.uvw_m_s.norm()), c.sideslip_rad, 1e-12);
 }
 
 // The equilibrium check (item 7, the paper's Fig. 17 remark): from the hover trim the free aircraft
