@@ -105,8 +105,7 @@ struct AircraftTrimProblem final : detail::NewtonProblem {
   }
 };
 
-void check_trim_input(const aircraft::AircraftModel& m, const FlightCondition& c, const AircraftTrimOptions& o,
-                      const AircraftTrimPoint& g) {
+void check_trim_input(const FlightCondition& c, const AircraftTrimOptions& o, const AircraftTrimPoint& g) {
   const auto need = [](bool ok, const std::string& field, double value, const std::string& range) {
     if (!ok) throw InputError("aircraft trim: " + field + ": expected " + range + ", got " + number(value));
   };
@@ -135,7 +134,6 @@ void check_trim_input(const aircraft::AircraftModel& m, const FlightCondition& c
        "a finite angle, |Theta| < 90 deg");
   need(std::isfinite(g.roll_rad) && std::abs(g.roll_rad) < 0.5 * math::kPi, "guess roll_rad", g.roll_rad,
        "a finite angle, |Phi| < 90 deg");
-  (void)m;
 }
 
 }  // namespace
@@ -225,7 +223,7 @@ Eigen::Matrix<double, 6, 1> aircraft_trim_residual(const aircraft::AircraftModel
 AircraftTrimResult trim_aircraft(const aircraft::AircraftModel& model, const FlightCondition& condition,
                                  const AircraftTrimOptions& options, const AircraftTrimPoint& guess,
                                  aircraft::AircraftState& state, aircraft::AircraftWorkspace& ws) {
-  check_trim_input(model, condition, options, guess);
+  check_trim_input(condition, options, guess);
   AircraftTrimProblem c;
   c.model = &model;
   c.condition = condition;
