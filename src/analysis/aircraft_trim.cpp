@@ -93,7 +93,10 @@ struct AircraftTrimProblem final : detail::NewtonProblem {
       // A steady trim has zero accelerations: the rotor's one-frame-lag body accelerations are zero (header).
       state->last_rates = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
                            Eigen::Vector3d::Zero()};
-      march = march_aircraft_to_periodic(*model, p.controls, options->march, *state, *ws);
+      MarchOptions mo = options->march;
+      if (!trial && options->jacobian_periodicity_tolerance_rad > 0.0)
+        mo.periodicity_tolerance_rad = options->jacobian_periodicity_tolerance_rad;
+      march = march_aircraft_to_periodic(*model, p.controls, mo, *state, *ws);
     } catch (const DivergenceError&) {
       *state = before;
       throw;
@@ -123,6 +126,9 @@ void check_trim_input(const FlightCondition& c, const AircraftTrimOptions& o, co
   need(std::isfinite(o.max_step_pct) && o.max_step_pct > 0.0, "max_step_pct", o.max_step_pct, "a finite step > 0 (%)");
   need(std::isfinite(o.max_step_rad) && o.max_step_rad > 0.0, "max_step_rad", o.max_step_rad, "a finite angle > 0 (rad)");
   need(o.max_setup_calls >= 1, "max_setup_calls", o.max_setup_calls, "an integer >= 1");
+  need(std::isfinite(o.jacobian_periodicity_tolerance_rad) && o.jacobian_periodicity_tolerance_rad >= 0.0,
+       "jacobian_periodicity_tolerance_rad", o.jacobian_periodicity_tolerance_rad,
+       "a finite angle >= 0 (rad; 0: march.periodicity_tolerance_rad)");
   need(std::isfinite(o.angular_reference_rad_s2) && o.angular_reference_rad_s2 >= 0.0, "angular_reference_rad_s2",
        o.angular_reference_rad_s2, "a finite number >= 0 (0: g / R)");
   const double pct[4] = {g.controls.collective_pct, g.controls.longitudinal_pct, g.controls.lateral_pct,

@@ -35,7 +35,7 @@
 // Converged when max |r_i| < relative_tolerance at the returned point AND its march was periodic; KINSOL is asked
 // for half of it (as the rotor trim: a second march differs by the discrete rotor's scatter). Jacobian: forward
 // differences (jacobian_step_pct, jacobian_step_rad; backward at the end of a control's travel), each column
-// marched from the current iterate's state. Bounded: max_iterations Newton iterations, max_residual_evaluations
+// marched from the current iterate's state to the looser jacobian_periodicity_tolerance_rad. Bounded: max_iterations Newton iterations, max_residual_evaluations
 // marches of at most march.max_revolutions each; the Newton step at most max_step_pct / max_step_rad (scaled).
 // A trial point with a control outside [0, 100] % is refused without a march (recoverable for KINSOL, which then
 // stops if it cannot avoid it: the error names the control).
@@ -68,6 +68,10 @@ struct AircraftTrimOptions {
   // Periodicity 1e-5 rad, ten times the rotor trim's: the hingeless hub turns flapping into moment, and a march
   // stopped at 1e-4 rad left the Bo105's roll acceleration 7e-4 a_ref away from its settled value (measured).
   MarchOptions march{4, 80, 1e-5, 2};
+  // The Jacobian columns' periodicity (their march otherwise as `march`): a column needs ~1 % accuracy, not the
+  // residual's; 0 = march.periodicity_tolerance_rad. 3e-4 rad cut the hover-40-80 kt sweep from 160023 frames (at
+  // 1e-5) to 94636 (1e-4: 114476; 1e-3: 78159 but one more hover iteration), same trims (docs/analysis.md).
+  double jacobian_periodicity_tolerance_rad = 3e-4;
   int max_iterations = 30;
   double relative_tolerance = 1e-3;
   int max_residual_evaluations = 120;     // marches, the Jacobian's included
