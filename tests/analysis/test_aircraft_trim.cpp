@@ -288,21 +288,23 @@ TEST(AircraftTrim, DISABLED_FreeFlightOneSecondFromTheHoverTrim) {
   const AircraftTrimResult r = trim_aircraft(m, {}, {}, {}, st, ws);
   ASSERT_TRUE(r.converged);
   const aircraft::RigidBodyState start = st.body;
-  double max_rate = 0.0, max_dv = 0.0;
+  double max_rate = 0.0, max_dv = 0.0, t_exceeded = -1.0;
   const int frames = static_cast<int>(std::lround(1.0 / m.dt_s()));
   for (int n = 0; n < frames; ++n) {
     aircraft::aircraft_step(m, r.point.controls, Eigen::Vector3d::Zero(), m.dt_s(), st, ws);
     max_rate = std::max(max_rate, (st.body.pqr_rad_s - start.pqr_rad_s).cwiseAbs().maxCoeff());
     max_dv = std::max(max_dv, (st.body.uvw_m_s - start.uvw_m_s).norm());
+    if (t_exceeded < 0.0 && rad_to_deg(max_rate) > 0.5) t_exceeded = (n + 1) * m.dt_s();
   }
-  std::printf("free flight 1 s from the hover trim: largest body-rate change %.3f deg/s (tol 0.5, the issue's), largest "
-              "velocity change %.4f m/s (tol 0.1)\n", rad_to_deg(max_rate), max_dv);
+  std::printf("free flight 1 s from the hover trim: largest body-rate change %.3f deg/s (tol 0.5, the issue's; exceeded "
+              "at t = %.3f s, -1 = never), largest velocity change %.4f m/s (tol 0.1)\n", rad_to_deg(max_rate),
+              t_exceeded, max_dv);
   EXPECT_LT(rad_to_deg(max_rate), 0.5);
   EXPECT_LT(max_dv, 0.1);
 }
 
-// 200 m/s (389 kt, mu 0.92) is beyond the aircraft: an InputError with the condition, the last iterate and the
-// residuals, in bounded time (at most max_residual_evaluations marches of at most max_revolutions).
+// 200 m/s (389 kt, mu 0.92) is beyond the aircraft: an InputError with the point of the sweep, the condition, the
+// last iterate and the residuals, in bounded time (at most max_residual_evaluations marches of at most max_revolutions).
 TEST(AircraftTrim, UnreachableSpeedIsAnInputErrorWithTheResiduals) {
   const aircraft::AircraftModel m(trim_options());
   aircraft::AircraftState st = aircraft::make_aircraft_state(m, {});
@@ -311,12 +313,15 @@ TEST(AircraftTrim, UnreachableSpeedIsAnInputErrorWithTheResiduals) {
   opt.max_residual_evaluations = 40;
   opt.march.max_revolutions = 40;
   const auto t0 = std::chrono::steady_clock::now();
-  const std::string msg = test::input_error_message([&] { trim_aircraft(m, {200.0, 0.0, 0.0, 0.0}, opt, {}, st, ws); });
+  // Through the sweep helper, which prefixes the point to trim_aircraft's message.
+  const std::string msg =
+      test::input_error_message([&] { trim_aircraft_sweep(m, {}, {200.0}, opt, {}, st, ws); });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("unreachable 200 m/s: InputError after %.2f s wall (bound: 40 marches of at most 40 + 3 revolutions)\n",
               seconds);
   ASSERT_FALSE(msg.empty());
-  EXPECT_NE(msg.find("V = 200 m/s"), std::string::npos);
+  EXPECT_NE(msg.find("point 1 of 1 (V = 200 m/s)"), std::string::npos);
+  EXPECT_NE(msg.find("not trimmed at V = 200 m/s"), std::string::npos);
   EXPECT_NE(msg.find("Last iterate: collective"), std::string::npos);
   EXPECT_NE(msg.find("residuals"), std::string::npos);
   EXPECT_NE(msg.find("Solver:"), std::string::npos);
