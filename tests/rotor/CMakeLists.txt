@@ -15,3 +15,6 @@ rotorsim_gtest(rotor_section_stage_tests LABEL unit SOURCES test_section_loads_u
 # The assembled rotor step (rotor/rotor_model.hpp): closed-form hover thrust, momentum theory with Peters-He in the
 # loop, the mirrored rotor, elastic blades, and the step's contract (no allocation, bit-identical, state copies).
 rotorsim_gtest(rotor_step_tests LABEL validation SOURCES test_rotor_step.cpp TIMEOUT 300)
+# REGRESSION PIN (not truth): 2 s of the elastic Bo105 rotor at mu = 0.2 against the numbers of the unoptimised step
+# (tests/data/rotor/bo105_mu02_regression.csv; how to regenerate: the top of the test file). Guards the speed-ups.
+rotorsim_gtest(rotor_regression_tests LABEL unit SOURCES test_rotor_regression.cpp TIMEOUT 120)
