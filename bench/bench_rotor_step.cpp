@@ -12,6 +12,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <string>
 
 namespace {
@@ -23,7 +24,7 @@ using namespace rotorsim::rotor;
 // then frames 1500-1700 are replayed. Arguments: Peters-He states (33, 62), torsion modes.
 constexpr int kSettleFrames = 1500;
 
-void BM_RotorStep(benchmark::State& state) {
+RotorOptions bench_options(int states, int torsion_modes) {
   RotorOptions o;
   o.blade_description =
       config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
@@ -33,20 +34,29 @@ void BM_RotorStep(benchmark::State& state) {
   o.omega_rad_s = o.blade_description->omega_rad_s;
   o.n_blades = 4;
   o.n_elements = 20;
-  o.modes_per_dof = {6, 6, static_cast<int>(state.range(1))};
+  o.modes_per_dof = {6, 6, torsion_modes};
   o.airfoil = config::load_airfoil(std::string(ROTORSIM_SOURCE_DIR) + "/config/airfoils/naca0012_lb.yaml");
   o.lb = {aero::LbMode::Full, false};
   o.inflow = InflowChoice::PetersHe;
-  const int states = static_cast<int>(state.range(0));
   o.peters_he.max_harmonic = states == 62 ? 8 : 4;
   o.peters_he.max_power = states == 62 ? 10 : 8;
-  const RotorModel m(o);
-  RotorState st = make_rotor_state(m);
-  RotorWorkspace ws(m);
+  return o;
+}
+
+RotorInputs bench_inputs() {
   RotorInputs in;
   in.theta0_rad = math::deg_to_rad(8.0);
   in.theta1s_rad = math::deg_to_rad(-2.0);
   in.wind_body_m_s = {-30.0, 0.0, 0.0};
+  return in;
+}
+
+void BM_RotorStep(benchmark::State& state) {
+  const RotorOptions o = bench_options(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const RotorModel m(o);
+  RotorState st = make_rotor_state(m);
+  RotorWorkspace ws(m);
+  const RotorInputs in = bench_inputs();
   for (int n = 0; n < kSettleFrames; ++n) rotor_step(m, in, o.dt_s, st, ws);
   const RotorState saved = st;
   int frame = 0;
@@ -66,5 +76,38 @@ void BM_RotorStep(benchmark::State& state) {
 }
 BENCHMARK(BM_RotorStep)->Args({33, 6})->Args({62, 6})->Unit(benchmark::kMicrosecond);
 
+// Fixed-count mode for instruction counts (callgrind): `bench_rotor_step --frames=N STATES` flies the same
+// 3 s, then N frames of the same replay, and prints the last thrust. Two runs with different N under
+// valgrind --tool=callgrind give the instructions per frame as the difference of rotor_step's inclusive
+// count over the difference of N (the settling frames cancel).
+int fixed_frames(int frames, int states) {
+  const RotorOptions o = bench_options(states, 6);
+  const RotorModel m(o);
+  RotorState st = make_rotor_state(m);
+  RotorWorkspace ws(m);
+  const RotorInputs in = bench_inputs();
+  for (int n = 0; n < kSettleFrames; ++n) rotor_step(m, in, o.dt_s, st, ws);
+  const RotorState saved = st;
+  double thrust = 0.0;
+  for (int n = 0, frame = 0; n < frames; ++n) {
+    thrust = rotor_step(m, in, o.dt_s, st, ws).performance.thrust_N;
+    if (++frame == 200) {
+      frame = 0;
+      st = saved;
+    }
+  }
+  std::printf("%d frames at %d states after %d settling frames: thrust %.17g N\n", frames, states, kSettleFrames, thrust);
+  return 0;
+}
+
 }  // namespace
-BENCHMARK_MAIN();
+
+int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]).rfind("--frames=", 0) == 0)
+    return fixed_frames(std::stoi(std::string(argv[1]).substr(9)), std::stoi(argv[2]));
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
