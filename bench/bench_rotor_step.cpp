@@ -4,6 +4,7 @@
 // Peters-He with 33 states (argument: 33 or 62), forward flight at 30 m/s with cyclic. The fuselage-induced
 // velocity is the caller's (not in this step). Budget: 25 us per frame (issue 14); the Time column is us per frame. The state is restored to a
 // saved one every 200 frames (a plain assignment, no allocation) so the run stays on the same trajectory.
+#include "rotorsim/config/aircraft_config.hpp"
 #include "rotorsim/config/blade_config.hpp"
 #include "rotorsim/config/lb_parameters_file.hpp"
 #include "rotorsim/math/units.hpp"
@@ -24,7 +25,28 @@ using namespace rotorsim::rotor;
 // then frames 1500-1700 are replayed. Arguments: Peters-He states (33, 62), torsion modes.
 constexpr int kSettleFrames = 1500;
 
-RotorOptions bench_options(int states, int torsion_modes) {
+// Inflow settings. distortion = 1: config/bo105.yaml's `inflow:` section (wake distortion on with its K_Re schedule
+// and time constants, skew refresh tolerance 5e-3): the reference configuration of issue 14. distortion = 0: the
+// first benchmark's settings (PetersHeOptions defaults: distortion off, so X follows the 4/rev ripple of lambda_m,
+// tolerance 1e-3), kept for comparison with the figures measured before.
+void set_inflow(RotorOptions& o, int states, int distortion) {
+  o.peters_he.max_harmonic = states == 62 ? 8 : 4;
+  o.peters_he.max_power = states == 62 ? 10 : 8;
+  if (distortion == 0) return;
+  const config::InflowConfig c = config::load_aircraft_config(std::string(ROTORSIM_SOURCE_DIR) + "/config/bo105.yaml").inflow;
+  inflow::WakeDistortionParams& d = o.peters_he.distortion;
+  d.enabled = c.wake_distortion;
+  if (c.curvature_gain_constant) d.curvature_gain_constant = *c.curvature_gain_constant;
+  else d.curvature_gain_schedule.emplace(c.curvature_gain_airspeed_m_s, c.curvature_gain_values);
+  d.tau_x_coefficient = c.tau_x_coefficient;
+  d.tau_s_coefficient = c.tau_s_coefficient;
+  d.tau_r_coefficient = c.tau_r_coefficient;
+  d.curvature_denominator_min = c.curvature_denominator_min;
+  o.peters_he.skew_refresh_tolerance = c.skew_refresh_tolerance;
+  o.peters_he.min_mass_flow = c.mass_flow_floor;
+}
+
+RotorOptions bench_options(int states, int torsion_modes, int distortion) {
   RotorOptions o;
   o.blade_description =
       config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
@@ -38,8 +60,7 @@ RotorOptions bench_options(int states, int torsion_modes) {
   o.airfoil = config::load_airfoil(std::string(ROTORSIM_SOURCE_DIR) + "/config/airfoils/naca0012_lb.yaml");
   o.lb = {aero::LbMode::Full, false};
   o.inflow = InflowChoice::PetersHe;
-  o.peters_he.max_harmonic = states == 62 ? 8 : 4;
-  o.peters_he.max_power = states == 62 ? 10 : 8;
+  set_inflow(o, states, distortion);
   return o;
 }
 
@@ -52,7 +73,7 @@ RotorInputs bench_inputs() {
 }
 
 void BM_RotorStep(benchmark::State& state) {
-  const RotorOptions o = bench_options(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const RotorOptions o = bench_options(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
   const RotorModel m(o);
   RotorState st = make_rotor_state(m);
   RotorWorkspace ws(m);
@@ -74,14 +95,15 @@ void BM_RotorStep(benchmark::State& state) {
   state.counters["gain_refreshes_per_frame"] =
       static_cast<double>(ws.peters_he->refresh_count - refreshes_before) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_RotorStep)->Args({33, 6})->Args({62, 6})->Unit(benchmark::kMicrosecond);
+// Arguments: Peters-He states, torsion modes, inflow settings (1 = the reference configuration, 0 = as first measured).
+BENCHMARK(BM_RotorStep)->Args({33, 6, 1})->Args({62, 6, 1})->Args({33, 6, 0})->Args({62, 6, 0})->Unit(benchmark::kMicrosecond);
 
-// Fixed-count mode for instruction counts (callgrind): `bench_rotor_step --frames=N STATES` flies the same
+// Fixed-count mode for instruction counts (callgrind): `bench_rotor_step --frames=N STATES [INFLOW]` flies the same
 // 3 s, then N frames of the same replay, and prints the last thrust. Two runs with different N under
 // valgrind --tool=callgrind give the instructions per frame as the difference of rotor_step's inclusive
 // count over the difference of N (the settling frames cancel).
-int fixed_frames(int frames, int states) {
-  const RotorOptions o = bench_options(states, 6);
+int fixed_frames(int frames, int states, int distortion) {
+  const RotorOptions o = bench_options(states, 6, distortion);
   const RotorModel m(o);
   RotorState st = make_rotor_state(m);
   RotorWorkspace ws(m);
@@ -103,8 +125,8 @@ int fixed_frames(int frames, int states) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc == 3 && std::string(argv[1]).rfind("--frames=", 0) == 0)
-    return fixed_frames(std::stoi(std::string(argv[1]).substr(9)), std::stoi(argv[2]));
+  if (argc >= 3 && std::string(argv[1]).rfind("--frames=", 0) == 0)
+    return fixed_frames(std::stoi(std::string(argv[1]).substr(9)), std::stoi(argv[2]), argc > 3 ? std::stoi(argv[3]) : 1);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
