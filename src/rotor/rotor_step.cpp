@@ -27,27 +27,35 @@ BladeRootState root_state(const RotorModel& m, const RotorInputs& in, double psi
   return r;
 }
 
-// Stage 2: deflections of element j of blade i from the modal coordinates (accelerations left at 0,
-// see rotor_model.hpp stage 2).
-ElementDeflection deflection(const RotorModel& m, const ModalState& st, int i, int j) {
-  ElementDeflection d;
+// Stage 2 for blade i: deflections of all its elements from the modal coordinates (accelerations left at 0,
+// see rotor_model.hpp stage 2), into the columns of d (n_elements x 6: w_flap, w_flap_dot, w_lag, w_lag_dot,
+// theta_torsion, theta_torsion_dot). Mode by mode down the elements (the shape tables' columns), so the
+// elements' sums are independent and vectorise; each element still sums its modes in order from 0.
+void deflections(const RotorModel& m, const ModalState& st, int i, Eigen::MatrixXd& d) {
   const auto& mm = m.modal;
-  for (int k = 0; k < mm.count[0]; ++k) {
-    const double phi = m.flap.value(j, k);
-    d.w_flap_m += phi * st.q(mm.first[0] + k, i);
-    d.w_flap_dot_m_s += phi * st.q_dot(mm.first[0] + k, i);
+  const blade::ShapeTable* table[3] = {&m.flap, &m.lag, &m.torsion};
+  for (int dof = 0; dof < 3; ++dof) {
+    auto w = d.col(2 * dof);
+    auto w_dot = d.col(2 * dof + 1);
+    w.setZero();
+    w_dot.setZero();
+    for (int k = 0; k < mm.count[dof]; ++k) {
+      const auto phi = table[dof]->value.col(k);
+      w += phi * st.q(mm.first[dof] + k, i);
+      w_dot += phi * st.q_dot(mm.first[dof] + k, i);
+    }
   }
-  for (int k = 0; k < mm.count[1]; ++k) {
-    const double phi = m.lag.value(j, k);
-    d.w_lag_m += phi * st.q(mm.first[1] + k, i);
-    d.w_lag_dot_m_s += phi * st.q_dot(mm.first[1] + k, i);
-  }
-  for (int k = 0; k < mm.count[2]; ++k) {
-    const double phi = m.torsion.value(j, k);
-    d.theta_torsion_rad += phi * st.q(mm.first[2] + k, i);
-    d.theta_torsion_dot_rad_s += phi * st.q_dot(mm.first[2] + k, i);
-  }
-  return d;
+}
+
+ElementDeflection deflection_at(const Eigen::MatrixXd& d, int j) {
+  ElementDeflection e;
+  e.w_flap_m = d(j, 0);
+  e.w_flap_dot_m_s = d(j, 1);
+  e.w_lag_m = d(j, 2);
+  e.w_lag_dot_m_s = d(j, 3);
+  e.theta_torsion_rad = d(j, 4);
+  e.theta_torsion_dot_rad_s = d(j, 5);
+  return e;
 }
 
 double wrap_2pi(double a) {
@@ -92,11 +100,12 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
     for (int k = 0; k < m.modal.count[1]; ++k) w_tip_lag += m.tip_lag(k) * st.modal.q(m.modal.first[1] + k, i);
     ws.flap_rad[i] = std::asin(w_tip_flap * inv_span);
     ws.lag_rad[i] = std::asin(w_tip_lag * inv_span);
+    deflections(m, st.modal, i, ws.deflection);
     for (int j = 0; j < ne; ++j) {
       const std::size_t p = static_cast<std::size_t>(i * ne + j);
       // 2-3. Elastic deflection and element kinematics (eqs 60-74).
       ElementKinematics k;
-      element_kinematics(f, m.stations[j], deflection(m, st.modal, i, j), k);
+      element_kinematics(f, m.stations[j], deflection_at(ws.deflection, j), k);
       // 4. Air velocity relative to the section: wind + inflow (down through the disc: -z_O) + fuselage - element.
       const double lambda = m.peters_he ? ws.lambda_elements(j, i) : o.prescribed_inflow_ratio;
       const Eigen::Vector3d fus_body(ws.fuselage_induced_body_m_s.x[p], ws.fuselage_induced_body_m_s.y[p],
