@@ -8,7 +8,13 @@
 
 #include <Eigen/Geometry>  // cross products
 
+#include <cmath>
+#include <cstring>
 #include <string>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace rotorsim::rotor {
 
@@ -179,6 +185,141 @@ void element_kinematics(const BladeFrame& f, const ElementStation& st, const Ele
   out.alpha_b_b_rad_s2 = R * w_C_dot + w_C_b.cross(w_bC) + w_bC_dot;
 
   out.r_p_C_m = r;
+}
+
+namespace {
+
+// Lanes of the blade kernel: T = double (one element) or a GCC vector of two doubles (two elements, SSE2).
+// The arithmetic below is written once for both; vector operations are lane-wise IEEE operations, so every
+// lane is the scalar's result.
+template <class T>
+struct Lanes;
+template <>
+struct Lanes<double> {
+  static constexpr int n = 1;
+  static double load(const double* p) { return *p; }
+  static void store(double* p, double v) { *p = v; }
+  static double gather(const ElementStation* s, double ElementStation::*f) { return s->*f; }
+  static double sqrt(double x) { return std::sqrt(x); }
+};
+#if defined(__SSE2__)
+typedef double v2d __attribute__((vector_size(16)));
+template <>
+struct Lanes<v2d> {
+  static constexpr int n = 2;
+  static v2d load(const double* p) {
+    v2d v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
+  static void store(double* p, v2d v) { std::memcpy(p, &v, sizeof v); }
+  static v2d gather(const ElementStation* s, double ElementStation::*f) { return v2d{s[0].*f, s[1].*f}; }
+  static v2d sqrt(v2d x) { return (v2d)_mm_sqrt_pd((__m128d)x); }  // correctly rounded, as std::sqrt
+};
+#endif
+
+// element_kinematics for Lanes<T>::n elements from j, the same expressions in the same order (the
+// elastic accelerations zero, as the frame path passes them: kept as operands so that every rounding and
+// signed zero is the scalar's). Per-blade quantities are broadcast. Eigen's Matrix3d * Vector3d (SSE2 build)
+// sums rows 0-1 as (m0 v0 + m1 v1) + m2 v2 (two rows per packet) and row 2 as m0 v0 + (m1 v1 + m2 v2) (its
+// scalar reduction), so row 2 is written with that association here.
+template <class T>
+inline void kinematics_lanes(const BladeFrame& f, const ElementStation* st, int j, const BladeDeflectionArrays& d,
+                             const BladeKinematicsArrays& o) {
+  using Ln = Lanes<T>;
+  const T zero = T{} + 0.0;
+  const T sth = Ln::load(o.sin_theta + j), cth = Ln::load(o.cos_theta + j);
+  const T L = Ln::gather(st + j, &ElementStation::span_from_root_m);
+  const T inv = Ln::gather(st + j, &ElementStation::inv_span_from_root_per_m);
+  const T wF = Ln::load(d.w_flap_m + j), wFd = Ln::load(d.w_flap_dot_m_s + j), wFdd = zero;
+  const T wL = Ln::load(d.w_lag_m + j), wLd = Ln::load(d.w_lag_dot_m_s + j), wLdd = zero;
+  // equivalent_angle (eqs 61-63)
+  const T sb = wF * inv, cb = Ln::sqrt(1.0 - sb * sb);
+  const T ib = inv / cb, bd = wFd * ib, bdd = (wFdd + wF * bd * bd) * ib;
+  const T sz = wL * inv, cz = Ln::sqrt(1.0 - sz * sz);
+  const T iz = inv / cz, zd = wLd * iz, zdd = (wLdd + wL * zd * zd) * iz;
+  // eq 60 and its derivatives
+  const T rx = L * cb * cz, ry = -wL, rz = wF;
+  const T cb_dot = -sb * bd, cz_dot = -sz * zd;
+  const T cb_ddot = -(cb * bd * bd + sb * bdd), cz_ddot = -(cz * zd * zd + sz * zdd);
+  const T rdx = L * (cb_dot * cz + cb * cz_dot), rdy = -wLd, rdz = wFd;
+  const T rddx = L * (cb_ddot * cz + 2.0 * cb_dot * cz_dot + cb * cz_ddot), rddy = -wLdd, rddz = wFdd;
+  // eqs 65-66
+  const double pd = f.theta_c_dot_rad_s, pdd = f.theta_c_ddot_rad_s2;
+  const T ux = rdx, uy = rdy - pd * rz, uz = rdz + pd * ry;
+  const T ax = rddx, ay = rddy - 2.0 * pd * rdz - pdd * rz - pd * pd * ry,
+          az = rddz + 2.0 * pd * rdy + pdd * ry - pd * pd * rz;
+  // eqs 70-71
+  const Eigen::Vector3d& wA = f.omega_A_C_rad_s;
+  const Eigen::Vector3d& vR = f.v_root_C_m_s;
+  const Eigen::Vector3d& aR = f.a_root_C_m_s2;
+  const Eigen::Matrix3d& K = f.transport_C_per_s2;
+  const T vx = vR.x() + ux + (wA.y() * rz - wA.z() * ry);
+  const T vy = vR.y() + uy + (wA.z() * rx - wA.x() * rz);
+  const T vz = vR.z() + uz + (wA.x() * ry - wA.y() * rx);
+  const T cux = wA.y() * uz - wA.z() * uy, cuy = wA.z() * ux - wA.x() * uz, cuz = wA.x() * uy - wA.y() * ux;
+  const T Krx = K(0, 0) * rx + K(0, 1) * ry + K(0, 2) * rz;
+  const T Kry = K(1, 0) * rx + K(1, 1) * ry + K(1, 2) * rz;
+  const T Krz = K(2, 0) * rx + (K(2, 1) * ry + K(2, 2) * rz);
+  const T aCx = aR.x() + ax + 2.0 * cux + Krx;
+  const T aCy = aR.y() + ay + 2.0 * cuy + Kry;
+  const T aCz = aR.z() + az + 2.0 * cuz + Krz;
+  // eq 74 below the root pitch
+  const T sl = Ln::gather(st + j, &ElementStation::sin_sweep), cl = Ln::gather(st + j, &ElementStation::cos_sweep);
+  const T P[3][3] = {{cb * cz, -cb * sz, sb}, {sz, cz, zero}, {-sb * cz, sb * sz, cb}};
+  T R[3][3];
+  for (int i = 0; i < 3; ++i) {
+    const T m = P[i][1] * cth - P[i][2] * sth, nn = P[i][1] * sth + P[i][2] * cth;
+    R[i][0] = P[i][0] * cl + m * sl;
+    R[i][1] = -P[i][0] * sl + m * cl;
+    R[i][2] = nn;
+  }
+  double* vo[3] = {o.v_p_b_m_s.x, o.v_p_b_m_s.y, o.v_p_b_m_s.z};
+  double* ao[3] = {o.a_p_b_m_s2.x, o.a_p_b_m_s2.y, o.a_p_b_m_s2.z};
+  for (int i = 0; i < 2; ++i) {
+    Ln::store(vo[i] + j, R[i][0] * vx + R[i][1] * vy + R[i][2] * vz);    // eq 72
+    Ln::store(ao[i] + j, R[i][0] * aCx + R[i][1] * aCy + R[i][2] * aCz);  // eq 73
+  }
+  Ln::store(vo[2] + j, R[2][0] * vx + (R[2][1] * vy + R[2][2] * vz));
+  Ln::store(ao[2] + j, R[2][0] * aCx + (R[2][1] * aCy + R[2][2] * aCz));
+  for (int i = 0; i < 3; ++i)
+    for (int c = 0; c < 3; ++c) Ln::store(o.R_b_from_C[3 * i + c] + j, R[i][c]);
+  // Angular velocity and acceleration of the section, x_b components (element_kinematics' w_C_b + w_bC
+  // and R w_C_dot + w_C_b x w_bC + w_bC_dot).
+  const T td = Ln::load(d.theta_torsion_dot_rad_s + j), tdd = zero;
+  const T Vx = td * cz, Vy = td * sz, Vz = -zd;
+  const T Vdx = tdd * cz + td * cz_dot, Vdz = -zdd;  // (its y component is not needed for the x_b rates)
+  const T Vbx = cb * Vx + sb * Vz, Vby = Vy, Vbz = -sb * Vx + cb * Vz;
+  const T wbx = Vbx, wby = Vby - bd, wbz = Vbz;
+  const T wbdx = cb * Vdx + sb * Vdz + bd * Vbz;
+  const Eigen::Vector3d w_C(wA.x() + f.theta_c_dot_rad_s, wA.y(), wA.z());
+  const Eigen::Vector3d w_C_dot =
+      f.omega_dot_A_C_rad_s2 + Eigen::Vector3d(pdd, pd * wA.z(), -pd * wA.y());
+  const T wCbx = R[0][0] * w_C.x() + R[0][1] * w_C.y() + R[0][2] * w_C.z();
+  const T wCby = R[1][0] * w_C.x() + R[1][1] * w_C.y() + R[1][2] * w_C.z();
+  const T wCbz = R[2][0] * w_C.x() + (R[2][1] * w_C.y() + R[2][2] * w_C.z());
+  const T Rwdx = R[0][0] * w_C_dot.x() + R[0][1] * w_C_dot.y() + R[0][2] * w_C_dot.z();
+  Ln::store(o.pitch_rate_rad_s + j, wCbx + wbx);
+  Ln::store(o.pitch_accel_rad_s2 + j, Rwdx + (wCby * wbz - wCbz * wby) + wbdx);
+  Ln::store(o.r_p_C_m.x + j, rx);
+  Ln::store(o.r_p_C_m.y + j, ry);
+  Ln::store(o.r_p_C_m.z + j, rz);
+}
+
+}  // namespace
+
+void blade_element_kinematics(const BladeFrame& f, const ElementStation* st, int n, const BladeDeflectionArrays& d,
+                              const BladeKinematicsArrays& o) {
+  for (int j = 0; j < n; ++j) {  // eq 74's section pitch, as element_kinematics
+    const double theta = st[j].pretwist_rad + d.theta_torsion_rad[j];
+    o.sin_theta[j] = std::sin(theta);
+    o.cos_theta[j] = std::cos(theta);
+  }
+  int j = 0;
+#if defined(__SSE2__)
+  for (; j + 2 <= n; j += 2) kinematics_lanes<v2d>(f, st, j, d, o);
+#endif
+  for (; j < n; ++j) kinematics_lanes<double>(f, st, j, d, o);
 }
 
 }  // namespace rotorsim::rotor

@@ -47,17 +47,6 @@ void deflections(const RotorModel& m, const ModalState& st, int i, Eigen::Matrix
   }
 }
 
-ElementDeflection deflection_at(const Eigen::MatrixXd& d, int j) {
-  ElementDeflection e;
-  e.w_flap_m = d(j, 0);
-  e.w_flap_dot_m_s = d(j, 1);
-  e.w_lag_m = d(j, 2);
-  e.w_lag_dot_m_s = d(j, 3);
-  e.theta_torsion_rad = d(j, 4);
-  e.theta_torsion_dot_rad_s = d(j, 5);
-  return e;
-}
-
 double wrap_2pi(double a) {
   a = std::fmod(a, kTwoPi);
   return a < 0.0 ? a + kTwoPi : a;
@@ -76,6 +65,12 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
   // 1. Hub motion (eqs 54-56); the wind and the fuselage velocity go to the computational O.
   const HubMotion hub = hub_motion(m.hub, in.body);
   const Eigen::Vector3d wind_O = m.hub.R_O_from_body * in.wind_body_m_s;
+  // Views of the workspace's per-blade columns (stages 2-3).
+  auto dc = [&ws](int c) { return ws.deflection.col(c).data(); };
+  const BladeDeflectionArrays deflection_arrays{dc(0), dc(1), dc(2), dc(3), dc(4), dc(5)};
+  auto kc = [&ws](int c) { return ws.kinematics.col(c).data(); };
+  const BladeKinematicsArrays ka{{kc(0), kc(1), kc(2)}, {kc(3), kc(4), kc(5)}, {kc(6), kc(7), kc(8)}, kc(9), kc(10),
+                                 {kc(11), kc(12), kc(13), kc(14), kc(15), kc(16), kc(17), kc(18), kc(19)}, kc(20), kc(21)};
   for (int i = 0; i < nb; ++i) {
     ws.psi_blade_rad[i] = wrap_2pi(st.psi_rad + kTwoPi * i / nb);  // psi_i = Omega t + 2 pi i / N_b
     ws.azimuth_rad(i) = ws.psi_blade_rad[i];
@@ -100,12 +95,19 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
     for (int k = 0; k < m.modal.count[1]; ++k) w_tip_lag += m.tip_lag(k) * st.modal.q(m.modal.first[1] + k, i);
     ws.flap_rad[i] = std::asin(w_tip_flap * inv_span);
     ws.lag_rad[i] = std::asin(w_tip_lag * inv_span);
+    // 2-3. Elastic deflections and element kinematics (eqs 60-74), all elements of the blade at once.
     deflections(m, st.modal, i, ws.deflection);
+    blade_element_kinematics(f, m.stations.data(), ne, deflection_arrays, ka);
     for (int j = 0; j < ne; ++j) {
       const std::size_t p = static_cast<std::size_t>(i * ne + j);
-      // 2-3. Elastic deflection and element kinematics (eqs 60-74).
-      ElementKinematics k;
-      element_kinematics(f, m.stations[j], deflection_at(ws.deflection, j), k);
+      ElementKinematics k;  // the fields stage 4 reads (blade_element_kinematics gives the x_b rates only)
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) k.R_b_from_C(r, c) = ka.R_b_from_C[3 * r + c][j];
+      k.v_p_b_m_s = {ka.v_p_b_m_s.x[j], ka.v_p_b_m_s.y[j], ka.v_p_b_m_s.z[j]};
+      k.a_p_b_m_s2 = {ka.a_p_b_m_s2.x[j], ka.a_p_b_m_s2.y[j], ka.a_p_b_m_s2.z[j]};
+      k.r_p_C_m = {ka.r_p_C_m.x[j], ka.r_p_C_m.y[j], ka.r_p_C_m.z[j]};
+      k.omega_b_b_rad_s.x() = ka.pitch_rate_rad_s[j];
+      k.alpha_b_b_rad_s2.x() = ka.pitch_accel_rad_s2[j];
       // 4. Air velocity relative to the section: wind + inflow (down through the disc: -z_O) + fuselage - element.
       const double lambda = m.peters_he ? ws.lambda_elements(j, i) : o.prescribed_inflow_ratio;
       const Eigen::Vector3d fus_body(ws.fuselage_induced_body_m_s.x[p], ws.fuselage_induced_body_m_s.y[p],

@@ -18,3 +18,5 @@ rotorsim_gtest(rotor_step_tests LABEL validation SOURCES test_rotor_step.cpp TIM
 # REGRESSION PIN (not truth): 2 s of the elastic Bo105 rotor at mu = 0.2 against the numbers of the unoptimised step
 # (tests/data/rotor/bo105_mu02_regression.csv; how to regenerate: the top of the test file). Guards the speed-ups.
 rotorsim_gtest(rotor_regression_tests LABEL unit SOURCES test_rotor_regression.cpp TIMEOUT 120)
+# The blade-at-once kinematics of the frame path against element_kinematics, bit for bit (unit).
+rotorsim_gtest(rotor_kinematics_batch_tests LABEL unit SOURCES test_kinematics_batch.cpp)

@@ -37,6 +37,7 @@
 //  - eq 74: the cyclic pitch is applied at the root (first, about x_A, with the collective), not last.
 #pragma once
 
+#include "rotorsim/rotor/element_arrays.hpp"
 #include "rotorsim/rotor/rotor_frames.hpp"
 
 #include <Eigen/Core>
@@ -159,6 +160,32 @@ struct ElementKinematics {
 };
 void element_kinematics(const BladeFrame& blade, const ElementStation& station, const ElementDeflection& d,
                         ElementKinematics& out);
+
+// All elements of one blade at once, as structure of arrays: the frame path of rotor_step. The elastic
+// accelerations are zero there (rotor_model.hpp, stage 2), and only the x_b components of the section's
+// angular velocity and acceleration are used (pitch rate and pitch acceleration). Every output is the same
+// operation on the same operands as element_kinematics with zero deflection accelerations, element by
+// element, so the results are bit for bit those of element_kinematics (tests/rotor); written over arrays
+// the compiler's loop is two elements per SSE2 instruction. sin and cos of the section pitch come from
+// the same library call as element_kinematics, one element at a time, before the vector loop.
+struct BladeDeflectionArrays {  // n elements each
+  const double* w_flap_m;
+  const double* w_flap_dot_m_s;
+  const double* w_lag_m;
+  const double* w_lag_dot_m_s;
+  const double* theta_torsion_rad;
+  const double* theta_torsion_dot_rad_s;
+};
+struct BladeKinematicsArrays {  // caller's storage, n elements each
+  ElementVectorsOut v_p_b_m_s, a_p_b_m_s2, r_p_C_m;
+  double* pitch_rate_rad_s;    // omega_b_b_rad_s.x()
+  double* pitch_accel_rad_s2;  // alpha_b_b_rad_s2.x()
+  double* R_b_from_C[9];       // entry (row r, column c) of ElementKinematics::R_b_from_C at [3 r + c]
+  double* sin_theta;           // scratch: sin, cos of pretwist + torsion
+  double* cos_theta;
+};
+void blade_element_kinematics(const BladeFrame& blade, const ElementStation* stations, int n,
+                              const BladeDeflectionArrays& d, const BladeKinematicsArrays& out);
 
 // T_i^b of eq 74 (O to b) and the element's position from the hub centre in O (r_A/O + eq 67, which
 // transforms r). Not formed per element on the frame path: loads go from b to C_i per element and
