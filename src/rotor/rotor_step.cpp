@@ -34,15 +34,18 @@ BladeRootState root_state(const RotorModel& m, const RotorInputs& in, double psi
 void deflections(const RotorModel& m, const ModalState& st, int i, Eigen::MatrixXd& d) {
   const auto& mm = m.modal;
   const blade::ShapeTable* table[3] = {&m.flap, &m.lag, &m.torsion};
+  const int ne = static_cast<int>(d.rows());
   for (int dof = 0; dof < 3; ++dof) {
-    auto w = d.col(2 * dof);
-    auto w_dot = d.col(2 * dof + 1);
-    w.setZero();
-    w_dot.setZero();
+    double* w = d.col(2 * dof).data();
+    double* w_dot = d.col(2 * dof + 1).data();
+    for (int j = 0; j < ne; ++j) w[j] = w_dot[j] = 0.0;
     for (int k = 0; k < mm.count[dof]; ++k) {
-      const auto phi = table[dof]->value.col(k);
-      w += phi * st.q(mm.first[dof] + k, i);
-      w_dot += phi * st.q_dot(mm.first[dof] + k, i);
+      const double* phi = table[dof]->value.col(k).data();
+      const double q = st.q(mm.first[dof] + k, i), q_dot = st.q_dot(mm.first[dof] + k, i);
+      for (int j = 0; j < ne; ++j) {
+        w[j] += phi[j] * q;
+        w_dot[j] += phi[j] * q_dot;
+      }
     }
   }
 }
