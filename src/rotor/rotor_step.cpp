@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstring>
 
 namespace rotorsim::rotor {
 namespace {
@@ -48,6 +49,95 @@ void deflections(const RotorModel& m, const ModalState& st, int i, Eigen::Matrix
       }
     }
   }
+}
+
+// Stage 4 and the per-element outputs of stages 2-3 for Lanes<T>::n elements j of one blade (element
+// p = p0 + j): the air velocity relative to the section in b, the section's rates and acceleration, R_b_from_A
+// (R_b_from_C Rx(theta_c): columns B0, c B1 - s B2, s B1 + c B2), the element's position in A_i and in O.
+// Written over lanes like blade_element_kinematics; the same operations in the same order as the
+// per-element Eigen expressions they replace (in this SSE2 build Matrix3d * Vector3d sums rows 0-1 as
+// (a + b) + c and row 2 as a + (b + c); Matrix3d^T * Vector3d sums every row as (a + b) + c):
+// rotor_frame_path_tests holds these outputs bit for bit against the element-by-element formulation.
+struct LocalFlowBlade {
+  const Eigen::Vector3d& wind_C;
+  const Eigen::Matrix3d& R_C_from_body;
+  const Eigen::Vector3d& lambda_dir_C;
+  const Eigen::Matrix3d& R_C_from_A;
+  const Eigen::Matrix3d& R_C_from_O;
+  const Eigen::Vector3d& r_root_O_m;
+  double cc, sc;  // cos, sin theta_c
+};
+
+template <class T>
+struct Lanes;
+template <>
+struct Lanes<double> {
+  static double load(const double* p) { return *p; }
+  static void store(double* p, double v) { *p = v; }
+  static double lane(double v, int) { return v; }
+  static constexpr int n = 1;
+};
+#if defined(__SSE2__)
+typedef double v2d __attribute__((vector_size(16)));
+template <>
+struct Lanes<v2d> {
+  static v2d load(const double* p) {
+    v2d v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
+  static void store(double* p, v2d v) { std::memcpy(p, &v, sizeof v); }
+  static double lane(v2d v, int l) { return v[l]; }
+  static constexpr int n = 2;
+};
+#endif
+
+template <class T>
+inline void local_flow_lanes(const LocalFlowBlade& b, const BladeKinematicsArrays& ka, const double* lambda_blade, int j,
+                             std::size_t p0, RotorWorkspace& ws) {
+  using Ln = Lanes<T>;
+  const std::size_t p = p0 + static_cast<std::size_t>(j);
+  T R[3][3];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R[r][c] = Ln::load(ka.R_b_from_C[3 * r + c] + j);
+  const T lambda = Ln::load(lambda_blade + j);
+  const T fx = Ln::load(ws.fuselage_induced_body_m_s.x.data() + p), fy = Ln::load(ws.fuselage_induced_body_m_s.y.data() + p),
+          fz = Ln::load(ws.fuselage_induced_body_m_s.z.data() + p);
+  // air_C = wind_C + R_C_from_body fus_body + lambda lambda_dir_C
+  const Eigen::Matrix3d& B = b.R_C_from_body;
+  const T air_x = b.wind_C.x() + (B(0, 0) * fx + B(0, 1) * fy + B(0, 2) * fz) + lambda * b.lambda_dir_C.x();
+  const T air_y = b.wind_C.y() + (B(1, 0) * fx + B(1, 1) * fy + B(1, 2) * fz) + lambda * b.lambda_dir_C.y();
+  const T air_z = b.wind_C.z() + (B(2, 0) * fx + (B(2, 1) * fy + B(2, 2) * fz)) + lambda * b.lambda_dir_C.z();
+  // u_b = R_b_from_C air_C - v_p_b
+  Ln::store(ws.u_air_b.x.data() + p, (R[0][0] * air_x + R[0][1] * air_y + R[0][2] * air_z) - Ln::load(ka.v_p_b_m_s.x + j));
+  Ln::store(ws.u_air_b.y.data() + p, (R[1][0] * air_x + R[1][1] * air_y + R[1][2] * air_z) - Ln::load(ka.v_p_b_m_s.y + j));
+  Ln::store(ws.u_air_b.z.data() + p, (R[2][0] * air_x + (R[2][1] * air_y + R[2][2] * air_z)) - Ln::load(ka.v_p_b_m_s.z + j));
+  Ln::store(ws.pitch_rate_rad_s.data() + p, Ln::load(ka.pitch_rate_rad_s + j));
+  Ln::store(ws.a_p_b.x.data() + p, Ln::load(ka.a_p_b_m_s2.x + j));
+  Ln::store(ws.a_p_b.y.data() + p, Ln::load(ka.a_p_b_m_s2.y + j));
+  Ln::store(ws.a_p_b.z.data() + p, Ln::load(ka.a_p_b_m_s2.z + j));
+  Ln::store(ws.theta_ddot_rad_s2.data() + p, Ln::load(ka.pitch_accel_rad_s2 + j));
+  T RbA[3][3];
+  for (int r = 0; r < 3; ++r) {
+    RbA[r][0] = R[r][0];
+    RbA[r][1] = b.cc * R[r][1] - b.sc * R[r][2];
+    RbA[r][2] = b.sc * R[r][1] + b.cc * R[r][2];
+  }
+  for (int l = 0; l < Ln::n; ++l) {
+    Eigen::Matrix3d& M = ws.R_b_from_A[p + static_cast<std::size_t>(l)];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) M(r, c) = Ln::lane(RbA[r][c], l);
+  }
+  // r_A = R_C_from_A^T r_p_C, r_O = r_root_O + R_C_from_O^T r_p_C
+  const T rx = Ln::load(ka.r_p_C_m.x + j), ry = Ln::load(ka.r_p_C_m.y + j), rz = Ln::load(ka.r_p_C_m.z + j);
+  const Eigen::Matrix3d& A = b.R_C_from_A;
+  Ln::store(ws.r_p_A.x.data() + p, A(0, 0) * rx + A(1, 0) * ry + A(2, 0) * rz);
+  Ln::store(ws.r_p_A.y.data() + p, A(0, 1) * rx + A(1, 1) * ry + A(2, 1) * rz);
+  Ln::store(ws.r_p_A.z.data() + p, A(0, 2) * rx + A(1, 2) * ry + A(2, 2) * rz);
+  const Eigen::Matrix3d& O = b.R_C_from_O;
+  Ln::store(ws.r_p_O_m.x.data() + p, b.r_root_O_m.x() + (O(0, 0) * rx + O(1, 0) * ry + O(2, 0) * rz));
+  Ln::store(ws.r_p_O_m.y.data() + p, b.r_root_O_m.y() + (O(0, 1) * rx + O(1, 1) * ry + O(2, 1) * rz));
+  Ln::store(ws.r_p_O_m.z.data() + p, b.r_root_O_m.z() + (O(0, 2) * rx + O(1, 2) * ry + O(2, 2) * rz));
 }
 
 double wrap_2pi(double a) {
@@ -101,44 +191,15 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
     // 2-3. Elastic deflections and element kinematics (eqs 60-74), all elements of the blade at once.
     deflections(m, st.modal, i, ws.deflection);
     blade_element_kinematics(f, m.stations.data(), ne, deflection_arrays, ka);
-    for (int j = 0; j < ne; ++j) {
-      const std::size_t p = static_cast<std::size_t>(i * ne + j);
-      ElementKinematics k;  // the fields stage 4 reads (blade_element_kinematics gives the x_b rates only)
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) k.R_b_from_C(r, c) = ka.R_b_from_C[3 * r + c][j];
-      k.v_p_b_m_s = {ka.v_p_b_m_s.x[j], ka.v_p_b_m_s.y[j], ka.v_p_b_m_s.z[j]};
-      k.a_p_b_m_s2 = {ka.a_p_b_m_s2.x[j], ka.a_p_b_m_s2.y[j], ka.a_p_b_m_s2.z[j]};
-      k.r_p_C_m = {ka.r_p_C_m.x[j], ka.r_p_C_m.y[j], ka.r_p_C_m.z[j]};
-      k.omega_b_b_rad_s.x() = ka.pitch_rate_rad_s[j];
-      k.alpha_b_b_rad_s2.x() = ka.pitch_accel_rad_s2[j];
-      // 4. Air velocity relative to the section: wind + inflow (down through the disc: -z_O) + fuselage - element.
-      const double lambda = m.peters_he ? ws.lambda_elements(j, i) : o.prescribed_inflow_ratio;
-      const Eigen::Vector3d fus_body(ws.fuselage_induced_body_m_s.x[p], ws.fuselage_induced_body_m_s.y[p],
-                                     ws.fuselage_induced_body_m_s.z[p]);
-      const Eigen::Vector3d air_C = wind_C + R_C_from_body * fus_body + lambda * lambda_dir_C;
-      const Eigen::Vector3d u_b = k.R_b_from_C * air_C - k.v_p_b_m_s;
-      ws.u_air_b.x[p] = u_b.x();
-      ws.u_air_b.y[p] = u_b.y();
-      ws.u_air_b.z[p] = u_b.z();
-      ws.pitch_rate_rad_s[p] = k.omega_b_b_rad_s.x();
-      ws.a_p_b.x[p] = k.a_p_b_m_s2.x();
-      ws.a_p_b.y[p] = k.a_p_b_m_s2.y();
-      ws.a_p_b.z[p] = k.a_p_b_m_s2.z();
-      ws.theta_ddot_rad_s2[p] = k.alpha_b_b_rad_s2.x();
-      // R_b_from_C Rx(theta_c): columns (B0, c B1 - s B2, s B1 + c B2).
-      Eigen::Matrix3d& RbA = ws.R_b_from_A[p];
-      RbA.col(0) = k.R_b_from_C.col(0);
-      RbA.col(1) = cc * k.R_b_from_C.col(1) - sc * k.R_b_from_C.col(2);
-      RbA.col(2) = sc * k.R_b_from_C.col(1) + cc * k.R_b_from_C.col(2);
-      const Eigen::Vector3d r_A = R_C_from_A.transpose() * k.r_p_C_m;
-      ws.r_p_A.x[p] = r_A.x();
-      ws.r_p_A.y[p] = r_A.y();
-      ws.r_p_A.z[p] = r_A.z();
-      const Eigen::Vector3d r_O = r_p_O_m(f, k);
-      ws.r_p_O_m.x[p] = r_O.x();
-      ws.r_p_O_m.y[p] = r_O.y();
-      ws.r_p_O_m.z[p] = r_O.z();
-    }
+    // 4. Air velocity relative to the section: wind + inflow (down through the disc: -z_O) + fuselage - element.
+    const LocalFlowBlade b{wind_C, R_C_from_body, lambda_dir_C, R_C_from_A, f.R_C_from_O, f.r_root_O_m, cc, sc};
+    const double* lambda = ws.lambda_elements.col(i).data();
+    if (!m.peters_he) ws.lambda_elements.col(i).setConstant(o.prescribed_inflow_ratio);
+    int j = 0;
+#if defined(__SSE2__)
+    for (; j + 2 <= ne; j += 2) local_flow_lanes<v2d>(b, ka, lambda, j, static_cast<std::size_t>(i * ne), ws);
+#endif
+    for (; j < ne; ++j) local_flow_lanes<double>(b, ka, lambda, j, static_cast<std::size_t>(i * ne), ws);
   }
 
   // 5. Section loads: one LbBatch step for all elements, D'Alembert (eqs 77-78), loads to A_i,

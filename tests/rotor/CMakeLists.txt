@@ -20,3 +20,5 @@ rotorsim_gtest(rotor_step_tests LABEL validation SOURCES test_rotor_step.cpp TIM
 rotorsim_gtest(rotor_regression_tests LABEL unit SOURCES test_rotor_regression.cpp TIMEOUT 120)
 # The blade-at-once kinematics of the frame path against element_kinematics, bit for bit (unit).
 rotorsim_gtest(rotor_kinematics_batch_tests LABEL unit SOURCES test_kinematics_batch.cpp)
+# The step's stages 2-4 (written over a blade's elements at once) against the element-by-element formulation, bit for bit.
+rotorsim_gtest(rotor_frame_path_tests LABEL unit SOURCES test_rotor_frame_path.cpp)
