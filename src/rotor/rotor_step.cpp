@@ -14,6 +14,7 @@ namespace rotorsim::rotor {
 namespace {
 
 constexpr double kTwoPi = 2.0 * math::kPi;
+constexpr int kMaxModesPerDof = 20;  // RotorOptions::modes_per_dof is checked to 0..20 (rotor_setup.cpp)
 
 // Stage 1 for one blade: root state at psi_i with the cyclic of eq 64 (theta_c = theta1c cos + theta1s sin).
 BladeRootState root_state(const RotorModel& m, const RotorInputs& in, double psi) {
@@ -26,29 +27,6 @@ BladeRootState root_state(const RotorModel& m, const RotorInputs& in, double psi
   r.theta_c_dot_rad_s = W * (-in.theta1c_rad * s + in.theta1s_rad * c);
   r.theta_c_ddot_rad_s2 = -W * W * r.theta_c_rad;
   return r;
-}
-
-// Stage 2 for blade i: deflections of all its elements from the modal coordinates (accelerations left at 0,
-// see rotor_model.hpp stage 2), into the columns of d (n_elements x 6: w_flap, w_flap_dot, w_lag, w_lag_dot,
-// theta_torsion, theta_torsion_dot). Mode by mode down the elements (the shape tables' columns), so the
-// elements' sums are independent and vectorise; each element still sums its modes in order from 0.
-void deflections(const RotorModel& m, const ModalState& st, int i, Eigen::MatrixXd& d) {
-  const auto& mm = m.modal;
-  const blade::ShapeTable* table[3] = {&m.flap, &m.lag, &m.torsion};
-  const int ne = static_cast<int>(d.rows());
-  for (int dof = 0; dof < 3; ++dof) {
-    double* w = d.col(2 * dof).data();
-    double* w_dot = d.col(2 * dof + 1).data();
-    for (int j = 0; j < ne; ++j) w[j] = w_dot[j] = 0.0;
-    for (int k = 0; k < mm.count[dof]; ++k) {
-      const double* phi = table[dof]->value.col(k).data();
-      const double q = st.q(mm.first[dof] + k, i), q_dot = st.q_dot(mm.first[dof] + k, i);
-      for (int j = 0; j < ne; ++j) {
-        w[j] += phi[j] * q;
-        w_dot[j] += phi[j] * q_dot;
-      }
-    }
-  }
 }
 
 // Stage 4 and the per-element outputs of stages 2-3 for Lanes<T>::n elements j of one blade (element
@@ -138,6 +116,44 @@ inline void local_flow_lanes(const LocalFlowBlade& b, const BladeKinematicsArray
   Ln::store(ws.r_p_O_m.x.data() + p, b.r_root_O_m.x() + (O(0, 0) * rx + O(1, 0) * ry + O(2, 0) * rz));
   Ln::store(ws.r_p_O_m.y.data() + p, b.r_root_O_m.y() + (O(0, 1) * rx + O(1, 1) * ry + O(2, 1) * rz));
   Ln::store(ws.r_p_O_m.z.data() + p, b.r_root_O_m.z() + (O(0, 2) * rx + O(1, 2) * ry + O(2, 2) * rz));
+}
+
+// Stage 2 for blade i: deflections of all its elements from the modal coordinates (accelerations left at 0,
+// see rotor_model.hpp stage 2), into the columns of d (n_elements x 6: w_flap, w_flap_dot, w_lag, w_lag_dot,
+// theta_torsion, theta_torsion_dot). Lanes<T>::n elements at a time with the sums over the modes held in
+// registers; each element still sums its modes in order from 0 (the per-element loop's bits).
+template <class T>
+inline void deflection_lanes(const double* const* phi, const double* q, const double* q_dot, int n_modes, int j,
+                             double* w, double* w_dot) {
+  using Ln = Lanes<T>;
+  T a = T{}, b = T{};  // +0.0: the sums start at 0 as before
+  for (int k = 0; k < n_modes; ++k) {
+    const T f = Ln::load(phi[k] + j);
+    a += f * q[k];
+    b += f * q_dot[k];
+  }
+  Ln::store(w + j, a);
+  Ln::store(w_dot + j, b);
+}
+
+void deflections(const RotorModel& m, const ModalState& st, int i, Eigen::MatrixXd& d) {
+  const auto& mm = m.modal;
+  const blade::ShapeTable* table[3] = {&m.flap, &m.lag, &m.torsion};
+  const int ne = static_cast<int>(d.rows());
+  for (int dof = 0; dof < 3; ++dof) {
+    double* w = d.col(2 * dof).data();
+    double* w_dot = d.col(2 * dof + 1).data();
+    const int nk = mm.count[dof];
+    const double* phi[kMaxModesPerDof];
+    for (int k = 0; k < nk; ++k) phi[k] = table[dof]->value.col(k).data();
+    const double* q = &st.q(mm.first[dof], i);
+    const double* q_dot = &st.q_dot(mm.first[dof], i);
+    int j = 0;
+#if defined(__SSE2__)
+    for (; j + 2 <= ne; j += 2) deflection_lanes<v2d>(phi, q, q_dot, nk, j, w, w_dot);
+#endif
+    for (; j < ne; ++j) deflection_lanes<double>(phi, q, q_dot, nk, j, w, w_dot);
+  }
 }
 
 double wrap_2pi(double a) {
