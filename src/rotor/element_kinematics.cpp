@@ -3,6 +3,7 @@
 // geometry and where this departs from the printed equations.
 #include "rotorsim/rotor/element_kinematics.hpp"
 
+#include "rotorsim/aero/fast_math.hpp"  // branch-free sin/cos (fdlibm kernels), scalar and lane-wise alike
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/rotations.hpp"
 
@@ -112,10 +113,12 @@ void element_kinematics(const BladeFrame& f, const ElementStation& st, const Ele
                         ElementKinematics& out) {
   using Eigen::Matrix3d;
   using Eigen::Vector3d;
-  // Section pitch below the root (pretwist + torsion, eq 74). First, while nothing else is live: the
-  // call to sincos would otherwise spill every register.
+  // Section pitch below the root (pretwist + torsion, eq 74). sin and cos by aero's branch-free fdlibm
+  // kernels (< 1 ulp; |theta| <= 4 pi, far beyond any pitch), the same operations blade_element_kinematics
+  // performs lane by lane, so the two stay bit for bit equal.
   const double theta = st.pretwist_rad + d.theta_torsion_rad;
-  const double sth = std::sin(theta), cth = std::cos(theta);
+  double sth, cth;
+  aero::detail::sin_cos(theta, sth, cth);
   const double L = st.span_from_root_m;
   // eqs 61-63: equivalent flap (beta) and lag (zeta) angles and their rates.
   const EquivalentAngle fl = equivalent_angle(d.w_flap_m, d.w_flap_dot_m_s, d.w_flap_ddot_m_s2, st.inv_span_from_root_per_m);
@@ -201,9 +204,11 @@ struct Lanes<double> {
   static void store(double* p, double v) { *p = v; }
   static double gather(const ElementStation* s, double ElementStation::*f) { return s->*f; }
   static double sqrt(double x) { return std::sqrt(x); }
+  static void sin_cos(double x, double& s, double& c) { aero::detail::sin_cos(x, s, c); }
 };
 #if defined(__SSE2__)
 typedef double v2d __attribute__((vector_size(16)));
+typedef std::int64_t v2i __attribute__((vector_size(16)));
 template <>
 struct Lanes<v2d> {
   static constexpr int n = 2;
@@ -215,6 +220,7 @@ struct Lanes<v2d> {
   static void store(double* p, v2d v) { std::memcpy(p, &v, sizeof v); }
   static v2d gather(const ElementStation* s, double ElementStation::*f) { return v2d{s[0].*f, s[1].*f}; }
   static v2d sqrt(v2d x) { return (v2d)_mm_sqrt_pd((__m128d)x); }  // correctly rounded, as std::sqrt
+  static void sin_cos(v2d x, v2d& s, v2d& c) { aero::detail::sin_cos_any<v2d, v2i>(x, s, c); }
 };
 #endif
 
@@ -228,7 +234,9 @@ inline void kinematics_lanes(const BladeFrame& f, const ElementStation* st, int 
                              const BladeKinematicsArrays& o) {
   using Ln = Lanes<T>;
   const T zero = T{} + 0.0;
-  const T sth = Ln::load(o.sin_theta + j), cth = Ln::load(o.cos_theta + j);
+  const T theta = Ln::gather(st + j, &ElementStation::pretwist_rad) + Ln::load(d.theta_torsion_rad + j);
+  T sth, cth;
+  Ln::sin_cos(theta, sth, cth);
   const T L = Ln::gather(st + j, &ElementStation::span_from_root_m);
   const T inv = Ln::gather(st + j, &ElementStation::inv_span_from_root_per_m);
   const T wF = Ln::load(d.w_flap_m + j), wFd = Ln::load(d.w_flap_dot_m_s + j), wFdd = zero;
@@ -310,11 +318,6 @@ inline void kinematics_lanes(const BladeFrame& f, const ElementStation* st, int 
 
 void blade_element_kinematics(const BladeFrame& f, const ElementStation* st, int n, const BladeDeflectionArrays& d,
                               const BladeKinematicsArrays& o) {
-  for (int j = 0; j < n; ++j) {  // eq 74's section pitch, as element_kinematics
-    const double theta = st[j].pretwist_rad + d.theta_torsion_rad[j];
-    o.sin_theta[j] = std::sin(theta);
-    o.cos_theta[j] = std::cos(theta);
-  }
   int j = 0;
 #if defined(__SSE2__)
   for (; j + 2 <= n; j += 2) kinematics_lanes<v2d>(f, st, j, d, o);

@@ -223,7 +223,7 @@ RotorWorkspace::RotorWorkspace(const RotorModel& model)
       R_A_from_O(static_cast<std::size_t>(model.n_blades()), Eigen::Matrix3d::Identity()),
       R_b_from_A(model.size(), Eigen::Matrix3d::Identity()),
       deflection(Eigen::MatrixXd::Zero(model.n_elements(), 6)),
-      kinematics(Eigen::MatrixXd::Zero(model.n_elements(), 22)),
+      kinematics(Eigen::MatrixXd::Zero(model.n_elements(), 20)),
       u_air_b(model.size()),
       a_p_b(model.size()),
       r_p_A(model.size()),

@@ -179,7 +179,7 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
   const BladeDeflectionArrays deflection_arrays{dc(0), dc(1), dc(2), dc(3), dc(4), dc(5)};
   auto kc = [&ws](int c) { return ws.kinematics.col(c).data(); };
   const BladeKinematicsArrays ka{{kc(0), kc(1), kc(2)}, {kc(3), kc(4), kc(5)}, {kc(6), kc(7), kc(8)}, kc(9), kc(10),
-                                 {kc(11), kc(12), kc(13), kc(14), kc(15), kc(16), kc(17), kc(18), kc(19)}, kc(20), kc(21)};
+                                 {kc(11), kc(12), kc(13), kc(14), kc(15), kc(16), kc(17), kc(18), kc(19)}};
   for (int i = 0; i < nb; ++i) {
     ws.psi_blade_rad[i] = wrap_2pi(st.psi_rad + kTwoPi * i / nb);  // psi_i = Omega t + 2 pi i / N_b
     ws.azimuth_rad(i) = ws.psi_blade_rad[i];

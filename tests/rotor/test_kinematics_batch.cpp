@@ -66,10 +66,10 @@ Case random_case(std::mt19937_64& g, int n, bool zero_deflection) {
 struct Out {
   std::vector<double> cols;
   BladeKinematicsArrays a;
-  explicit Out(int n) : cols(static_cast<std::size_t>(22 * n), 0.0) {
+  explicit Out(int n) : cols(static_cast<std::size_t>(20 * n), 0.0) {
     auto p = [&](int k) { return cols.data() + k * n; };
     a = {{p(0), p(1), p(2)}, {p(3), p(4), p(5)}, {p(6), p(7), p(8)}, p(9), p(10),
-         {p(11), p(12), p(13), p(14), p(15), p(16), p(17), p(18), p(19)}, p(20), p(21)};
+         {p(11), p(12), p(13), p(14), p(15), p(16), p(17), p(18), p(19)}};
   }
 };
 

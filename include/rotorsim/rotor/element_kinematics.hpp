@@ -166,8 +166,8 @@ void element_kinematics(const BladeFrame& blade, const ElementStation& station, 
 // angular velocity and acceleration are used (pitch rate and pitch acceleration). Every output is the same
 // operation on the same operands as element_kinematics with zero deflection accelerations, element by
 // element, so the results are bit for bit those of element_kinematics (tests/rotor); written over arrays
-// the compiler's loop is two elements per SSE2 instruction. sin and cos of the section pitch come from
-// the same library call as element_kinematics, one element at a time, before the vector loop.
+// the loop does two elements per SSE2 instruction (sin and cos of the section pitch too: both functions use
+// aero's branch-free kernels, lane-wise here).
 struct BladeDeflectionArrays {  // n elements each
   const double* w_flap_m;
   const double* w_flap_dot_m_s;
@@ -181,8 +181,6 @@ struct BladeKinematicsArrays {  // caller's storage, n elements each
   double* pitch_rate_rad_s;    // omega_b_b_rad_s.x()
   double* pitch_accel_rad_s2;  // alpha_b_b_rad_s2.x()
   double* R_b_from_C[9];       // entry (row r, column c) of ElementKinematics::R_b_from_C at [3 r + c]
-  double* sin_theta;           // scratch: sin, cos of pretwist + torsion
-  double* cos_theta;
 };
 void blade_element_kinematics(const BladeFrame& blade, const ElementStation* stations, int n,
                               const BladeDeflectionArrays& d, const BladeKinematicsArrays& out);

@@ -172,7 +172,7 @@ struct RotorWorkspace {
   std::vector<Eigen::Matrix3d> R_A_from_O;  // per blade (A_i of eq 57, with the collective)
   std::vector<Eigen::Matrix3d> R_b_from_A;
   Eigen::MatrixXd deflection;  // n_elements x 6: one blade's elastic deflections and rates (stage 2)
-  Eigen::MatrixXd kinematics;  // n_elements x 22: one blade's element kinematics (stage 3), by columns
+  Eigen::MatrixXd kinematics;  // n_elements x 20: one blade's element kinematics (stage 3), by columns
   ElementVectorStore u_air_b, a_p_b, r_p_A, df_A, dm_A;
   std::vector<double> pitch_rate_rad_s, theta_ddot_rad_s2;
   SectionWorkspace sections;
