@@ -25,6 +25,7 @@
 // relative difference and whether the run is bit-identical. A change of physics is not an optimisation: it
 // must be measured against this pin and bounded by a test of its own before the pin is regenerated.
 //
+// ROTORSIM_ROTOR_REGRESSION_DUMP=file writes the run's numbers in the same format (to diff two builds).
 // Regenerate (only after an intended change of the model, committed with the reason), from a Release build:
 //   ROTORSIM_REGENERATE_ROTOR_REGRESSION=1 build/release/tests/rotor/rotor_regression_tests --gtest_filter='RotorRegression.*'
 #include "rotorsim/config/blade_config.hpp"
@@ -157,8 +158,8 @@ std::map<std::string, double> read_pin(bool& ok) {
   return p;
 }
 
-void write_pin(const std::vector<Entry>& e) {
-  std::ofstream f(pin_path());
+void write_pin(const std::vector<Entry>& e, const std::string& path = pin_path()) {
+  std::ofstream f(path);
   f << "# REGRESSION PIN, not truth: the elastic Bo105 rotor, mu = 0.2, 2 s (tests/rotor/test_rotor_regression.cpp).\n"
        "# Regenerate only after an intended change of the model:\n"
        "#   ROTORSIM_REGENERATE_ROTOR_REGRESSION=1 build/release/tests/rotor/rotor_regression_tests --gtest_filter='RotorRegression.*'\n"
@@ -172,6 +173,9 @@ void write_pin(const std::vector<Entry>& e) {
 
 TEST(RotorRegression, ElasticBo105ForwardFlightTwoSecondsMatchesItsPin) {
   const std::vector<Entry> run = run_case();
+  // Optimisation work: ROTORSIM_ROTOR_REGRESSION_DUMP=file writes this run's numbers in the pin's format, so
+  // that two builds can be compared bit for bit (diff) after the pin itself is no longer matched exactly.
+  if (const char* dump = std::getenv("ROTORSIM_ROTOR_REGRESSION_DUMP"); dump && *dump) write_pin(run, dump);
   if (const char* env = std::getenv("ROTORSIM_REGENERATE_ROTOR_REGRESSION"); env && std::string(env) == "1") {
     write_pin(run);
     std::printf("REGENERATED %s (%zu numbers)\n", pin_path().c_str(), run.size());
