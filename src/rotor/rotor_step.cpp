@@ -120,20 +120,25 @@ inline void local_flow_lanes(const LocalFlowBlade& b, const BladeKinematicsArray
 
 // Stage 2 for blade i: deflections of all its elements from the modal coordinates (accelerations left at 0,
 // see rotor_model.hpp stage 2), into the columns of d (n_elements x 6: w_flap, w_flap_dot, w_lag, w_lag_dot,
-// theta_torsion, theta_torsion_dot). Lanes<T>::n elements at a time with the sums over the modes held in
+// theta_torsion, theta_torsion_dot). Up to 8 elements at a time with the sums over the modes held in
 // registers; each element still sums its modes in order from 0 (the per-element loop's bits).
-template <class T>
+template <class T, int P>
 inline void deflection_lanes(const double* const* phi, const double* q, const double* q_dot, int n_modes, int j,
                              double* w, double* w_dot) {
   using Ln = Lanes<T>;
-  T a = T{}, b = T{};  // +0.0: the sums start at 0 as before
+  T a[P], b[P];  // P groups of Lanes<T>::n elements: 2P independent sums in flight (latency hidden)
+  for (int c = 0; c < P; ++c) a[c] = b[c] = T{};  // +0.0: the sums start at 0 as before
   for (int k = 0; k < n_modes; ++k) {
-    const T f = Ln::load(phi[k] + j);
-    a += f * q[k];
-    b += f * q_dot[k];
+    for (int c = 0; c < P; ++c) {
+      const T f = Ln::load(phi[k] + j + c * Ln::n);
+      a[c] += f * q[k];
+      b[c] += f * q_dot[k];
+    }
   }
-  Ln::store(w + j, a);
-  Ln::store(w_dot + j, b);
+  for (int c = 0; c < P; ++c) {
+    Ln::store(w + j + c * Ln::n, a[c]);
+    Ln::store(w_dot + j + c * Ln::n, b[c]);
+  }
 }
 
 void deflections(const RotorModel& m, const ModalState& st, int i, Eigen::MatrixXd& d) {
@@ -150,9 +155,10 @@ void deflections(const RotorModel& m, const ModalState& st, int i, Eigen::Matrix
     const double* q_dot = &st.q_dot(mm.first[dof], i);
     int j = 0;
 #if defined(__SSE2__)
-    for (; j + 2 <= ne; j += 2) deflection_lanes<v2d>(phi, q, q_dot, nk, j, w, w_dot);
+    for (; j + 8 <= ne; j += 8) deflection_lanes<v2d, 4>(phi, q, q_dot, nk, j, w, w_dot);
+    for (; j + 2 <= ne; j += 2) deflection_lanes<v2d, 1>(phi, q, q_dot, nk, j, w, w_dot);
 #endif
-    for (; j < ne; ++j) deflection_lanes<double>(phi, q, q_dot, nk, j, w, w_dot);
+    for (; j < ne; ++j) deflection_lanes<double, 1>(phi, q, q_dot, nk, j, w, w_dot);
   }
 }
 
