@@ -234,8 +234,11 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
   m.forcing->generalised_forces(ws.df_A.in(), ws.dm_A.in(), ws.Q.data());
   const int l0 = m.modal.first[1], nl = m.modal.count[1];
   for (int i = 0; i < nb; ++i)  // the lag softening counted once (rotor_model.hpp, stage 5)
-    for (int k = 0; k < nl; ++k)
-      for (int l = 0; l < nl; ++l) ws.Q(l0 + k, i) -= m.lag_softening(k, l) * st.modal.q(l0 + l, i);
+    for (int k = 0; k < nl; ++k) {
+      double Qk = ws.Q(l0 + k, i);  // in a register: the same subtractions in the same order
+      for (int l = 0; l < nl; ++l) Qk -= m.lag_softening(k, l) * st.modal.q(l0 + l, i);
+      ws.Q(l0 + k, i) = Qk;
+    }
   blade_root_loads(static_cast<std::size_t>(nb), static_cast<std::size_t>(ne), m.width_m.data(), ws.r_p_A.in(),
                    ws.df_A.in(), ws.dm_A.in(), ws.root_A.data());
 
