@@ -54,11 +54,14 @@ BladeRootModel make_blade_root_model(const BladeRootGeometry& g) {
 }
 
 BladeFrame blade_frame(const HubMotion& hub, const BladeRootModel& g, const BladeRootState& s) {
+  return blade_frame(hub, g, s, std::cos(s.psi_rad), std::sin(s.psi_rad));
+}
+
+BladeFrame blade_frame(const HubMotion& hub, const BladeRootModel& g, const BladeRootState& s, double cp, double sp) {
   BladeFrame f;
   // eq 57, then the cyclic pitch about the same pitch axis x_A at the root (hingeless blade): the eq 57
   // sequence Rx(theta0 + theta_c) B_pre Z_pre Psi_i at the total root pitch (math::R_A_from_O's order,
   // with the constant B_pre Z_pre precomputed).
-  const double cp = std::cos(s.psi_rad), sp = std::sin(s.psi_rad);
   const double pitch = s.theta0_rad + s.theta_c_rad;
   const double ct = std::cos(pitch), st = std::sin(pitch);
   Eigen::Matrix3d Psi, Theta;

@@ -129,6 +129,9 @@ struct BladeFrame {
   double theta_c_ddot_rad_s2;
 };
 BladeFrame blade_frame(const HubMotion& hub, const BladeRootModel& root, const BladeRootState& s);
+// The same with cos and sin of s.psi_rad given (the caller has them: the frame path computes them once).
+BladeFrame blade_frame(const HubMotion& hub, const BladeRootModel& root, const BladeRootState& s, double cos_psi,
+                       double sin_psi);
 
 // ---- Blade element (eqs 60-74) ---------------------------------------------------------------------------
 
