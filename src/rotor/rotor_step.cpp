@@ -16,9 +16,10 @@ namespace {
 constexpr double kTwoPi = 2.0 * math::kPi;
 constexpr int kMaxModesPerDof = 20;  // RotorOptions::modes_per_dof is checked to 0..20 (rotor_setup.cpp)
 
-// Stage 1 for one blade: root state at psi_i with the cyclic of eq 64 (theta_c = theta1c cos + theta1s sin).
-BladeRootState root_state(const RotorModel& m, const RotorInputs& in, double psi) {
-  const double c = std::cos(psi), s = std::sin(psi), W = m.options_.omega_rad_s;
+// Stage 1 for one blade: root state at psi_i (c, s: its cos and sin) with the cyclic of eq 64
+// (theta_c = theta1c cos + theta1s sin).
+BladeRootState root_state(const RotorModel& m, const RotorInputs& in, double psi, double c, double s) {
+  const double W = m.options_.omega_rad_s;
   BladeRootState r;
   r.psi_rad = psi;
   r.omega_rad_s = W;
@@ -193,9 +194,10 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
   if (m.peters_he) inflow::inflow_at_elements(*m.peters_he, st.peters_he, ws.azimuth_rad, ws.lambda_elements, *ws.peters_he);
 
   for (int i = 0; i < nb; ++i) {
-    const BladeRootState rs = root_state(m, in, ws.psi_blade_rad[i]);
+    const double cos_psi = std::cos(ws.psi_blade_rad[i]), sin_psi = std::sin(ws.psi_blade_rad[i]);
+    const BladeRootState rs = root_state(m, in, ws.psi_blade_rad[i], cos_psi, sin_psi);
     BladeFrame& f = ws.frames[i];
-    f = blade_frame(hub, m.root, rs);
+    f = blade_frame(hub, m.root, rs, cos_psi, sin_psi);
     // Rx(theta_c): C_i from A_i (element_kinematics.cpp: R_C_from_O = Rx(theta0 + theta_c) B Z Psi).
     const double cc = std::cos(rs.theta_c_rad), sc = std::sin(rs.theta_c_rad);
     Eigen::Matrix3d R_C_from_A;
