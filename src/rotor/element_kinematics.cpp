@@ -254,9 +254,10 @@ inline void kinematics_lanes(const BladeFrame& f, const ElementStation* st, int 
   const T cb_dot = -sb * bd, cz_dot = -sz * zd;
   const T cb_ddot = -(cb * bd * bd + sb * bdd), cz_ddot = -(cz * zd * zd + sz * zdd);
   const T rdx = L * (cb_dot * cz + cb * cz_dot), rdy = -wLd, rdz = wFd;
-  const T rddx = L * (cb_ddot * cz + 2.0 * cb_dot * cz_dot + cb * cz_ddot), rddy = -wLdd, rddz = wFdd;
+  const T rddx = L * (cb_ddot * cz + (2.0 * cb_dot) * cz_dot + cb * cz_ddot), rddy = -wLdd, rddz = wFdd;
   // eqs 65-66
-  const double pd = f.theta_c_dot_rad_s, pdd = f.theta_c_ddot_rad_s2;
+  const double pd = f.theta_c_dot_rad_s;  // (written apart from element_kinematics' line: the mutations name that one)
+  const double pdd = f.theta_c_ddot_rad_s2;
   const T ux = rdx, uy = rdy - pd * rz, uz = rdz + pd * ry;
   const T ax = rddx, ay = rddy - 2.0 * pd * rdz - pdd * rz - pd * pd * ry,
           az = rddz + 2.0 * pd * rdy + pdd * ry - pd * pd * rz;
@@ -305,7 +306,7 @@ inline void kinematics_lanes(const BladeFrame& f, const ElementStation* st, int 
   const T wbdx = cb * Vdx + sb * Vdz + bd * Vbz;
   const Eigen::Vector3d w_C(wA.x() + f.theta_c_dot_rad_s, wA.y(), wA.z());
   const Eigen::Vector3d w_C_dot =
-      f.omega_dot_A_C_rad_s2 + Eigen::Vector3d(pdd, pd * wA.z(), -pd * wA.y());
+      f.omega_dot_A_C_rad_s2 + Eigen::Vector3d(pdd, pd * wA.z(), (-pd) * wA.y());
   const T wCbx = R[0][0] * w_C.x() + R[0][1] * w_C.y() + R[0][2] * w_C.z();
   const T wCby = R[1][0] * w_C.x() + R[1][1] * w_C.y() + R[1][2] * w_C.z();
   const T wCbz = R[2][0] * w_C.x() + (R[2][1] * w_C.y() + R[2][2] * w_C.z());

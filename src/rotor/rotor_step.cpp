@@ -84,13 +84,17 @@ inline void local_flow_lanes(const LocalFlowBlade& b, const BladeKinematicsArray
           fz = Ln::load(ws.fuselage_induced_body_m_s.z.data() + p);
   // air_C = wind_C + R_C_from_body fus_body + lambda lambda_dir_C
   const Eigen::Matrix3d& B = b.R_C_from_body;
-  const T air_x = b.wind_C.x() + (B(0, 0) * fx + B(0, 1) * fy + B(0, 2) * fz) + lambda * b.lambda_dir_C.x();
-  const T air_y = b.wind_C.y() + (B(1, 0) * fx + B(1, 1) * fy + B(1, 2) * fz) + lambda * b.lambda_dir_C.y();
-  const T air_z = b.wind_C.z() + (B(2, 0) * fx + (B(2, 1) * fy + B(2, 2) * fz)) + lambda * b.lambda_dir_C.z();
+  const T Bf[3] = {B(0, 0) * fx + B(0, 1) * fy + B(0, 2) * fz, B(1, 0) * fx + B(1, 1) * fy + B(1, 2) * fz,
+                   B(2, 0) * fx + (B(2, 1) * fy + B(2, 2) * fz)};
+  T air[3];
+  for (int r = 0; r < 3; ++r) air[r] = b.wind_C(r) + Bf[r] + lambda * b.lambda_dir_C(r);
   // u_b = R_b_from_C air_C - v_p_b
-  Ln::store(ws.u_air_b.x.data() + p, (R[0][0] * air_x + R[0][1] * air_y + R[0][2] * air_z) - Ln::load(ka.v_p_b_m_s.x + j));
-  Ln::store(ws.u_air_b.y.data() + p, (R[1][0] * air_x + R[1][1] * air_y + R[1][2] * air_z) - Ln::load(ka.v_p_b_m_s.y + j));
-  Ln::store(ws.u_air_b.z.data() + p, (R[2][0] * air_x + (R[2][1] * air_y + R[2][2] * air_z)) - Ln::load(ka.v_p_b_m_s.z + j));
+  const T Rair[3] = {R[0][0] * air[0] + R[0][1] * air[1] + R[0][2] * air[2],
+                     R[1][0] * air[0] + R[1][1] * air[1] + R[1][2] * air[2],
+                     R[2][0] * air[0] + (R[2][1] * air[1] + R[2][2] * air[2])};
+  double* const u_b[3] = {ws.u_air_b.x.data(), ws.u_air_b.y.data(), ws.u_air_b.z.data()};
+  const double* const v_b[3] = {ka.v_p_b_m_s.x, ka.v_p_b_m_s.y, ka.v_p_b_m_s.z};
+  for (int r = 0; r < 3; ++r) Ln::store(u_b[r] + p, Rair[r] - Ln::load(v_b[r] + j));
   Ln::store(ws.pitch_rate_rad_s.data() + p, Ln::load(ka.pitch_rate_rad_s + j));
   Ln::store(ws.a_p_b.x.data() + p, Ln::load(ka.a_p_b_m_s2.x + j));
   Ln::store(ws.a_p_b.y.data() + p, Ln::load(ka.a_p_b_m_s2.y + j));
