@@ -1,7 +1,8 @@
 // Benchmark of the whole rotor frame step (rotor_step, rotor/rotor_model.hpp) at the paper's reference
 // configuration: 4 blades x 20 elements (equal annuli), the Bo105-like blade of config/blades/bo105.yaml with
 // 6 modes per DOF, NACA 0012 through full Leishman-Beddoes (shed-wake lag off, as with dynamic inflow),
-// Peters-He with 33 states (argument: 33 or 62), forward flight at 30 m/s with cyclic. The fuselage-induced
+// Peters-He with 33 or 62 states (first argument) and the inflow settings of the third (1: config/bo105.yaml's
+// `inflow:` section, wake distortion on: the reference; 0: the first benchmark's), forward flight at 30 m/s with cyclic. The fuselage-induced
 // velocity is the caller's (not in this step). Budget: 25 us per frame (issue 14); the Time column is us per frame. The state is restored to a
 // saved one every 200 frames (a plain assignment, no allocation) so the run stays on the same trajectory.
 #include "rotorsim/config/aircraft_config.hpp"
@@ -22,7 +23,7 @@ using namespace rotorsim;
 using namespace rotorsim::rotor;
 
 // The rotor first flies 3 s (past the wake's start-up transient, in which Peters-He refactors its gain often),
-// then frames 1500-1700 are replayed. Arguments: Peters-He states (33, 62), torsion modes.
+// then frames 1500-1700 are replayed. Arguments: Peters-He states (33, 62), torsion modes, inflow settings.
 constexpr int kSettleFrames = 1500;
 
 // Inflow settings. distortion = 1: config/bo105.yaml's `inflow:` section (wake distortion on with its K_Re schedule
