@@ -8,15 +8,18 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstring>
 
 namespace rotorsim::rotor {
 namespace {
 
 constexpr double kTwoPi = 2.0 * math::kPi;
+constexpr int kMaxModesPerDof = 20;  // RotorOptions::modes_per_dof is checked to 0..20 (rotor_setup.cpp)
 
-// Stage 1 for one blade: root state at psi_i with the cyclic of eq 64 (theta_c = theta1c cos + theta1s sin).
-BladeRootState root_state(const RotorModel& m, const RotorInputs& in, double psi) {
-  const double c = std::cos(psi), s = std::sin(psi), W = m.options_.omega_rad_s;
+// Stage 1 for one blade: root state at psi_i (c, s: its cos and sin) with the cyclic of eq 64
+// (theta_c = theta1c cos + theta1s sin).
+BladeRootState root_state(const RotorModel& m, const RotorInputs& in, double psi, double c, double s) {
+  const double W = m.options_.omega_rad_s;
   BladeRootState r;
   r.psi_rad = psi;
   r.omega_rad_s = W;
@@ -27,27 +30,141 @@ BladeRootState root_state(const RotorModel& m, const RotorInputs& in, double psi
   return r;
 }
 
-// Stage 2: deflections of element j of blade i from the modal coordinates (accelerations left at 0,
-// see rotor_model.hpp stage 2).
-ElementDeflection deflection(const RotorModel& m, const ModalState& st, int i, int j) {
-  ElementDeflection d;
+// Stage 4 and the per-element outputs of stages 2-3 for Lanes<T>::n elements j of one blade (element
+// p = p0 + j): the air velocity relative to the section in b, the section's rates and acceleration, R_b_from_A
+// (R_b_from_C Rx(theta_c): columns B0, c B1 - s B2, s B1 + c B2), the element's position in A_i and in O.
+// Written over lanes like blade_element_kinematics; the same operations in the same order as the
+// per-element Eigen expressions they replace (in this SSE2 build Matrix3d * Vector3d sums rows 0-1 as
+// (a + b) + c and row 2 as a + (b + c); Matrix3d^T * Vector3d sums every row as (a + b) + c):
+// rotor_frame_path_tests holds these outputs bit for bit against the element-by-element formulation.
+struct LocalFlowBlade {
+  const Eigen::Vector3d& wind_C;
+  const Eigen::Matrix3d& R_C_from_body;
+  const Eigen::Vector3d& lambda_dir_C;
+  const Eigen::Matrix3d& R_C_from_A;
+  const Eigen::Matrix3d& R_C_from_O;
+  const Eigen::Vector3d& r_root_O_m;
+  double cc, sc;  // cos, sin theta_c
+};
+
+template <class T>
+struct Lanes;
+template <>
+struct Lanes<double> {
+  static double load(const double* p) { return *p; }
+  static void store(double* p, double v) { *p = v; }
+  static double lane(double v, int) { return v; }
+  static constexpr int n = 1;
+};
+#if defined(__SSE2__)
+typedef double v2d __attribute__((vector_size(16)));
+template <>
+struct Lanes<v2d> {
+  static v2d load(const double* p) {
+    v2d v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
+  static void store(double* p, v2d v) { std::memcpy(p, &v, sizeof v); }
+  static double lane(v2d v, int l) { return v[l]; }
+  static constexpr int n = 2;
+};
+#endif
+
+template <class T>
+inline void local_flow_lanes(const LocalFlowBlade& b, const BladeKinematicsArrays& ka, const double* lambda_blade, int j,
+                             std::size_t p0, RotorWorkspace& ws) {
+  using Ln = Lanes<T>;
+  const std::size_t p = p0 + static_cast<std::size_t>(j);
+  T R[3][3];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R[r][c] = Ln::load(ka.R_b_from_C[3 * r + c] + j);
+  const T lambda = Ln::load(lambda_blade + j);
+  const T fx = Ln::load(ws.fuselage_induced_body_m_s.x.data() + p), fy = Ln::load(ws.fuselage_induced_body_m_s.y.data() + p),
+          fz = Ln::load(ws.fuselage_induced_body_m_s.z.data() + p);
+  // air_C = wind_C + R_C_from_body fus_body + lambda lambda_dir_C
+  const Eigen::Matrix3d& B = b.R_C_from_body;
+  const T Bf[3] = {B(0, 0) * fx + B(0, 1) * fy + B(0, 2) * fz, B(1, 0) * fx + B(1, 1) * fy + B(1, 2) * fz,
+                   B(2, 0) * fx + (B(2, 1) * fy + B(2, 2) * fz)};
+  T air[3];
+  for (int r = 0; r < 3; ++r) air[r] = b.wind_C(r) + Bf[r] + lambda * b.lambda_dir_C(r);
+  // u_b = R_b_from_C air_C - v_p_b
+  const T Rair[3] = {R[0][0] * air[0] + R[0][1] * air[1] + R[0][2] * air[2],
+                     R[1][0] * air[0] + R[1][1] * air[1] + R[1][2] * air[2],
+                     R[2][0] * air[0] + (R[2][1] * air[1] + R[2][2] * air[2])};
+  double* const u_b[3] = {ws.u_air_b.x.data(), ws.u_air_b.y.data(), ws.u_air_b.z.data()};
+  const double* const v_b[3] = {ka.v_p_b_m_s.x, ka.v_p_b_m_s.y, ka.v_p_b_m_s.z};
+  for (int r = 0; r < 3; ++r) Ln::store(u_b[r] + p, Rair[r] - Ln::load(v_b[r] + j));
+  Ln::store(ws.pitch_rate_rad_s.data() + p, Ln::load(ka.pitch_rate_rad_s + j));
+  Ln::store(ws.a_p_b.x.data() + p, Ln::load(ka.a_p_b_m_s2.x + j));
+  Ln::store(ws.a_p_b.y.data() + p, Ln::load(ka.a_p_b_m_s2.y + j));
+  Ln::store(ws.a_p_b.z.data() + p, Ln::load(ka.a_p_b_m_s2.z + j));
+  Ln::store(ws.theta_ddot_rad_s2.data() + p, Ln::load(ka.pitch_accel_rad_s2 + j));
+  T RbA[3][3];
+  for (int r = 0; r < 3; ++r) {
+    RbA[r][0] = R[r][0];
+    RbA[r][1] = b.cc * R[r][1] - b.sc * R[r][2];
+    RbA[r][2] = b.sc * R[r][1] + b.cc * R[r][2];
+  }
+  for (int l = 0; l < Ln::n; ++l) {
+    Eigen::Matrix3d& M = ws.R_b_from_A[p + static_cast<std::size_t>(l)];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) M(r, c) = Ln::lane(RbA[r][c], l);
+  }
+  // r_A = R_C_from_A^T r_p_C, r_O = r_root_O + R_C_from_O^T r_p_C
+  const T rx = Ln::load(ka.r_p_C_m.x + j), ry = Ln::load(ka.r_p_C_m.y + j), rz = Ln::load(ka.r_p_C_m.z + j);
+  const Eigen::Matrix3d& A = b.R_C_from_A;
+  Ln::store(ws.r_p_A.x.data() + p, A(0, 0) * rx + A(1, 0) * ry + A(2, 0) * rz);
+  Ln::store(ws.r_p_A.y.data() + p, A(0, 1) * rx + A(1, 1) * ry + A(2, 1) * rz);
+  Ln::store(ws.r_p_A.z.data() + p, A(0, 2) * rx + A(1, 2) * ry + A(2, 2) * rz);
+  const Eigen::Matrix3d& O = b.R_C_from_O;
+  Ln::store(ws.r_p_O_m.x.data() + p, b.r_root_O_m.x() + (O(0, 0) * rx + O(1, 0) * ry + O(2, 0) * rz));
+  Ln::store(ws.r_p_O_m.y.data() + p, b.r_root_O_m.y() + (O(0, 1) * rx + O(1, 1) * ry + O(2, 1) * rz));
+  Ln::store(ws.r_p_O_m.z.data() + p, b.r_root_O_m.z() + (O(0, 2) * rx + O(1, 2) * ry + O(2, 2) * rz));
+}
+
+// Stage 2 for blade i: deflections of all its elements from the modal coordinates (accelerations left at 0,
+// see rotor_model.hpp stage 2), into the columns of d (n_elements x 6: w_flap, w_flap_dot, w_lag, w_lag_dot,
+// theta_torsion, theta_torsion_dot). Up to 8 elements at a time with the sums over the modes held in
+// registers; each element still sums its modes in order from 0 (the per-element loop's bits).
+template <class T, int P>
+inline void deflection_lanes(const double* const* phi, const double* q, const double* q_dot, int n_modes, int j,
+                             double* w, double* w_dot) {
+  using Ln = Lanes<T>;
+  T a[P], b[P];  // P groups of Lanes<T>::n elements: 2P independent sums in flight (latency hidden)
+  for (int c = 0; c < P; ++c) a[c] = b[c] = T{};  // +0.0: the sums start at 0 as before
+  for (int k = 0; k < n_modes; ++k) {
+    for (int c = 0; c < P; ++c) {
+      const T f = Ln::load(phi[k] + j + c * Ln::n);
+      a[c] += f * q[k];
+      b[c] += f * q_dot[k];
+    }
+  }
+  for (int c = 0; c < P; ++c) {
+    Ln::store(w + j + c * Ln::n, a[c]);
+    Ln::store(w_dot + j + c * Ln::n, b[c]);
+  }
+}
+
+void deflections(const RotorModel& m, const ModalState& st, int i, Eigen::MatrixXd& d) {
   const auto& mm = m.modal;
-  for (int k = 0; k < mm.count[0]; ++k) {
-    const double phi = m.flap.value(j, k);
-    d.w_flap_m += phi * st.q(mm.first[0] + k, i);
-    d.w_flap_dot_m_s += phi * st.q_dot(mm.first[0] + k, i);
+  const blade::ShapeTable* table[3] = {&m.flap, &m.lag, &m.torsion};
+  const int ne = static_cast<int>(d.rows());
+  for (int dof = 0; dof < 3; ++dof) {
+    double* w = d.col(2 * dof).data();
+    double* w_dot = d.col(2 * dof + 1).data();
+    const int nk = mm.count[dof];
+    const double* phi[kMaxModesPerDof];
+    for (int k = 0; k < nk; ++k) phi[k] = table[dof]->value.col(k).data();
+    const double* q = &st.q(mm.first[dof], i);
+    const double* q_dot = &st.q_dot(mm.first[dof], i);
+    int j = 0;
+#if defined(__SSE2__)
+    for (; j + 8 <= ne; j += 8) deflection_lanes<v2d, 4>(phi, q, q_dot, nk, j, w, w_dot);
+    for (; j + 2 <= ne; j += 2) deflection_lanes<v2d, 1>(phi, q, q_dot, nk, j, w, w_dot);
+#endif
+    for (; j < ne; ++j) deflection_lanes<double, 1>(phi, q, q_dot, nk, j, w, w_dot);
   }
-  for (int k = 0; k < mm.count[1]; ++k) {
-    const double phi = m.lag.value(j, k);
-    d.w_lag_m += phi * st.q(mm.first[1] + k, i);
-    d.w_lag_dot_m_s += phi * st.q_dot(mm.first[1] + k, i);
-  }
-  for (int k = 0; k < mm.count[2]; ++k) {
-    const double phi = m.torsion.value(j, k);
-    d.theta_torsion_rad += phi * st.q(mm.first[2] + k, i);
-    d.theta_torsion_dot_rad_s += phi * st.q_dot(mm.first[2] + k, i);
-  }
-  return d;
 }
 
 double wrap_2pi(double a) {
@@ -81,6 +198,12 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
                                    : std::atan2(mu, lambda_f + lambda_wake);
     o.fuselage->prepare(fo);
   }
+  // Views of the workspace's per-blade columns (stages 2-3).
+  auto dc = [&ws](int c) { return ws.deflection.col(c).data(); };
+  const BladeDeflectionArrays deflection_arrays{dc(0), dc(1), dc(2), dc(3), dc(4), dc(5)};
+  auto kc = [&ws](int c) { return ws.kinematics.col(c).data(); };
+  const BladeKinematicsArrays ka{{kc(0), kc(1), kc(2)}, {kc(3), kc(4), kc(5)}, {kc(6), kc(7), kc(8)}, kc(9), kc(10),
+                                 {kc(11), kc(12), kc(13), kc(14), kc(15), kc(16), kc(17), kc(18), kc(19)}};
   for (int i = 0; i < nb; ++i) {
     ws.psi_blade_rad[i] = wrap_2pi(st.psi_rad + kTwoPi * i / nb);  // psi_i = Omega t + 2 pi i / N_b
     ws.azimuth_rad(i) = ws.psi_blade_rad[i];
@@ -88,9 +211,10 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
   if (m.peters_he) inflow::inflow_at_elements(*m.peters_he, st.peters_he, ws.azimuth_rad, ws.lambda_elements, *ws.peters_he);
 
   for (int i = 0; i < nb; ++i) {
-    const BladeRootState rs = root_state(m, in, ws.psi_blade_rad[i]);
+    const double cos_psi = std::cos(ws.psi_blade_rad[i]), sin_psi = std::sin(ws.psi_blade_rad[i]);
+    const BladeRootState rs = root_state(m, in, ws.psi_blade_rad[i], cos_psi, sin_psi);
     BladeFrame& f = ws.frames[i];
-    f = blade_frame(hub, m.root, rs);
+    f = blade_frame(hub, m.root, rs, cos_psi, sin_psi);
     // Rx(theta_c): C_i from A_i (element_kinematics.cpp: R_C_from_O = Rx(theta0 + theta_c) B Z Psi).
     const double cc = std::cos(rs.theta_c_rad), sc = std::sin(rs.theta_c_rad);
     Eigen::Matrix3d R_C_from_A;
@@ -110,47 +234,30 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
     ws.lag_rad[i] = std::asin(w_tip_lag * inv_span);
     // d/dt asin(w / L) = w_dot / (L cos beta)
     ws.flap_rate_rad_s[i] = w_tip_flap_dot * inv_span / std::cos(ws.flap_rad[i]);
-    for (int j = 0; j < ne; ++j) {
-      const std::size_t p = static_cast<std::size_t>(i * ne + j);
-      // 2-3. Elastic deflection and element kinematics (eqs 60-74).
-      ElementKinematics k;
-      element_kinematics(f, m.stations[j], deflection(m, st.modal, i, j), k);
-      // 4. Air velocity relative to the section: wind + inflow (down through the disc: -z_O) + fuselage - element.
-      const double lambda = m.peters_he ? ws.lambda_elements(j, i) : o.prescribed_inflow_ratio;
-      Eigen::Vector3d fus_body = Eigen::Vector3d::Zero();
-      if (o.fuselage) {
+    if (o.fuselage)  // the operator's velocity at each element (rotor_model.hpp, "Fuselage-induced velocity")
+      for (int j = 0; j < ne; ++j) {
+        const std::size_t p = static_cast<std::size_t>(i * ne + j);
         const int ir = m.fuselage_radial_index[static_cast<std::size_t>(j)];
-        fus_body = ir >= 0 ? o.fuselage->induced_velocity(ws.fuselage_onset, ir, ws.psi_blade_rad[i])
-                           : o.fuselage->induced_velocity_at(ws.fuselage_onset, m.r_m[static_cast<std::size_t>(j)],
-                                                             ws.psi_blade_rad[i]);
+        const Eigen::Vector3d fus_body =
+            ir >= 0 ? o.fuselage->induced_velocity(ws.fuselage_onset, ir, ws.psi_blade_rad[i])
+                    : o.fuselage->induced_velocity_at(ws.fuselage_onset, m.r_m[static_cast<std::size_t>(j)],
+                                                      ws.psi_blade_rad[i]);
         ws.fuselage_induced_body_m_s.x[p] = fus_body.x();
         ws.fuselage_induced_body_m_s.y[p] = fus_body.y();
         ws.fuselage_induced_body_m_s.z[p] = fus_body.z();
       }
-      const Eigen::Vector3d air_C = wind_C + R_C_from_body * fus_body + lambda * lambda_dir_C;
-      const Eigen::Vector3d u_b = k.R_b_from_C * air_C - k.v_p_b_m_s;
-      ws.u_air_b.x[p] = u_b.x();
-      ws.u_air_b.y[p] = u_b.y();
-      ws.u_air_b.z[p] = u_b.z();
-      ws.pitch_rate_rad_s[p] = k.omega_b_b_rad_s.x();
-      ws.a_p_b.x[p] = k.a_p_b_m_s2.x();
-      ws.a_p_b.y[p] = k.a_p_b_m_s2.y();
-      ws.a_p_b.z[p] = k.a_p_b_m_s2.z();
-      ws.theta_ddot_rad_s2[p] = k.alpha_b_b_rad_s2.x();
-      // R_b_from_C Rx(theta_c): columns (B0, c B1 - s B2, s B1 + c B2).
-      Eigen::Matrix3d& RbA = ws.R_b_from_A[p];
-      RbA.col(0) = k.R_b_from_C.col(0);
-      RbA.col(1) = cc * k.R_b_from_C.col(1) - sc * k.R_b_from_C.col(2);
-      RbA.col(2) = sc * k.R_b_from_C.col(1) + cc * k.R_b_from_C.col(2);
-      const Eigen::Vector3d r_A = R_C_from_A.transpose() * k.r_p_C_m;
-      ws.r_p_A.x[p] = r_A.x();
-      ws.r_p_A.y[p] = r_A.y();
-      ws.r_p_A.z[p] = r_A.z();
-      const Eigen::Vector3d r_O = r_p_O_m(f, k);
-      ws.r_p_O_m.x[p] = r_O.x();
-      ws.r_p_O_m.y[p] = r_O.y();
-      ws.r_p_O_m.z[p] = r_O.z();
-    }
+    // 2-3. Elastic deflections and element kinematics (eqs 60-74), all elements of the blade at once.
+    deflections(m, st.modal, i, ws.deflection);
+    blade_element_kinematics(f, m.stations.data(), ne, deflection_arrays, ka);
+    // 4. Air velocity relative to the section: wind + inflow (down through the disc: -z_O) + fuselage - element.
+    const LocalFlowBlade b{wind_C, R_C_from_body, lambda_dir_C, R_C_from_A, f.R_C_from_O, f.r_root_O_m, cc, sc};
+    const double* lambda = ws.lambda_elements.col(i).data();
+    if (!m.peters_he) ws.lambda_elements.col(i).setConstant(o.prescribed_inflow_ratio);
+    int j = 0;
+#if defined(__SSE2__)
+    for (; j + 2 <= ne; j += 2) local_flow_lanes<v2d>(b, ka, lambda, j, static_cast<std::size_t>(i * ne), ws);
+#endif
+    for (; j < ne; ++j) local_flow_lanes<double>(b, ka, lambda, j, static_cast<std::size_t>(i * ne), ws);
   }
 
   // 5. Section loads: one LbBatch step for all elements, D'Alembert (eqs 77-78), loads to A_i,
@@ -163,8 +270,11 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
   m.forcing->generalised_forces(ws.df_A.in(), ws.dm_A.in(), ws.Q.data());
   const int l0 = m.modal.first[1], nl = m.modal.count[1];
   for (int i = 0; i < nb; ++i)  // the lag softening counted once (rotor_model.hpp, stage 5)
-    for (int k = 0; k < nl; ++k)
-      for (int l = 0; l < nl; ++l) ws.Q(l0 + k, i) -= m.lag_softening(k, l) * st.modal.q(l0 + l, i);
+    for (int k = 0; k < nl; ++k) {
+      double Qk = ws.Q(l0 + k, i);  // in a register: the same subtractions in the same order
+      for (int l = 0; l < nl; ++l) Qk -= m.lag_softening(k, l) * st.modal.q(l0 + l, i);
+      ws.Q(l0 + k, i) = Qk;
+    }
   blade_root_loads(static_cast<std::size_t>(nb), static_cast<std::size_t>(ne), m.width_m.data(), ws.r_p_A.in(),
                    ws.df_A.in(), ws.dm_A.in(), ws.root_A.data());
 

@@ -19,3 +19,10 @@ rotorsim_gtest(rotor_step_tests LABEL validation SOURCES test_rotor_step.cpp TIM
 # check) and the multi-blade flap rates that drive the wake distortion.
 rotorsim_gtest(rotor_coupling_tests LABEL validation SOURCES test_rotor_fuselage.cpp TIMEOUT 120)
 rotorsim_gtest(rotor_controls_tests LABEL unit SOURCES test_rotor_controls.cpp)
+# REGRESSION PIN (not truth): 2 s of the elastic Bo105 rotor at mu = 0.2 against the numbers of the unoptimised step
+# (tests/data/rotor/bo105_mu02_regression.csv; how to regenerate: the top of the test file). Guards the speed-ups.
+rotorsim_gtest(rotor_regression_tests LABEL unit SOURCES test_rotor_regression.cpp TIMEOUT 120)
+# The blade-at-once kinematics of the frame path against element_kinematics, bit for bit (unit).
+rotorsim_gtest(rotor_kinematics_batch_tests LABEL unit SOURCES test_kinematics_batch.cpp)
+# The step's stages 2-4 (written over a blade's elements at once) against the element-by-element formulation, bit for bit.
+rotorsim_gtest(rotor_frame_path_tests LABEL unit SOURCES test_rotor_frame_path.cpp)
