@@ -191,6 +191,32 @@ RotorModel::RotorModel(const RotorOptions& options)
   end_load_extrapolation = Eigen::VectorXd::Zero(modal.n_modes());
   for (int k = 0; k < modal.n_modes(); ++k)
     end_load_extrapolation(k) = modal.modes[static_cast<std::size_t>(k)].omega_rad_s * o.dt_s <= 1.0 ? 1.0 : 0.0;
+  {
+    const int nm = modal.n_modes();
+    root_force_per_qddot = root_moment_per_qddot = root_moment_per_q = Eigen::VectorXd::Zero(nm);
+    const blade::BladeDescription* desc = o.blade_description ? &*o.blade_description : nullptr;
+    for (std::size_t j = 0; j < r_m.size(); ++j) {
+      const auto J = static_cast<Eigen::Index>(j);
+      const double wm = width_m[j] * sections.mass_per_length_kg_m()[j], arm = r_m[j] - o.root_offset_m;
+      const double wi = width_m[j] * sections.polar_inertia_per_length_kg_m()[j];
+      // The modal analysis' propeller inertia, I_theta - 2 I_zeta (blade/modal_analysis.cpp); no table: I_theta.
+      const double prop = width_m[j] * (desc ? table_at(desc->stations.r_m, desc->stations.polar_inertia_kg_m, r_m[j]) -
+                                                   2.0 * table_at(desc->stations.r_m, desc->stations.thickness_inertia_kg_m, r_m[j])
+                                             : sections.polar_inertia_per_length_kg_m()[j]);
+      for (int k = 0; k < modal.count[0]; ++k) {  // flap along z: f_z = -m w'', M_y = arm m w''
+        root_force_per_qddot(modal.first[0] + k) -= wm * flap.value(J, k);
+        root_moment_per_qddot(modal.first[0] + k) += wm * arm * flap.value(J, k);
+      }
+      for (int k = 0; k < modal.count[1]; ++k) {  // lag along -y: f_y = +m v'', M_z = arm f_y
+        root_force_per_qddot(modal.first[1] + k) += wm * lag.value(J, k);
+        root_moment_per_qddot(modal.first[1] + k) += wm * arm * lag.value(J, k);
+      }
+      for (int k = 0; k < modal.count[2]; ++k) {  // torsion about x
+        root_moment_per_qddot(modal.first[2] + k) -= wi * torsion.value(J, k);
+        root_moment_per_q(modal.first[2] + k) -= o.omega_rad_s * o.omega_rad_s * prop * torsion.value(J, k);
+      }
+    }
+  }
   forcing = std::make_unique<ModalForcing>(static_cast<std::size_t>(o.n_blades), width_m, flap, lag, torsion);
 
   if (o.inflow == InflowChoice::PetersHe) {
@@ -257,6 +283,7 @@ RotorWorkspace::RotorWorkspace(const RotorModel& model)
       sections(model.size()),
       Q(Eigen::MatrixXd::Zero(model.modal.n_modes(), model.n_blades())),
       Q_end(Eigen::MatrixXd::Zero(model.modal.n_modes(), model.n_blades())),
+      q_ddot(Eigen::MatrixXd::Zero(model.modal.n_modes(), model.n_blades())),
       lift_N_m(Eigen::MatrixXd::Zero(model.n_elements(), model.n_blades())),
       lambda_elements(Eigen::MatrixXd::Zero(model.n_elements(), model.n_blades())),
       azimuth_rad(Eigen::VectorXd::Zero(model.n_blades())),

@@ -4,6 +4,7 @@
 
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/units.hpp"
+#include "rotorsim/rotor/elastic_rates.hpp"
 
 #include <Eigen/Geometry>
 
@@ -41,10 +42,8 @@ struct LocalFlowBlade {
   const Eigen::Vector3d& wind_C;
   const Eigen::Matrix3d& R_C_from_body;
   const Eigen::Vector3d& lambda_dir_C;
-  const Eigen::Matrix3d& R_C_from_A;
   const Eigen::Matrix3d& R_C_from_O;
   const Eigen::Vector3d& r_root_O_m;
-  double cc, sc;  // cos, sin theta_c
 };
 
 template <class T>
@@ -100,23 +99,16 @@ inline void local_flow_lanes(const LocalFlowBlade& b, const BladeKinematicsArray
   Ln::store(ws.a_p_b.y.data() + p, Ln::load(ka.a_p_b_m_s2.y + j));
   Ln::store(ws.a_p_b.z.data() + p, Ln::load(ka.a_p_b_m_s2.z + j));
   Ln::store(ws.theta_ddot_rad_s2.data() + p, Ln::load(ka.pitch_accel_rad_s2 + j));
-  T RbA[3][3];
-  for (int r = 0; r < 3; ++r) {
-    RbA[r][0] = R[r][0];
-    RbA[r][1] = b.cc * R[r][1] - b.sc * R[r][2];
-    RbA[r][2] = b.sc * R[r][1] + b.cc * R[r][2];
-  }
-  for (int l = 0; l < Ln::n; ++l) {
+  for (int l = 0; l < Ln::n; ++l) {  // the loads are resolved in C_i (stage 1): R_b_from_C itself
     Eigen::Matrix3d& M = ws.R_b_from_A[p + static_cast<std::size_t>(l)];
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) M(r, c) = Ln::lane(RbA[r][c], l);
+      for (int c = 0; c < 3; ++c) M(r, c) = Ln::lane(R[r][c], l);
   }
-  // r_A = R_C_from_A^T r_p_C, r_O = r_root_O + R_C_from_O^T r_p_C
+  // r_p_C (the root frame's position of the element), r_O = r_root_O + R_C_from_O^T r_p_C
   const T rx = Ln::load(ka.r_p_C_m.x + j), ry = Ln::load(ka.r_p_C_m.y + j), rz = Ln::load(ka.r_p_C_m.z + j);
-  const Eigen::Matrix3d& A = b.R_C_from_A;
-  Ln::store(ws.r_p_A.x.data() + p, A(0, 0) * rx + A(1, 0) * ry + A(2, 0) * rz);
-  Ln::store(ws.r_p_A.y.data() + p, A(0, 1) * rx + A(1, 1) * ry + A(2, 1) * rz);
-  Ln::store(ws.r_p_A.z.data() + p, A(0, 2) * rx + A(1, 2) * ry + A(2, 2) * rz);
+  Ln::store(ws.r_p_A.x.data() + p, rx);
+  Ln::store(ws.r_p_A.y.data() + p, ry);
+  Ln::store(ws.r_p_A.z.data() + p, rz);
   const Eigen::Matrix3d& O = b.R_C_from_O;
   Ln::store(ws.r_p_O_m.x.data() + p, b.r_root_O_m.x() + (O(0, 0) * rx + O(1, 0) * ry + O(2, 0) * rz));
   Ln::store(ws.r_p_O_m.y.data() + p, b.r_root_O_m.y() + (O(0, 1) * rx + O(1, 1) * ry + O(2, 1) * rz));
@@ -215,11 +207,12 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
     const BladeRootState rs = root_state(m, in, ws.psi_blade_rad[i], cos_psi, sin_psi);
     BladeFrame& f = ws.frames[i];
     f = blade_frame(hub, m.root, rs, cos_psi, sin_psi);
-    // Rx(theta_c): C_i from A_i (element_kinematics.cpp: R_C_from_O = Rx(theta0 + theta_c) B Z Psi).
-    const double cc = std::cos(rs.theta_c_rad), sc = std::sin(rs.theta_c_rad);
-    Eigen::Matrix3d R_C_from_A;
-    R_C_from_A << 1.0, 0.0, 0.0, 0.0, cc, sc, 0.0, -sc, cc;
-    ws.R_A_from_O[i] = R_C_from_A.transpose() * f.R_C_from_O;
+    // The loads are resolved, projected on the modes and summed at the root in C_i (R_C_from_O = Rx(theta0 +
+    // theta_c) B Z Psi, element_kinematics.cpp), the frame the elastic deflections are laid out in (eq 60: flap
+    // along z_C, lag along -y_C): the generalised forces are then the virtual work of the loads on the
+    // displacements the kinematics use. (Projected in A_i, without the cyclic, a lift leaked into the lag modes
+    // by sin theta_c: docs/rotor.md.) The workspace's "root frame" arrays hold C_i.
+    ws.R_A_from_O[i] = f.R_C_from_O;
     const Eigen::Vector3d lambda_dir_C = -WR * f.R_C_from_O.col(2);  // a unit inflow ratio, down through the disc
     const Eigen::Vector3d wind_C = f.R_C_from_O * wind_O;
     const Eigen::Matrix3d R_C_from_body = f.R_C_from_O * m.hub.R_O_from_body;
@@ -250,7 +243,7 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
     deflections(m, st.modal, i, ws.deflection);
     blade_element_kinematics(f, m.stations.data(), ne, deflection_arrays, ka);
     // 4. Air velocity relative to the section: wind + inflow (down through the disc: -z_O) + fuselage - element.
-    const LocalFlowBlade b{wind_C, R_C_from_body, lambda_dir_C, R_C_from_A, f.R_C_from_O, f.r_root_O_m, cc, sc};
+    const LocalFlowBlade b{wind_C, R_C_from_body, lambda_dir_C, f.R_C_from_O, f.r_root_O_m};
     const double* lambda = ws.lambda_elements.col(i).data();
     if (!m.peters_he) ws.lambda_elements.col(i).setConstant(o.prescribed_inflow_ratio);
     int j = 0;
@@ -286,6 +279,23 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
       ws.Q_end(k, i) = ws.Q(k, i) + m.end_load_extrapolation(k) * (ws.Q(k, i) - st.Q_previous(k, i));
   st.Q_previous = ws.Q;
   st.has_Q_previous = true;
+  // Eq 80 complete at the root: the element loads leave out the elastic acceleration's D'Alembert load (stage 2)
+  // and the torsion propeller moment (stage 5); add them with q'' = Q/M - 2 zeta w q' - w^2 q and q at t_n
+  // (RotorModel::root_force_per_qddot). Without them the hub moments miss the blades' elastic inertia.
+  modal_acceleration(m.modal, ws.Q, st.modal, ws.q_ddot);
+  for (int i = 0; i < nb; ++i) {
+    BladeRootLoads& r = ws.root_A[i];
+    for (int k = m.modal.first[0]; k < m.modal.first[0] + m.modal.count[0]; ++k) {
+      r.force_N.z() += m.root_force_per_qddot(k) * ws.q_ddot(k, i);
+      r.moment_Nm.y() += m.root_moment_per_qddot(k) * ws.q_ddot(k, i);
+    }
+    for (int k = m.modal.first[1]; k < m.modal.first[1] + m.modal.count[1]; ++k) {
+      r.force_N.y() += m.root_force_per_qddot(k) * ws.q_ddot(k, i);
+      r.moment_Nm.z() += m.root_moment_per_qddot(k) * ws.q_ddot(k, i);
+    }
+    for (int k = m.modal.first[2]; k < m.modal.first[2] + m.modal.count[2]; ++k)
+      r.moment_Nm.x() += m.root_moment_per_qddot(k) * ws.q_ddot(k, i) + m.root_moment_per_q(k) * st.modal.q(k, i);
+  }
   advance_modes(m.modal, ws.Q, ws.Q_end, st.modal);
 
   // 7. Inflow: the aerodynamic force along z_O per unit span (thrust direction) drives Peters-He, and the

@@ -77,11 +77,6 @@ TEST(RotorFramePath, StagesTwoToFourEqualTheElementByElementFormulationBitForBit
         const Eigen::Vector3d wind_O = m.hub.R_O_from_body * in.wind_body_m_s;
         for (int i = 0; i < m.n_blades(); ++i) {
           const BladeFrame& f = ws.frames[static_cast<std::size_t>(i)];
-          const double psi = ws.psi_blade_rad[static_cast<std::size_t>(i)];
-          const double theta_c = in.theta1c_rad * std::cos(psi) + in.theta1s_rad * std::sin(psi);
-          const double cc = std::cos(theta_c), sc = std::sin(theta_c);
-          Eigen::Matrix3d R_C_from_A;
-          R_C_from_A << 1.0, 0.0, 0.0, 0.0, cc, sc, 0.0, -sc, cc;
           const Eigen::Vector3d lambda_dir_C = -WR * f.R_C_from_O.col(2);
           const Eigen::Vector3d wind_C = f.R_C_from_O * wind_O;
           const Eigen::Matrix3d R_C_from_body = f.R_C_from_O * m.hub.R_O_from_body;
@@ -103,11 +98,8 @@ TEST(RotorFramePath, StagesTwoToFourEqualTheElementByElementFormulationBitForBit
                                       ws.fuselage_induced_body_m_s.z[p]);
             const Eigen::Vector3d air_C = wind_C + R_C_from_body * fus + lambda * lambda_dir_C;
             const Eigen::Vector3d u_b = k.R_b_from_C * air_C - k.v_p_b_m_s;
-            Eigen::Matrix3d RbA;
-            RbA.col(0) = k.R_b_from_C.col(0);
-            RbA.col(1) = cc * k.R_b_from_C.col(1) - sc * k.R_b_from_C.col(2);
-            RbA.col(2) = sc * k.R_b_from_C.col(1) + cc * k.R_b_from_C.col(2);
-            const Eigen::Vector3d r_A = R_C_from_A.transpose() * k.r_p_C_m;
+            const Eigen::Matrix3d RbA = k.R_b_from_C;  // the loads' root frame is C_i (rotor_step.cpp stage 1)
+            const Eigen::Vector3d r_A = k.r_p_C_m;
             const Eigen::Vector3d r_O = r_p_O_m(f, k);
             const double ref[] = {u_b.x(), u_b.y(), u_b.z(), k.a_p_b_m_s2.x(), k.a_p_b_m_s2.y(), k.a_p_b_m_s2.z(),
                                   k.omega_b_b_rad_s.x(), k.alpha_b_b_rad_s2.x(), r_A.x(), r_A.y(), r_A.z(),

@@ -153,6 +153,12 @@ class RotorModel {
   // Per mode: 1 where the end load of the FOH step is extrapolated, 2 Q(t_n) - Q(t_n - h) (omega h <= 1), 0 where
   // it is held at Q(t_n) (omega h > 1). See stage 6 at the top of the file.
   Eigen::VectorXd end_load_extrapolation;
+  // Per mode, the blade-root load (in the blade's pitched root frame C_i, about the root) of the elastic terms the
+  // element loads leave out (stage 6, eq 80 complete): the D'Alembert load of the elastic acceleration per unit
+  // modal acceleration (force and moment: flap along z, lag along -y, torsion about x) and the torsion propeller
+  // moment per unit modal coordinate, -Omega^2 (I_theta - 2 I_zeta) theta_el, which the torsion frequencies hold
+  // and eq 78's D'Alembert moment does not. Undeflected arms r - eR (the deflected arm changes them at second order).
+  Eigen::VectorXd root_force_per_qddot, root_moment_per_qddot, root_moment_per_q;
   SectionModel sections;
   std::unique_ptr<ModalForcing> forcing;
   aero::LbModel lb_model;
@@ -193,6 +199,7 @@ struct RotorWorkspace {
   std::vector<double> pitch_rate_rad_s, theta_ddot_rad_s2;
   SectionWorkspace sections;
   Eigen::MatrixXd Q, Q_end;           // n_modes x n_blades
+  Eigen::MatrixXd q_ddot;             // modal accelerations at t_n (stage 6)
   Eigen::MatrixXd lift_N_m;           // n_elements x n_blades
   Eigen::MatrixXd lambda_elements;    // n_elements x n_blades
   Eigen::VectorXd azimuth_rad;        // n_blades
