@@ -17,6 +17,10 @@
 #include <emmintrin.h>
 #endif
 
+// The blade kernel's 32-byte vector instances are inlined into one target("avx2") function and never
+// cross a call, so GCC's note on the ABI of 32-byte vectors without AVX does not apply (as lb_batch.cpp).
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace rotorsim::rotor {
 
 HubModel make_hub_model(const HubGeometry& g) {
@@ -225,6 +229,33 @@ struct Lanes<v2d> {
   static v2d sqrt(v2d x) { return (v2d)_mm_sqrt_pd((__m128d)x); }  // correctly rounded, as std::sqrt
   static void sin_cos(v2d x, v2d& s, v2d& c) { aero::detail::sin_cos_any<v2d, v2i>(x, s, c); }
 };
+
+// Four elements per operation where the CPU has AVX2 (chosen at run time, as LbBatch; the build stays
+// SSE2): the same lane-wise operations, no FMA, so the same bits. Everything is inlined into the one
+// target("avx2") function below (the 32-byte vectors never cross a call, so GCC's ABI note does not apply).
+typedef double v4d __attribute__((vector_size(32)));
+typedef std::int64_t v4i __attribute__((vector_size(32)));
+template <>
+struct Lanes<v4d> {
+  static constexpr int n = 4;
+  __attribute__((always_inline)) static v4d load(const double* p) {
+    v4d v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
+  __attribute__((always_inline)) static void store(double* p, v4d v) { std::memcpy(p, &v, sizeof v); }
+  __attribute__((always_inline)) static v4d gather(const ElementStation* s, double ElementStation::*f) {
+    return v4d{s[0].*f, s[1].*f, s[2].*f, s[3].*f};
+  }
+  __attribute__((always_inline)) static v4d sqrt(v4d x) {  // two correctly rounded sqrtpd halves
+    const v2d lo = (v2d)_mm_sqrt_pd((__m128d)__builtin_shufflevector(x, x, 0, 1));
+    const v2d hi = (v2d)_mm_sqrt_pd((__m128d)__builtin_shufflevector(x, x, 2, 3));
+    return __builtin_shufflevector(lo, hi, 0, 1, 2, 3);
+  }
+  __attribute__((always_inline)) static void sin_cos(v4d x, v4d& s, v4d& c) {
+    aero::detail::sin_cos_any<v4d, v4i>(x, s, c);
+  }
+};
 #endif
 
 // element_kinematics for Lanes<T>::n elements from j, the same expressions in the same order (the
@@ -233,7 +264,7 @@ struct Lanes<v2d> {
 // sums rows 0-1 as (m0 v0 + m1 v1) + m2 v2 (two rows per packet) and row 2 as m0 v0 + (m1 v1 + m2 v2) (its
 // scalar reduction), so row 2 is written with that association here.
 template <class T>
-inline void kinematics_lanes(const BladeFrame& f, const ElementStation* st, int j, const BladeDeflectionArrays& d,
+inline __attribute__((always_inline)) void kinematics_lanes(const BladeFrame& f, const ElementStation* st, int j, const BladeDeflectionArrays& d,
                              const BladeKinematicsArrays& o) {
   using Ln = Lanes<T>;
   const T zero = T{} + 0.0;
@@ -318,10 +349,29 @@ inline void kinematics_lanes(const BladeFrame& f, const ElementStation* st, int 
   Ln::store(o.r_p_C_m.z + j, rz);
 }
 
+
+#if defined(__SSE2__)
+__attribute__((target("avx2"))) void blade_kinematics_avx2(const BladeFrame& f, const ElementStation* st, int n,
+                                                           const BladeDeflectionArrays& d,
+                                                           const BladeKinematicsArrays& o) {
+  int j = 0;
+  for (; j + 4 <= n; j += 4) kinematics_lanes<v4d>(f, st, j, d, o);
+  for (; j + 2 <= n; j += 2) kinematics_lanes<v2d>(f, st, j, d, o);
+  for (; j < n; ++j) kinematics_lanes<double>(f, st, j, d, o);
+}
+#endif
+
 }  // namespace
 
 void blade_element_kinematics(const BladeFrame& f, const ElementStation* st, int n, const BladeDeflectionArrays& d,
                               const BladeKinematicsArrays& o) {
+#if defined(__SSE2__)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) {
+    blade_kinematics_avx2(f, st, n, d, o);
+    return;
+  }
+#endif
   int j = 0;
 #if defined(__SSE2__)
   for (; j + 2 <= n; j += 2) kinematics_lanes<v2d>(f, st, j, d, o);
