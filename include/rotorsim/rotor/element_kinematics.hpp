@@ -169,8 +169,9 @@ void element_kinematics(const BladeFrame& blade, const ElementStation& station, 
 // angular velocity and acceleration are used (pitch rate and pitch acceleration). Every output is the same
 // operation on the same operands as element_kinematics with zero deflection accelerations, element by
 // element, so the results are bit for bit those of element_kinematics (tests/rotor); written over arrays
-// the loop does two elements per SSE2 instruction (sin and cos of the section pitch too: both functions use
-// aero's branch-free kernels, lane-wise here).
+// the loop does two elements per SSE2 instruction, or four where the CPU has AVX2 (chosen at run time; no
+// FMA, so the same bits), sin and cos of the section pitch too (both functions use aero's branch-free
+// kernels, lane-wise here).
 struct BladeDeflectionArrays {  // n elements each
   const double* w_flap_m;
   const double* w_flap_dot_m_s;
