@@ -15,3 +15,5 @@ rotorsim_gtest(rotor_section_stage_tests LABEL unit SOURCES test_section_loads_u
 # The assembled rotor step (rotor/rotor_model.hpp): closed-form hover thrust, momentum theory with Peters-He in the
 # loop, the mirrored rotor, elastic blades, and the step's contract (no allocation, bit-identical, state copies).
 rotorsim_gtest(rotor_step_tests LABEL validation SOURCES test_rotor_step.cpp TIMEOUT 300)
+# Blade moments at any station (rotor/blade_moments.hpp): curvature and force-integration forms against closed forms.
+rotorsim_gtest(rotor_blade_moments_tests LABEL validation SOURCES test_blade_moments.cpp TIMEOUT 120)
