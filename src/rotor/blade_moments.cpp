@@ -161,6 +161,7 @@ BladeMoments::BladeMoments(const BladeMomentModel& m)
     : curvature_A(static_cast<std::size_t>(m.n_blades * m.n_stations), Eigen::Vector3d::Zero()),
       loads_A(curvature_A),
       modal_terms_A(curvature_A),
+      modal_terms_root(static_cast<std::size_t>(m.n_blades)),
       n_stations(m.n_stations) {}
 
 void blade_moments_from_curvature(const BladeMomentModel& m, const ModalState& st, BladeMoments& out) {
@@ -256,6 +257,8 @@ void blade_moments_from_loads(const BladeMomentModel& m, const RotorWorkspace& w
       bw.dm_modal_A.z[p] = 0.0;
     }
   outboard_moments(m, ws.r_p_A.in(), bw.df_modal_A.in(), bw.dm_modal_A.in(), bw.r_s_A.data(), out.modal_terms_A.data());
+  blade_root_loads(static_cast<std::size_t>(m.n_blades), static_cast<std::size_t>(ne), m.width_m.data(), ws.r_p_A.in(),
+                   bw.df_modal_A.in(), bw.dm_modal_A.in(), out.modal_terms_root.data());
 }
 
 }  // namespace rotorsim::rotor

@@ -50,6 +50,7 @@
 #include "rotorsim/blade/blade_modes.hpp"
 #include "rotorsim/rotor/element_arrays.hpp"
 #include "rotorsim/rotor/modal_response.hpp"
+#include "rotorsim/rotor/root_loads.hpp"
 #include "rotorsim/rotor/rotor_model.hpp"
 
 #include <Eigen/Core>
@@ -100,6 +101,9 @@ struct BladeMoments {
   std::vector<Eigen::Vector3d> curvature_A;    // (a)
   std::vector<Eigen::Vector3d> loads_A;        // (b) from the workspace loads as the step computed them
   std::vector<Eigen::Vector3d> modal_terms_A;  // (b)'s modal terms: elastic-acceleration D'Alembert + propeller
+  // The modal terms' root force and moment per blade (eq 80 over the whole span, in A_i, about the root): what
+  // the hub loads of rotor_step (eq 80 on the workspace loads) leave out; n_blades values.
+  std::vector<BladeRootLoads> modal_terms_root;
   Eigen::Vector3d integrated_A(int blade, int station) const {  // (b) complete: loads + modal terms
     const auto p = static_cast<std::size_t>(blade * n_stations + station);
     return loads_A[p] + modal_terms_A[p];

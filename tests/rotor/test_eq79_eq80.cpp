@@ -1,0 +1,196 @@
+// Issue 14's validation item "Hub loads: eq 79 and eq 80 agree within 1 % of the load amplitude in hover and at
+// mu = 0.3", on the assembled Bo105 elastic rotor (label validation), with the blade-moment forms of
+// rotor/blade_moments.hpp, and a diagnosis of what separates them.
+#include "rotor_test_support.hpp"
+
+#include "rotorsim/math/units.hpp"
+#include "rotorsim/rotor/blade_moments.hpp"
+#include "rotorsim/rotor/rotor_model.hpp"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace rotorsim::rotor {
+namespace {
+
+using math::deg_to_rad;
+
+struct Case {
+  const char* name;
+  double mu, alpha_s_deg, theta0_deg, theta1c_deg, theta1s_deg;
+};
+
+RotorInputs inputs_of(const RotorOptions& o, const Case& k) {
+  RotorInputs in;
+  in.theta0_rad = deg_to_rad(k.theta0_deg);
+  in.theta1c_rad = deg_to_rad(k.theta1c_deg);
+  in.theta1s_rad = deg_to_rad(k.theta1s_deg);
+  in.wind_body_m_s = test::tunnel_wind_body_m_s(o, k.mu, deg_to_rad(k.alpha_s_deg));
+  return in;
+}
+
+struct Comparison {
+  double amplitude[2] = {0.0, 0.0};      // max |M| over the revolution and the blades: flap, lag (complete form)
+  double range[2] = {0.0, 0.0};          // peak-to-peak of blade 0
+  double err[2] = {0.0, 0.0};            // max |curvature - (loads + modal terms)|
+  double err_step[2] = {0.0, 0.0};       // max |curvature - loads as the step has them| (what its hub loads sum)
+  double err_torsion = 0.0, amp_torsion = 0.0;
+  double gross = 0.0, beta_tip = 0.0;    // max over the revolution of sum w (|x df_z| + |z df_x|), of the tip flap angle
+  Eigen::Vector3d hub_moment_O = Eigen::Vector3d::Zero(), hub_modal_O = Eigen::Vector3d::Zero();  // means
+};
+
+// Settles for `settle_s`, then compares at the root over one revolution, every frame and blade.
+Comparison compare(const RotorOptions& o, const RotorInputs& in, double settle_s) {
+  const RotorModel rotor(o);
+  RotorState st = make_rotor_state(rotor);
+  RotorWorkspace ws(rotor);
+  const BladeMomentModel bm(rotor, {o.root_offset_m});
+  BladeMomentWorkspace bw(bm);
+  BladeMoments out(bm);
+  for (int n = 0; n < static_cast<int>(std::lround(settle_s / o.dt_s)); ++n) rotor_step(rotor, in, o.dt_s, st, ws);
+  Comparison c;
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  const int rev = test::frames_per_revolution(o);
+  for (int n = 0; n < rev; ++n) {
+    const ModalState before = st.modal;
+    const RotorOutputs r = rotor_step(rotor, in, o.dt_s, st, ws);
+    blade_moments_from_curvature(bm, before, out);
+    blade_moments_from_loads(bm, ws, before, bw, out);
+    c.hub_moment_O += r.moment_on_hub_O_N_m / rev;
+    for (int i = 0; i < o.n_blades; ++i) {
+      const auto I = static_cast<std::size_t>(i);
+      const Eigen::Vector3d a = out.curvature_A[I], b = out.integrated_A(i, 0), s = out.loads_A[I];
+      const double ca[2] = {flap_bending_N_m(a), lag_bending_N_m(a)}, cb[2] = {flap_bending_N_m(b), lag_bending_N_m(b)};
+      const double cs[2] = {flap_bending_N_m(s), lag_bending_N_m(s)};
+      for (int d = 0; d < 2; ++d) {
+        c.amplitude[d] = std::max(c.amplitude[d], std::abs(cb[d]));
+        c.err[d] = std::max(c.err[d], std::abs(ca[d] - cb[d]));
+        c.err_step[d] = std::max(c.err_step[d], std::abs(ca[d] - cs[d]));
+        if (i == 0) lo[d] = std::min(lo[d], cb[d]), hi[d] = std::max(hi[d], cb[d]);
+      }
+      c.amp_torsion = std::max(c.amp_torsion, std::abs(torsion_N_m(b)));
+      c.err_torsion = std::max(c.err_torsion, std::abs(torsion_N_m(a) - torsion_N_m(b)));
+      double g = 0.0;
+      for (int j = 0; j < o.n_elements; ++j) {
+        const std::size_t p = I * static_cast<std::size_t>(o.n_elements) + static_cast<std::size_t>(j);
+        g += rotor.width_m[static_cast<std::size_t>(j)] *
+             (std::abs(ws.r_p_A.x[p] * ws.df_A.z[p]) + std::abs(ws.r_p_A.z[p] * ws.df_A.x[p]));
+      }
+      c.gross = std::max(c.gross, g);
+      c.beta_tip = std::max(c.beta_tip, std::abs(ws.flap_rad[I]));
+      // The modal terms on the hub (eq 80 summed in O with the root offset's r x F, as rotor_step stage 8).
+      const Eigen::Matrix3d RAt = ws.R_A_from_O[I].transpose();
+      const BladeRootLoads& l = out.modal_terms_root[I];
+      c.hub_modal_O += (RAt * l.moment_Nm + ws.frames[I].r_root_O_m.cross(RAt * l.force_N)) / rev;
+    }
+  }
+  for (int d = 0; d < 2; ++d) c.range[d] = hi[d] - lo[d];
+  return c;
+}
+
+// 1. The issue's item. Bo105 elastic (6 modes per DOF, 1 % structural damping, full L-B on the flat plate,
+// Peters-He 33 states, elements from 0.2 R), settled 3 s (21 revolutions), compared over the next revolution at
+// every frame and blade. The integrated form is complete: the step's element loads plus the modal terms it keeps
+// outside them (blade_moments.hpp). "Load amplitude" = the largest |M| over the revolution and the blades (in
+// hover the moments are steady, so a peak-to-peak range cannot scale a tolerance; the range is printed).
+// Tolerance: the issue's 1 %. Printed, not asserted: the error of the step's loads alone (the hub loads of
+// rotor_step integrate those, eq 80), its effect on the mean hub moment, and torsion.
+// RESULT (2026-12-17): this test FAILS (hover flap 5.8 %, lag 1.3 %; mu = 0.3 flap 21 %, lag 49 %); the
+// diagnosis is the next test and docs/rotor.md "Blade moments and eq 79 vs eq 80". Not widened, on purpose.
+TEST(RotorValidationEq79Eq80, RootFlapAndLagMomentsFromCurvatureMatchTheIntegratedLoadsInHoverAndAtMu03) {
+  for (const Case k : {Case{"hover", 0.0, 0.0, 8.0, 0.0, 0.0}, Case{"mu = 0.3", 0.3, -5.0, 8.0, 1.5, -5.0}}) {
+    const RotorOptions o = test::bo105_elastic_options();
+    const Comparison c = compare(o, inputs_of(o, k), 3.0);
+    const char* dof[] = {"flap", "lag"};
+    for (int d = 0; d < 2; ++d) {
+      std::printf("eq 79 vs eq 80, Bo105 elastic, %s (alpha_s %.1f deg, theta0 %.1f, 1c %.1f, 1s %.1f deg): root %s "
+                  "moment amplitude %.1f N m (range %.1f); |curvature - integrated| max %.1f N m = %.2f %% (tol 1 %%); "
+                  "the step's loads alone (its hub eq 80, no elastic inertia): %.1f N m = %.1f %%\n",
+                  k.name, k.alpha_s_deg, k.theta0_deg, k.theta1c_deg, k.theta1s_deg, dof[d], c.amplitude[d], c.range[d],
+                  c.err[d], 100.0 * c.err[d] / c.amplitude[d], c.err_step[d], 100.0 * c.err_step[d] / c.amplitude[d]);
+      EXPECT_LT(c.err[d], 1e-2 * c.amplitude[d]) << k.name << " " << dof[d];
+    }
+    std::printf("  torsion at the root (reported): amplitude %.1f N m, |GJ theta' - integrated| max %.1f N m; mean hub "
+                "moment in O over the revolution: step (%.1f, %.1f, %.1f) N m, the elastic inertia it leaves out "
+                "(%.1f, %.1f, %.1f) N m\n",
+                c.amp_torsion, c.err_torsion, c.hub_moment_O.x(), c.hub_moment_O.y(), c.hub_moment_O.z(),
+                c.hub_modal_O.x(), c.hub_modal_O.y(), c.hub_modal_O.z());
+  }
+}
+
+// 2. Diagnosis: what separates eq 79 and eq 80 in this rotor, one inconsistency between the exact kinematics and
+// loads (eq 80's side) and the linear uncoupled modal equations (eq 79's side) at a time. The base case removes
+// all it can: pure flap with 12 modes (the 6-mode truncation floor is printed too), quasi-steady L-B, uniform inflow
+// 0.05, elements from the root (the cut-out's 7 kg of root fitting is in the modes but not in the element loads),
+// hover (steady: q' = 0, so the structural damping adds no moment). Asserted, each a physical statement:
+//  (i) what is left grows faster than the net moment with theta0 = 6, 8, 10, 12 deg (its share rises: not a fixed
+//      relative truncation). It is the geometry of the deflected blade: the loads act at eq 60's rod position with
+//      the section frame at the rod angle (exact), the modal forcing projects f . z_A on phi (linear); measured
+//      |eq 79 - eq 80| / gross moment ~ 0.035-0.05 x beta_tip (gross = sum w (|x df_z| + |z df_x|), the aerodynamic
+//      and centrifugal moments that nearly cancel at the root of this soft-in-flap blade: the net is 5 % of it);
+//  (ii) the elastic acceleration's D'Alembert load is a real part of the root moment: at mu = 0.3 the step's loads
+//      without it miss by more than 5 times the complete form's error (eq 80 of rotor_step's hub loads: the same);
+//  (iii) modal structural damping (2 zeta w M q' on the centrifugally stiffened modal stiffness; the curvature form
+//      holds EI w'' only) adds to the disagreement at mu = 0.3: zeta = 1 % gives a larger error than zeta = 0;
+//  (iv) cyclic pitch with lag modes: the deflections are along C_i's axes (eq 60, pitched by the cyclic), the
+//      loads are projected on the modes in A_i: the lag disagreement with theta1s = -5 deg exceeds 5 times that
+//      without cyclic.
+// Found on the way: 12 flap modes with zero structural damping do not settle in the loop (the root moments grow
+// to tens of kN m in 3 s); zero damping is therefore used with 6 modes only.
+TEST(RotorValidationEq79Eq80, DiagnosisGeometryElasticInertiaDampingAndTheCyclicFrame) {
+  auto consistent = [](int flap_modes) {
+    RotorOptions o = test::bo105_elastic_options();
+    o.modes_per_dof = {flap_modes, 0, 0};
+    o.lb = {aero::LbMode::QuasiSteady, true};
+    o.inflow = InflowChoice::PrescribedUniform;
+    o.prescribed_inflow_ratio = 0.05;
+    o.root_cutout_m = o.root_offset_m;
+    return o;
+  };
+  double previous_share = 0.0;
+  for (const double theta0 : {4.0, 6.0, 8.0, 10.0, 12.0}) {
+    const RotorOptions o = consistent(12);
+    const Comparison c = compare(o, inputs_of(o, Case{"hover", 0.0, 0.0, theta0, 0.0, 0.0}), 3.0);
+    const double share = c.err[0] / c.amplitude[0];
+    std::printf("diagnosis (i), pure flap 12 modes, QS, lambda 0.05, elements from eR, hover theta0 %.0f deg: root flap "
+                "%.1f N m, |eq 79 - eq 80| %.2f N m = %.2f %% of it; gross moment %.0f N m, beta_tip %.4f rad, "
+                "error / (gross beta_tip) %.3f\n",
+                theta0, c.amplitude[0], c.err[0], 100.0 * share, c.gross, c.beta_tip, c.err[0] / (c.gross * c.beta_tip));
+    if (theta0 > 7.0) {
+      EXPECT_GT(share, previous_share) << theta0;
+    }
+    previous_share = share;
+  }
+  RotorOptions six = consistent(6), cut = consistent(12), undamped = consistent(6), lag = consistent(12);
+  cut.root_cutout_m = 0.2 * cut.radius_m;
+  undamped.damping_ratio = {0.0, 0.0, 0.0};
+  lag.modes_per_dof = {12, 6, 0};
+  const Comparison c_six = compare(six, inputs_of(six, Case{"hover", 0.0, 0.0, 8.0, 0.0, 0.0}), 3.0);
+  const Comparison c_cut = compare(cut, inputs_of(cut, Case{"hover", 0.0, 0.0, 8.0, 0.0, 0.0}), 3.0);
+  const Comparison c_undamped = compare(undamped, inputs_of(undamped, Case{"mu 0.3", 0.3, -5.0, 8.0, 0.0, 0.0}), 3.0);
+  const Comparison c_damped = compare(six, inputs_of(six, Case{"mu 0.3", 0.3, -5.0, 8.0, 0.0, 0.0}), 3.0);
+  const Comparison c_nocyc = compare(lag, inputs_of(lag, Case{"hover", 0.0, 0.0, 8.0, 0.0, 0.0}), 3.0);
+  const Comparison c_cyc = compare(lag, inputs_of(lag, Case{"hover", 0.0, 0.0, 8.0, 0.0, -5.0}), 3.0);
+  auto row = [](const char* what, const Comparison& c) {
+    std::printf("diagnosis, %s: root flap amplitude %.1f N m, |eq 79 - eq 80| %.1f N m = %.2f %% (step's loads alone "
+                "%.1f N m); lag %.1f N m, %.1f N m = %.2f %%\n",
+                what, c.amplitude[0], c.err[0], 100.0 * c.err[0] / c.amplitude[0], c.err_step[0], c.amplitude[1],
+                c.err[1], c.amplitude[1] > 0.0 ? 100.0 * c.err[1] / c.amplitude[1] : 0.0);
+  };
+  row("6 flap modes, hover 8 deg (truncation floor vs 12 above)", c_six);
+  row("cut-out at 0.2 R, hover 8 deg", c_cut);
+  row("(ii, iii) 6 flap modes, mu 0.3, no structural damping", c_undamped);
+  row("(ii, iii) 6 flap modes, mu 0.3, 1 % damping", c_damped);
+  row("(iv) 12 flap + 6 lag modes, hover 8 deg, no cyclic", c_nocyc);
+  row("(iv) 12 flap + 6 lag modes, hover 8 deg, theta1s -5 deg", c_cyc);
+  EXPECT_GT(c_damped.err_step[0], 5.0 * c_damped.err[0]);  // (ii)
+  EXPECT_GT(c_damped.err[0], c_undamped.err[0]);          // (iii)
+  EXPECT_GT(c_cyc.err[1], 5.0 * c_nocyc.err[1]);          // (iv)
+}
+
+}  // namespace
+}  // namespace rotorsim::rotor
