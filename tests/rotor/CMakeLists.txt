@@ -17,8 +17,8 @@ rotorsim_gtest(rotor_section_stage_tests LABEL unit SOURCES test_section_loads_u
 rotorsim_gtest(rotor_step_tests LABEL validation SOURCES test_rotor_step.cpp TIMEOUT 300)
 # Blade moments at any station (rotor/blade_moments.hpp): curvature and force-integration forms against closed forms.
 rotorsim_gtest(rotor_blade_moments_tests LABEL validation SOURCES test_blade_moments.cpp TIMEOUT 120)
-# Issue 14's validation items on the assembled elastic rotor: eq 79 vs eq 80, step size, the shed wake counted
-# once, the hover power split and figure of merit.
-rotorsim_gtest(rotor_validation_tests LABEL validation SOURCES test_rotor_validation.cpp TIMEOUT 600)
+# Issue 14's step-size items on the assembled elastic rotor (2 ms vs 0.5 ms, 20 deg of azimuth): both FAIL on
+# 2026-12-17 and are kept failing (docs/rotor.md); the rows that locate the step-size error are printed.
+rotorsim_gtest(rotor_step_size_tests LABEL validation SOURCES test_step_size.cpp TIMEOUT 600)
 # eq 79 vs eq 80 on the Bo105 elastic rotor (the issue's item, and its diagnosis); see docs/rotor.md.
 rotorsim_gtest(rotor_eq79_eq80_tests LABEL validation SOURCES test_eq79_eq80.cpp TIMEOUT 600)

@@ -1,0 +1,195 @@
+// Issue 14's step-size validation items on the assembled rotor (label validation; each test prints what it
+// compared, the error and the tolerance): 2 ms vs 0.5 ms (a RotorModel built at each dt), hub loads over a
+// revolution within 2 % of their range; a step of 20 deg of azimuth stays bounded for 10 s.
+#include "rotor_test_support.hpp"
+
+#include "rotorsim/math/units.hpp"
+#include "rotorsim/rotor/rotor_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace rotorsim::rotor {
+namespace {
+
+using math::deg_to_rad;
+using math::kPi;
+
+RotorInputs forward_flight(const RotorOptions& o) {
+  RotorInputs in;
+  in.theta0_rad = deg_to_rad(8.0);
+  in.theta1c_rad = deg_to_rad(1.5);
+  in.theta1s_rad = deg_to_rad(-5.0);
+  in.wind_body_m_s = test::tunnel_wind_body_m_s(o, 0.3, deg_to_rad(-5.0));
+  return in;
+}
+
+std::array<double, 6> hub_loads(const RotorOutputs& r) {
+  return {r.body.force_N.x(), r.body.force_N.y(), r.body.force_N.z(), r.body.moment_about_cg_N_m.x(),
+          r.body.moment_about_cg_N_m.y(), r.body.moment_about_cg_N_m.z()};
+}
+
+// 1a. 2 ms vs 0.5 ms. Bo105 elastic (6 modes per DOF, full L-B, Peters-He 33 states), mu = 0.3, alpha_s = -5 deg,
+// theta0 8, theta1c 1.5, theta1s -5 deg (untrimmed). Both runs start from the same state and fly 3 s; then the hub
+// force and moment in body axes are compared over the next revolution at the 2 ms run's instants (every 4th
+// 0.5 ms frame: the same times). Tolerance: the issue's 2 % of each component's range over the revolution (the
+// 0.5 ms run's). RESULT (2026-12-17): FAILS (Fz 74 % of its 724 N range, Fx 11 %, My 6 %); kept, not widened.
+// The same comparison on simpler rotors shows where the step size enters (printed rows):
+//  - rigid blades, quasi-steady aerofoil, uniform inflow: no memory anywhere, so the step size cannot matter:
+//    ASSERTED to 1e-9 of the range (the harness' check: same instants, same loads);
+//  - rigid, L-B attached flow, uniform inflow: the L-B impulsive (non-circulatory) recursions with T_I = c/a =
+//    0.8 ms are not converged at 2 ms (Fz 5 %, Fx 21 %);
+//  - rigid, quasi-steady aerofoil, Peters-He: the inflow forcing (blade lift) is held over the frame (one RK4
+//    step per frame on the lift at t_n), a lag of dt/2 on the 4/rev inflow harmonics (4 Omega dt/2 = 10 deg at
+//    2 ms): Fz 18 %;
+//  - the elastic rotor adds the modes (Fz 74 %).
+struct StepSizeResult {
+  std::array<double, 6> range, worst;
+};
+StepSizeResult compare_step_sizes(const RotorOptions& base, const RotorInputs& in) {
+  RotorOptions fine = base, coarse = base;
+  fine.dt_s = 0.0005;
+  const RotorModel m_coarse(coarse), m_fine(fine);
+  RotorState s_coarse = make_rotor_state(m_coarse), s_fine = make_rotor_state(m_fine);
+  RotorWorkspace w_coarse(m_coarse), w_fine(m_fine);
+  const int settle = static_cast<int>(std::lround(3.0 / coarse.dt_s));
+  for (int n = 0; n < settle; ++n) {
+    rotor_step(m_coarse, in, coarse.dt_s, s_coarse, w_coarse);
+    for (int k = 0; k < 4; ++k) rotor_step(m_fine, in, fine.dt_s, s_fine, w_fine);
+  }
+  std::array<double, 6> lo, hi;
+  StepSizeResult r{};
+  lo.fill(1e300), hi.fill(-1e300);
+  const int rev = test::frames_per_revolution(coarse);
+  for (int n = 0; n < rev; ++n) {
+    const std::array<double, 6> a = hub_loads(rotor_step(m_coarse, in, coarse.dt_s, s_coarse, w_coarse));
+    const std::array<double, 6> b = hub_loads(rotor_step(m_fine, in, fine.dt_s, s_fine, w_fine));
+    for (int k = 0; k < 3; ++k) rotor_step(m_fine, in, fine.dt_s, s_fine, w_fine);
+    for (std::size_t c = 0; c < 6; ++c) {
+      lo[c] = std::min(lo[c], b[c]), hi[c] = std::max(hi[c], b[c]);
+      r.worst[c] = std::max(r.worst[c], std::abs(a[c] - b[c]));
+    }
+  }
+  for (std::size_t c = 0; c < 6; ++c) r.range[c] = hi[c] - lo[c];
+  return r;
+}
+
+TEST(RotorValidationStepSize, TwoMillisecondsAgainstHalfAMillisecondHubLoadsWithinTwoPercentOfTheirRange) {
+  const char* name[] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  const RotorOptions elastic = test::bo105_elastic_options();
+  const RotorInputs in = forward_flight(elastic);
+  auto rigid = [&](aero::LbMode mode, bool peters_he) {
+    RotorOptions o = elastic;
+    o.modes_per_dof = {0, 0, 0};
+    o.blade_description.reset();
+    o.mass_per_length_kg_m = 6.0;
+    o.lb.mode = mode;
+    if (!peters_he) o.inflow = InflowChoice::PrescribedUniform, o.prescribed_inflow_ratio = 0.03;
+    return o;
+  };
+  struct Row {
+    const char* what;
+    RotorOptions o;
+  };
+  const Row rows[] = {{"rigid, quasi-steady, uniform inflow", rigid(aero::LbMode::QuasiSteady, false)},
+                      {"rigid, L-B attached, uniform inflow", rigid(aero::LbMode::AttachedOnly, false)},
+                      {"rigid, quasi-steady, Peters-He", rigid(aero::LbMode::QuasiSteady, true)},
+                      {"Bo105 elastic, full L-B, Peters-He (the issue's case)", elastic}};
+  for (const Row& row : rows) {
+    const StepSizeResult r = compare_step_sizes(row.o, in);
+    std::printf("step size 2 ms vs 0.5 ms, mu 0.3, %s: |difference| max over a revolution in %% of the range:", row.what);
+    for (std::size_t c = 0; c < 6; ++c) std::printf(" %s %.2f %% (of %.0f)", name[c], 100.0 * r.worst[c] / r.range[c], r.range[c]);
+    std::printf("%s\n", &row == &rows[3] ? " (tol 2 %)" : &row == &rows[0] ? " (tol 1e-7 %)" : " (reported)");
+    for (std::size_t c = 0; c < 6; ++c) {
+      if (&row == &rows[0]) {
+        EXPECT_LT(r.worst[c], 1e-9 * r.range[c]) << name[c];
+      }
+      if (&row == &rows[3]) {
+        EXPECT_LT(r.worst[c], 0.02 * r.range[c]) << name[c];
+      }
+    }
+  }
+}
+
+// 1b. A step of 20 deg of azimuth, dt = (20/360) 2 pi / Omega = 7.86 ms, the same rotor in hover (theta0 8 deg) and
+// in the mu = 0.3 flight, for 10 s. "Bounded" numerically: every output and modal coordinate finite; tip flap
+// (|beta_0| + |beta_1|) below 10 deg, tip lag below 5 deg and every torsion modal coordinate below 5 deg (the
+// 2 ms test's limits, test_rotor_step.cpp); no growth: the largest |q| of every mode over the last 2 s at most 1.5
+// times that over seconds 6-8. The run stops as diverged when a modal coordinate passes 1 (m or rad): past that,
+// Peters-He's sub-step count (proportional to the mass flow) grows without bound and the step never returns.
+// The first mode to grow is reported: the largest ratio of its max |q| between consecutive quarter seconds.
+// RESULT (2026-12-17): FAILS. Hover: torsion mode 2 (omega h = 3.66, end load held) grows at about 3 /s from
+// t = 0.4 s and takes the rotor to NaN at 1.7 s. Kept, not widened: see docs/rotor.md.
+TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepStaysBoundedForTenSeconds) {
+  for (const bool hover : {true, false}) {
+    RotorOptions o = test::bo105_elastic_options();
+    o.dt_s = (20.0 / 360.0) * 2.0 * kPi / o.omega_rad_s;
+    const RotorModel m(o);
+    RotorState st = make_rotor_state(m);
+    RotorWorkspace ws(m);
+    RotorInputs in = forward_flight(o);
+    if (hover) in = RotorInputs{}, in.theta0_rad = deg_to_rad(8.0);
+    const int steps = static_cast<int>(std::lround(10.0 / o.dt_s)), quarter = static_cast<int>(std::lround(0.25 / o.dt_s));
+    const int nm = m.modal.n_modes();
+    bool bounded = true;
+    double max_flap = 0.0, max_lag = 0.0, max_twist = 0.0, t_end = 0.0;
+    Eigen::VectorXd q_6_8 = Eigen::VectorXd::Zero(nm), q_8_10 = q_6_8, window = q_6_8, previous = q_6_8;
+    double first_growth = 0.0, first_growth_t = 0.0;
+    int first_mode = -1;
+    for (int n = 0; n < steps; ++n) {
+      const RotorOutputs out = rotor_step(m, in, o.dt_s, st, ws);
+      t_end = (n + 1) * o.dt_s;
+      const bool finite = std::isfinite(out.performance.thrust_N) && out.body.force_N.allFinite() &&
+                          out.body.moment_about_cg_N_m.allFinite() && st.modal.q.allFinite();
+      if (!finite || st.modal.q.cwiseAbs().maxCoeff() > 1.0) {
+        bounded = false;
+        break;
+      }
+      max_flap = std::max(max_flap, std::abs(out.flap.collective) + std::hypot(out.flap.cos1, out.flap.sin1));
+      max_lag = std::max(max_lag, std::abs(out.lag.collective) + std::hypot(out.lag.cos1, out.lag.sin1));
+      for (int k = 0; k < m.modal.count[2]; ++k)
+        max_twist = std::max(max_twist, st.modal.q.row(m.modal.first[2] + k).cwiseAbs().maxCoeff());
+      const Eigen::VectorXd q_abs = st.modal.q.cwiseAbs().rowwise().maxCoeff();
+      if (t_end > 6.0) (t_end > 8.0 ? q_8_10 : q_6_8) = (t_end > 8.0 ? q_8_10 : q_6_8).cwiseMax(q_abs);
+      window = window.cwiseMax(q_abs);
+      if ((n + 1) % quarter == 0) {
+        if (n + 1 > quarter && first_mode < 0)
+          for (int k = 0; k < nm; ++k)
+            if (window(k) > 1e-3 && window(k) > 2.0 * previous(k) && window(k) / previous(k) > first_growth)
+              first_growth = window(k) / previous(k), first_mode = k, first_growth_t = t_end;
+        previous = window;
+        window.setZero();
+      }
+    }
+    double growth = 0.0;
+    for (int k = 0; k < nm && bounded; ++k) growth = std::max(growth, q_8_10(k) / q_6_8(k));
+    std::printf("20 deg azimuth step (dt %.3f ms), Bo105 elastic, %s: bounded for 10 s: %s (stopped at %.2f s); max tip "
+                "flap %.2f deg (tol 10), tip lag %.2f deg (tol 5), torsion coordinate %.2f deg (tol 5); growth max|q| "
+                "8-10 s / 6-8 s %.3f (tol 1.5)\n",
+                1e3 * o.dt_s, hover ? "hover" : "mu 0.3", bounded ? "yes" : "NO", t_end, math::rad_to_deg(max_flap),
+                math::rad_to_deg(max_lag), math::rad_to_deg(max_twist), growth);
+    if (first_mode >= 0) {
+      const ModalParameters& wm = m.modal.modes[static_cast<std::size_t>(first_mode)];
+      std::printf("  first mode to double within a quarter second: %s %d (omega %.0f rad/s = %.1f P, omega h %.2f, end "
+                  "load %s), x%.1f by t = %.2f s\n",
+                  blade::to_string(wm.dof), wm.number, wm.omega_rad_s, wm.omega_rad_s / o.omega_rad_s, wm.omega_rad_s * o.dt_s,
+                  m.end_load_extrapolation(first_mode) > 0.0 ? "extrapolated" : "held", first_growth, first_growth_t);
+    }
+    EXPECT_TRUE(bounded);
+    EXPECT_LT(max_flap, deg_to_rad(10.0));
+    EXPECT_LT(max_lag, deg_to_rad(5.0));
+    EXPECT_LT(max_twist, deg_to_rad(5.0));
+    if (bounded) {
+      EXPECT_LT(growth, 1.5);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rotorsim::rotor
