@@ -1,6 +1,7 @@
 // Shared set-ups of the assembled-rotor tests: the Bo105-like elastic rotor (config/blades/bo105.yaml, an
 // estimate, docs/validation/blade.md) as tests/rotor/test_rotor_step.cpp builds it (4 blades, 20 equal-annuli
-// elements from 0.2 R, 6 modes per DOF, flat-plate aerofoil under full L-B, Peters-He 33 states), the wind-tunnel
+// elements from 0.2 R, 6 modes per DOF, flat-plate aerofoil under full L-B, Peters-He 33 states; but with the rotor's
+// default L-B options, the shed-wake lags off, where test_rotor_step.cpp keeps them on), the wind-tunnel
 // air of BRIEF_S3 and a revolution's frame count.
 #pragma once
 
@@ -26,7 +27,7 @@ inline RotorOptions bo105_elastic_options() {
   o.n_elements = 20;
   o.modes_per_dof = {6, 6, 6};
   o.airfoil = aero::flat_plate_airfoil(aero::IndicialForm::Compressible);
-  o.lb = {aero::LbMode::Full, true};
+  o.lb = RotorOptions{}.lb;  // the rotor's default: full L-B, shed-wake lags off (Peters-He carries the shed wake)
   o.inflow = InflowChoice::PetersHe;
   o.peters_he.max_harmonic = 4;  // 33 states (inflow/state_set.hpp presets)
   o.peters_he.max_power = 8;

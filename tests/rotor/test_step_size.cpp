@@ -127,8 +127,10 @@ TEST(RotorValidationStepSize, TwoMillisecondsAgainstHalfAMillisecondHubLoadsWith
 // RESULT (2026-12-17): FAILS. Hover: torsion mode 2 (omega h = 3.66, end load held) grows at about 3 /s from
 // t = 0.4 s and takes the rotor to NaN at 1.7 s. Kept, not widened: see docs/rotor.md.
 TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepStaysBoundedForTenSeconds) {
-  for (const bool hover : {true, false}) {
+  for (const int run : {0, 1, 2, 3}) {
+    const bool hover = run % 2 == 0, lags_on = run >= 2;  // runs 2-3: L-B shed-wake lags on (printed only)
     RotorOptions o = test::bo105_elastic_options();
+    o.lb.shed_wake_lag = lags_on;
     o.dt_s = (20.0 / 360.0) * 2.0 * kPi / o.omega_rad_s;
     const RotorModel m(o);
     RotorState st = make_rotor_state(m);
@@ -142,12 +144,13 @@ TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepStaysBoundedForTenSec
     Eigen::VectorXd q_6_8 = Eigen::VectorXd::Zero(nm), q_8_10 = q_6_8, window = q_6_8, previous = q_6_8;
     double first_growth = 0.0, first_growth_t = 0.0;
     int first_mode = -1;
+    Eigen::VectorXd q_early = Eigen::VectorXd::Zero(nm), q_last = q_early;
     for (int n = 0; n < steps; ++n) {
       const RotorOutputs out = rotor_step(m, in, o.dt_s, st, ws);
       t_end = (n + 1) * o.dt_s;
       const bool finite = std::isfinite(out.performance.thrust_N) && out.body.force_N.allFinite() &&
                           out.body.moment_about_cg_N_m.allFinite() && st.modal.q.allFinite();
-      if (!finite || st.modal.q.cwiseAbs().maxCoeff() > 1.0) {
+      if (!finite || st.modal.q.cwiseAbs().maxCoeff() > 1.0 || !(std::abs(st.peters_he.lambda_m) < 0.5)) {
         bounded = false;
         break;
       }
@@ -156,6 +159,8 @@ TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepStaysBoundedForTenSec
       for (int k = 0; k < m.modal.count[2]; ++k)
         max_twist = std::max(max_twist, st.modal.q.row(m.modal.first[2] + k).cwiseAbs().maxCoeff());
       const Eigen::VectorXd q_abs = st.modal.q.cwiseAbs().rowwise().maxCoeff();
+      if (n == 2) q_early = q_abs;
+      q_last = q_abs;
       if (t_end > 6.0) (t_end > 8.0 ? q_8_10 : q_6_8) = (t_end > 8.0 ? q_8_10 : q_6_8).cwiseMax(q_abs);
       window = window.cwiseMax(q_abs);
       if ((n + 1) % quarter == 0) {
@@ -169,18 +174,23 @@ TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepStaysBoundedForTenSec
     }
     double growth = 0.0;
     for (int k = 0; k < nm && bounded; ++k) growth = std::max(growth, q_8_10(k) / q_6_8(k));
-    std::printf("20 deg azimuth step (dt %.3f ms), Bo105 elastic, %s: bounded for 10 s: %s (stopped at %.2f s); max tip "
+    if (!bounded && first_mode < 0)  // diverged within a quarter second: the largest growth since the third step
+      for (int k = 0; k < nm; ++k)
+        if (q_early(k) > 0.0 && q_last(k) > 1e-3 && q_last(k) / q_early(k) > first_growth)
+          first_growth = q_last(k) / q_early(k), first_mode = k, first_growth_t = t_end;
+    std::printf("20 deg azimuth step (dt %.3f ms), Bo105 elastic, %s, L-B shed-wake lags %s: bounded for 10 s: %s (stopped at %.2f s); max tip "
                 "flap %.2f deg (tol 10), tip lag %.2f deg (tol 5), torsion coordinate %.2f deg (tol 5); growth max|q| "
                 "8-10 s / 6-8 s %.3f (tol 1.5)\n",
-                1e3 * o.dt_s, hover ? "hover" : "mu 0.3", bounded ? "yes" : "NO", t_end, math::rad_to_deg(max_flap),
+                1e3 * o.dt_s, hover ? "hover" : "mu 0.3", lags_on ? "on (printed only)" : "off (the default)", bounded ? "yes" : "NO", t_end, math::rad_to_deg(max_flap),
                 math::rad_to_deg(max_lag), math::rad_to_deg(max_twist), growth);
     if (first_mode >= 0) {
       const ModalParameters& wm = m.modal.modes[static_cast<std::size_t>(first_mode)];
-      std::printf("  first mode to double within a quarter second: %s %d (omega %.0f rad/s = %.1f P, omega h %.2f, end "
+      std::printf("  first mode to grow (x2 within a quarter second, or most since the third step): %s %d (omega %.0f rad/s = %.1f P, omega h %.2f, end "
                   "load %s), x%.1f by t = %.2f s\n",
                   blade::to_string(wm.dof), wm.number, wm.omega_rad_s, wm.omega_rad_s / o.omega_rad_s, wm.omega_rad_s * o.dt_s,
                   m.end_load_extrapolation(first_mode) > 0.0 ? "extrapolated" : "held", first_growth, first_growth_t);
     }
+    if (lags_on) continue;
     EXPECT_TRUE(bounded);
     EXPECT_LT(max_flap, deg_to_rad(10.0));
     EXPECT_LT(max_lag, deg_to_rad(5.0));

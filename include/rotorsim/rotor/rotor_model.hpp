@@ -102,7 +102,11 @@ struct RotorOptions {
   std::array<double, 3> damping_ratio = {0.01, 0.01, 0.01};
   // Aerodynamics.
   aero::AirfoilData airfoil = aero::flat_plate_airfoil(aero::IndicialForm::Compressible);
-  aero::LbOptions lb{};
+  // Shed-wake lags of L-B OFF by default: Peters-He (the default inflow) carries the shed wake, and the L-B
+  // lags would count it a second time (paper section 2.4.3; docs/rotor.md "Decisions", the collective-ramp test
+  // in tests/rotor/test_shed_wake_power.cpp). With InflowChoice::PrescribedUniform there is no wake model: set
+  // lb.shed_wake_lag = true there to keep the 2-D shed wake.
+  aero::LbOptions lb{aero::LbMode::Full, false};
   SectionLoadOptions section{};
   // Inflow.
   InflowChoice inflow = InflowChoice::PetersHe;
