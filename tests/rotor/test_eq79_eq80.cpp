@@ -99,7 +99,7 @@ Comparison compare(const RotorOptions& o, const RotorInputs& in, double settle_s
 // hover the moments are steady, so a peak-to-peak range cannot scale a tolerance; the range is printed).
 // Tolerance: the 1 %. Printed, not asserted: the error of the step's loads alone (the hub loads of
 // rotor_step integrate those, eq 80), its effect on the mean hub moment, and torsion.
-// RESULT (2026-12-17): this test FAILS (hover flap 5.8 %, lag 1.3 %; mu = 0.3 flap 21 %, lag 49 %); the
+// RESULT (2026-12-17): this test FAILS (hover flap 5.9 %, lag 1.4 %; mu = 0.3 flap 25 %, lag 42 %); the
 // diagnosis is the next test and docs/rotor.md "Blade moments and eq 79 vs eq 80". Not widened, on purpose.
 TEST(RotorValidationEq79Eq80, RootFlapAndLagMomentsFromCurvatureMatchTheIntegratedLoadsInHoverAndAtMu03) {
   for (const Case k : {Case{"hover", 0.0, 0.0, 8.0, 0.0, 0.0}, Case{"mu = 0.3", 0.3, -5.0, 8.0, 1.5, -5.0}}) {

@@ -39,7 +39,8 @@ std::array<double, 6> hub_loads(const RotorOutputs& r) {
 // theta0 8, theta1c 1.5, theta1s -5 deg (untrimmed). Both runs start from the same state and fly 3 s; then the hub
 // force and moment in body axes are compared over the next revolution at the 2 ms run's instants (every 4th
 // 0.5 ms frame: the same times). Tolerance: the 2 % of each component's range over the revolution (the
-// 0.5 ms run's). RESULT (2026-12-17): FAILS (Fz 74 % of its 724 N range, Fx 11 %, My 6 %); kept, not widened.
+// 0.5 ms run's). RESULT (2026-12-17): FAILS (default L-B options: Fz 130 % of its 403 N range, Fy 17 %, Fx 13 %,
+// My 9 %); kept, not widened.
 // The same comparison on simpler rotors shows where the step size enters (printed rows):
 //  - rigid blades, quasi-steady aerofoil, uniform inflow: no memory anywhere, so the step size cannot matter:
 //    ASSERTED to 1e-9 of the range (the harness' check: same instants, same loads);
@@ -48,7 +49,7 @@ std::array<double, 6> hub_loads(const RotorOutputs& r) {
 //  - rigid, quasi-steady aerofoil, Peters-He: the inflow forcing (blade lift) is held over the frame (one RK4
 //    step per frame on the lift at t_n), a lag of dt/2 on the 4/rev inflow harmonics (4 Omega dt/2 = 10 deg at
 //    2 ms): Fz 18 %;
-//  - the elastic rotor adds the modes (Fz 74 %).
+//  - the elastic rotor adds the modes (Fz 130 %).
 struct StepSizeResult {
   std::array<double, 6> range, worst;
 };
@@ -124,8 +125,10 @@ TEST(RotorValidationStepSize, TwoMillisecondsAgainstHalfAMillisecondHubLoadsWith
 // times that over seconds 6-8. The run stops as diverged when a modal coordinate passes 1 (m or rad): past that,
 // Peters-He's sub-step count (proportional to the mass flow) grows without bound and the step never returns.
 // The first mode to grow is reported: the largest ratio of its max |q| between consecutive quarter seconds.
-// RESULT (2026-12-17): FAILS. Hover: torsion mode 2 (omega h = 3.66, end load held) grows at about 3 /s from
-// t = 0.4 s and takes the rotor to NaN at 1.7 s. Kept, not widened: see docs/rotor.md.
+// Asserted for the rotor's default L-B options (shed-wake lags off); with the lags on it is printed only.
+// RESULT (2026-12-17): FAILS. Default: lag mode 2 (5.2 P, omega h = 1.81, end load held) grows x21 in 8 steps, the
+// rotor diverges at 0.06 s (hover) and 0.14 s (mu 0.3). With the L-B lags on: torsion mode 2 (10.5 P, omega h =
+// 3.66, held) grows at about 3 /s from 0.4 s, NaN at 1.6 s. Kept, not widened: see docs/rotor.md.
 TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepStaysBoundedForTenSeconds) {
   for (const int run : {0, 1, 2, 3}) {
     const bool hover = run % 2 == 0, lags_on = run >= 2;  // runs 2-3: L-B shed-wake lags on (printed only)
