@@ -177,6 +177,67 @@ TEST(BladeMomentsCurvatureForm, StaticCantileverUnderTipAndUniformLoadsAndATipTo
   }
 }
 
+// 2b. The force form on the deflected elastic blade at an outboard station, against a plain sum written here from
+// eq 80's definition: station s at the inner edge of element 10 (no straddled element), the station point on the
+// deflected elastic axis from the input modes (blade::ModalAnalysis, sampled here at s) by eq 60's geometry in C_i,
+// (L cos(beta) cos(zeta), -w_L, w_F) with sin(beta) = w_F / L, sin(zeta) = w_L / L, turned to A_i; then
+// M = sum over j >= 10 of w_j ((r_p - r_s) x df + dm) from the workspace arrays. Bo105 elastic, mu 0.3 with cyclic
+// (so C_i differs from A_i and the blade is deflected in flap and lag), after 0.3 s. Same arithmetic in another
+// order: tolerance 1e-11 of sum w |r_p - r_s| |df|.
+TEST(BladeMomentsForceForm, OutboardStationOnTheDeflectedBladeMatchesAPlainSum) {
+  const RotorOptions o = test::bo105_elastic_options();
+  const RotorModel rotor(o);
+  RotorState st = make_rotor_state(rotor);
+  RotorWorkspace ws(rotor);
+  RotorInputs in;
+  in.theta0_rad = math::deg_to_rad(8.0);
+  in.theta1c_rad = math::deg_to_rad(2.0);
+  in.theta1s_rad = math::deg_to_rad(-5.0);
+  in.wind_body_m_s = test::tunnel_wind_body_m_s(o, 0.3, math::deg_to_rad(-5.0));
+  const double s = rotor.r_m[10] - 0.5 * rotor.width_m[10];
+  const BladeMomentModel bm(rotor, {s});
+  BladeMomentWorkspace bw(bm);
+  BladeMoments out(bm);
+  ModalState before = st.modal;
+  for (int n = 0; n < 150; ++n) {
+    before = st.modal;
+    rotor_step(rotor, in, o.dt_s, st, ws);
+  }
+  blade_moments_from_loads(bm, ws, before, bw, out);
+  const blade::BladeModes modes = blade::ModalAnalysis(*o.blade_description, 20).solve(o.omega_rad_s, 6);
+  double worst = 0.0, scale = 0.0, lag_deflection = 0.0;
+  for (int i = 0; i < o.n_blades; ++i) {
+    double wF = 0.0, wL = 0.0;
+    for (int k = 0; k < 6; ++k) {
+      wF += modes[blade::Dof::Flap].sample(k, s).value * before.q(rotor.modal.first[0] + k, i);
+      wL += modes[blade::Dof::Lag].sample(k, s).value * before.q(rotor.modal.first[1] + k, i);
+    }
+    lag_deflection = std::max(lag_deflection, std::abs(wL));
+    const double L = s - o.root_offset_m, sb = wF / L, sz = wL / L;
+    const Eigen::Vector3d r_s_C(L * std::sqrt(1.0 - sb * sb) * std::sqrt(1.0 - sz * sz), -wL, wF);
+    const Eigen::Matrix3d R_C_from_A = ws.frames[static_cast<std::size_t>(i)].R_C_from_O *
+                                       ws.R_A_from_O[static_cast<std::size_t>(i)].transpose();
+    const Eigen::Vector3d r_s = R_C_from_A.transpose() * r_s_C;
+    Eigen::Vector3d M = Eigen::Vector3d::Zero();
+    double g = 0.0;
+    for (int j = 10; j < o.n_elements; ++j) {
+      const std::size_t p = static_cast<std::size_t>(i * o.n_elements + j);
+      const Eigen::Vector3d r(ws.r_p_A.x[p], ws.r_p_A.y[p], ws.r_p_A.z[p]);
+      const Eigen::Vector3d f(ws.df_A.x[p], ws.df_A.y[p], ws.df_A.z[p]), mm(ws.dm_A.x[p], ws.dm_A.y[p], ws.dm_A.z[p]);
+      const double w = rotor.width_m[static_cast<std::size_t>(j)];
+      M += w * ((r - r_s).cross(f) + mm);
+      g += w * (r - r_s).norm() * f.norm();
+    }
+    worst = std::max(worst, (out.loads_A[static_cast<std::size_t>(i)] - M).norm());
+    scale = std::max(scale, g);
+  }
+  std::printf("force form at %.3f m on the deflected Bo105 blade (mu 0.3, cyclic; lag deflection there up to %.1f mm) "
+              "against the plain sum: largest difference %.1e N m of a gross %.0f N m (tol 1e-11 relative)\n",
+              s, 1e3 * lag_deflection, worst, scale);
+  EXPECT_LT(worst, 1e-11 * scale);
+  EXPECT_GT(lag_deflection, 1e-4);  // the case exercises the lag deflection of the station point
+}
+
 // 3. Evaluation allocates nothing (Bo105 elastic rotor after 20 frames); bad stations name themselves.
 TEST(BladeMomentsContract, EvaluationAllocatesNothingAndBadStationsAreInputErrors) {
   const RotorOptions o = test::bo105_elastic_options();
