@@ -204,5 +204,44 @@ TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepStaysBoundedForTenSec
   }
 }
 
+// 1c. The frame step itself, 2 ms, with the rotor's default L-B options (shed-wake lags off, changed on 2026-12-17;
+// test_rotor_step.cpp's 2 s run keeps them on): the same rotor in hover and at mu 0.3 for 10 s, bounded in the
+// sense of 1b (finite, tip flap < 10 deg, lag < 5 deg, torsion coordinates < 5 deg, max |q| over 8-10 s at most
+// 1.5 times that over 6-8 s).
+TEST(RotorValidationStepSize, TwoMillisecondFramesWithTheDefaultOptionsStayBoundedForTenSeconds) {
+  for (const bool hover : {true, false}) {
+    const RotorOptions o = test::bo105_elastic_options();
+    const RotorModel m(o);
+    RotorState st = make_rotor_state(m);
+    RotorWorkspace ws(m);
+    RotorInputs in = forward_flight(o);
+    if (hover) in = RotorInputs{}, in.theta0_rad = deg_to_rad(8.0);
+    bool bounded = true;
+    double max_flap = 0.0, max_lag = 0.0, max_twist = 0.0;
+    Eigen::VectorXd q_6_8 = Eigen::VectorXd::Zero(m.modal.n_modes()), q_8_10 = q_6_8;
+    for (int n = 0; n < 5000 && bounded; ++n) {
+      const RotorOutputs out = rotor_step(m, in, o.dt_s, st, ws);
+      bounded = std::isfinite(out.performance.thrust_N) && st.modal.q.allFinite() && st.modal.q.cwiseAbs().maxCoeff() < 1.0 &&
+                std::abs(st.peters_he.lambda_m) < 0.5;
+      max_flap = std::max(max_flap, std::abs(out.flap.collective) + std::hypot(out.flap.cos1, out.flap.sin1));
+      max_lag = std::max(max_lag, std::abs(out.lag.collective) + std::hypot(out.lag.cos1, out.lag.sin1));
+      for (int k = 0; k < m.modal.count[2]; ++k)
+        max_twist = std::max(max_twist, st.modal.q.row(m.modal.first[2] + k).cwiseAbs().maxCoeff());
+      const double t = (n + 1) * o.dt_s;
+      if (t > 6.0) (t > 8.0 ? q_8_10 : q_6_8) = (t > 8.0 ? q_8_10 : q_6_8).cwiseMax(st.modal.q.cwiseAbs().rowwise().maxCoeff());
+    }
+    const double growth = bounded ? q_8_10.cwiseQuotient(q_6_8).maxCoeff() : 0.0;
+    std::printf("2 ms frames, default L-B options (shed-wake lags off), Bo105 elastic, %s, 10 s: bounded %s; max tip flap "
+                "%.2f deg (tol 10), tip lag %.2f deg (tol 5), torsion coordinate %.2f deg (tol 5); growth %.3f (tol 1.5)\n",
+                hover ? "hover" : "mu 0.3", bounded ? "yes" : "NO", math::rad_to_deg(max_flap), math::rad_to_deg(max_lag),
+                math::rad_to_deg(max_twist), growth);
+    EXPECT_TRUE(bounded);
+    EXPECT_LT(max_flap, deg_to_rad(10.0));
+    EXPECT_LT(max_lag, deg_to_rad(5.0));
+    EXPECT_LT(max_twist, deg_to_rad(5.0));
+    EXPECT_LT(growth, 1.5);
+  }
+}
+
 }  // namespace
 }  // namespace rotorsim::rotor
