@@ -26,3 +26,12 @@ rotorsim_gtest(rotor_regression_tests LABEL unit SOURCES test_rotor_regression.c
 rotorsim_gtest(rotor_kinematics_batch_tests LABEL unit SOURCES test_kinematics_batch.cpp)
 # The step's stages 2-4 (written over a blade's elements at once) against the element-by-element formulation, bit for bit.
 rotorsim_gtest(rotor_frame_path_tests LABEL unit SOURCES test_rotor_frame_path.cpp)
+# Blade moments at any station (rotor/blade_moments.hpp): curvature and force-integration forms against closed forms.
+rotorsim_gtest(rotor_blade_moments_tests LABEL validation SOURCES test_blade_moments.cpp TIMEOUT 120)
+# Issue 14's step-size items on the assembled elastic rotor (2 ms vs 0.5 ms, 20 deg of azimuth): both FAIL on
+# 2026-12-17 and are kept failing (docs/rotor.md); the rows that locate the step-size error are printed.
+rotorsim_gtest(rotor_step_size_tests LABEL validation SOURCES test_step_size.cpp TIMEOUT 600)
+# eq 79 vs eq 80 on the Bo105 elastic rotor (the issue's item, and its diagnosis); see docs/rotor.md.
+rotorsim_gtest(rotor_eq79_eq80_tests LABEL validation SOURCES test_eq79_eq80.cpp TIMEOUT 600)
+# The shed wake counted once (collective ramp, L-B lags on/off against the indicial delay) and the hover power split.
+rotorsim_gtest(rotor_validation_tests LABEL validation SOURCES test_shed_wake_power.cpp TIMEOUT 600)
