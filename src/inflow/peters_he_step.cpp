@@ -183,7 +183,15 @@ StepReport advance(const PetersHeModel& model, const InflowInputs& in, double dt
   const double xg = state.skew_factored * (model.stiffness_grid.size() - 1);
   const auto gi = std::min<Eigen::Index>(static_cast<Eigen::Index>(xg), model.stiffness_grid.size() - 2);
   const double rho = std::max(model.stiffness_grid(gi), model.stiffness_grid(gi + 1)) * std::max(mf.v, mf.v_t);
-  const int n_sub = std::max(1, static_cast<int>(std::ceil(std::abs(h) * rho * 1.25 / 2.0)));
+  // A mass flow that would need more than kMaxSubsteps sub-steps is not a flight condition but a diverged rotor
+  // (the count grows with it without bound: the step would never return), so it stops here.
+  constexpr double kMaxSubsteps = 10000.0;
+  const double sub = std::ceil(std::abs(h) * rho * 1.25 / 2.0);
+  if (!(sub <= kMaxSubsteps))
+    throw DivergenceError("Peters-He step: mass flow " + std::to_string(std::max(mf.v, mf.v_t)) +
+                          " (over Omega R) would need " + std::to_string(sub) +
+                          " RK4 sub-steps in one step: the rotor has diverged");
+  const int n_sub = std::max(1, static_cast<int>(sub));
   const double hs = h / n_sub;
   // V_T and V follow the stage's own lambda_m = (2/sqrt3) y_1 (§4.2), so RK4 keeps its order on the
   // nonlinear mass-flow coupling; floors as in mass_flow (counted once per step above).

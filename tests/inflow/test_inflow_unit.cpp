@@ -99,6 +99,19 @@ TEST(InflowUnit, NonFiniteFlightConditionIsRejected) {
   EXPECT_NE(message_of<rotorsim::DivergenceError>([&] { advance(m, in, 0.002, s, ws); }).find("advance ratio"), std::string::npos);
 }
 
+// A diverged rotor's mass flow (here mu = 1e7: a flow of 1e7 Omega R) would need an unbounded number of RK4
+// sub-steps; the step stops with a DivergenceError instead of never returning (found by the rotor's 20 deg step
+// test, where a diverged rotor hung in advance).
+TEST(InflowUnit, ADivergedMassFlowStopsTheStepInsteadOfSubSteppingForever) {
+  const PetersHeModel m = make_peters_he_model(gauss_options(4, 4, 4, 10));
+  PetersHeWorkspace ws(m);
+  PetersHeState s = make_state(m);
+  const InflowInputs in = condition(1e7, 0.0);
+  EXPECT_NE(message_of<rotorsim::DivergenceError>([&] { advance(m, in, 0.002, s, ws); }).find("sub-steps"), std::string::npos);
+  const InflowInputs ok = condition(0.4, 0.02);
+  EXPECT_NO_THROW(advance(m, ok, 0.002, s, ws));
+}
+
 PetersHeOptions full_options(int m, int p) {
   PetersHeOptions o = gauss_options(m, p, 4, 20);
   o.distortion.enabled = true;
