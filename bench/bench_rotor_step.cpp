@@ -2,11 +2,12 @@
 // configuration: 4 blades x 20 elements (equal annuli), the Bo105-like blade of config/blades/bo105.yaml with
 // 6 modes per DOF, NACA 0012 through full Leishman-Beddoes (shed-wake lag off, as with dynamic inflow),
 // Peters-He with 33 or 62 states (first argument) and the inflow settings of the third (1: config/bo105.yaml's
-// `inflow:` section, wake distortion on: the reference; 0: the first benchmark's), forward flight at 30 m/s with cyclic. The fuselage-induced
-// velocity is the caller's (not in this step). Budget: 25 us per frame (issue 14); the Time column is us per frame. The state is restored to a
+// `inflow:` section, wake distortion on: the reference; 0: the first benchmark's), forward flight at 30 m/s with cyclic; the fourth argument puts
+// the fuselage operator in the step (1: config/bo105.yaml's body). Budget: 25 us per frame (issue 14); the Time column is us per frame. The state is restored to a
 // saved one every 200 frames (a plain assignment, no allocation) so the run stays on the same trajectory.
 #include "rotorsim/config/aircraft_config.hpp"
 #include "rotorsim/config/blade_config.hpp"
+#include "rotorsim/config/fuselage_flow_build.hpp"
 #include "rotorsim/config/lb_parameters_file.hpp"
 #include "rotorsim/math/units.hpp"
 #include "rotorsim/rotor/rotor_model.hpp"
@@ -47,7 +48,18 @@ void set_inflow(RotorOptions& o, int states, int distortion) {
   o.peters_he.min_mass_flow = c.mass_flow_floor;
 }
 
-RotorOptions bench_options(int states, int torsion_modes, int distortion) {
+// fuselage = 1: the Bo105 stand-in body of config/bo105.yaml (its mesh and rotor-plane grid, direct method) under
+// the rotor, whose hub, shaft tilt and root cut-out then follow config/bo105.yaml's main_rotor (so the grid's stations
+// are the element centres). The operator is built once per process (its cost is start-up, not frame).
+std::shared_ptr<const panel::RotorPlaneOperator> bo105_fuselage() {
+  static const std::shared_ptr<const panel::RotorPlaneOperator> op = [] {
+    const config::AircraftConfig a = config::load_aircraft_config(std::string(ROTORSIM_SOURCE_DIR) + "/config/bo105.yaml");
+    return std::make_shared<const panel::RotorPlaneOperator>(config::build_fuselage_flow(a.fuselage_mesh, a.main_rotor).op);
+  }();
+  return op;
+}
+
+RotorOptions bench_options(int states, int torsion_modes, int distortion, int fuselage = 0) {
   RotorOptions o;
   o.blade_description =
       config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
@@ -62,6 +74,13 @@ RotorOptions bench_options(int states, int torsion_modes, int distortion) {
   o.lb = {aero::LbMode::Full, false};
   o.inflow = InflowChoice::PetersHe;
   set_inflow(o, states, distortion);
+  if (fuselage) {
+    const config::MainRotorConfig r = config::load_aircraft_config(std::string(ROTORSIM_SOURCE_DIR) + "/config/bo105.yaml").main_rotor;
+    o.root_cutout_m = r.root_cutout_m;
+    o.hub.hub_position_body_m = r.hub_position_m;
+    o.hub.shaft_tilt_forward_rad = r.shaft_tilt_forward_rad;
+    o.fuselage = bo105_fuselage();
+  }
   return o;
 }
 
@@ -74,7 +93,8 @@ RotorInputs bench_inputs() {
 }
 
 void BM_RotorStep(benchmark::State& state) {
-  const RotorOptions o = bench_options(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
+  const RotorOptions o = bench_options(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+                                       static_cast<int>(state.range(2)), static_cast<int>(state.range(3)));
   const RotorModel m(o);
   RotorState st = make_rotor_state(m);
   RotorWorkspace ws(m);
@@ -93,11 +113,22 @@ void BM_RotorStep(benchmark::State& state) {
   }
   // Peters-He refactors its gain when the skew X moved more than its tolerance: a cost that depends on the
   // trajectory (reported so a change of the figure can be traced to it).
+  int interpolated = 0;  // elements between the operator's radial stations (radial interpolation, the slower lookup)
+  for (const int i : m.fuselage_radial_index) interpolated += i < 0 ? 1 : 0;
+  state.counters["fuselage_interpolated_elements"] = interpolated;
   state.counters["gain_refreshes_per_frame"] =
       static_cast<double>(ws.peters_he->refresh_count - refreshes_before) / static_cast<double>(state.iterations());
 }
-// Arguments: Peters-He states, torsion modes, inflow settings (1 = the reference configuration, 0 = as first measured).
-BENCHMARK(BM_RotorStep)->Args({33, 6, 1})->Args({62, 6, 1})->Args({33, 6, 0})->Args({62, 6, 0})->Unit(benchmark::kMicrosecond);
+// Arguments: Peters-He states, torsion modes, inflow settings (1 = the reference configuration, 0 = as first measured),
+// fuselage (1 = the Bo105 stand-in body's operator in the step: the reference configuration is 33, 6, 1, 1).
+BENCHMARK(BM_RotorStep)
+    ->Args({33, 6, 1, 1})
+    ->Args({62, 6, 1, 1})
+    ->Args({33, 6, 1, 0})
+    ->Args({62, 6, 1, 0})
+    ->Args({33, 6, 0, 0})
+    ->Args({62, 6, 0, 0})
+    ->Unit(benchmark::kMicrosecond);
 
 // Fixed-count mode for instruction counts (callgrind): `bench_rotor_step --frames=N STATES [INFLOW]` flies the same
 // 3 s, then N frames of the same replay, and prints the last thrust. Two runs with different N under

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 
 namespace rotorsim::config {
@@ -60,8 +61,11 @@ std::vector<double> fuselage_grid_radial_stations_m(const FuselageMeshConfig& c,
     for (double x : c.radial_stations_r_over_R) r.push_back(x * R);
     return r;
   }
-  const double dr = (R - root_cutout) / c.n_radial;
-  for (int i = 0; i < c.n_radial; ++i) r.push_back(root_cutout + (i + 0.5) * dr);
+  // Midpoints of equal annuli from the root cut-out to the tip (edges r_k^2 = r0^2 + k (R^2 - r0^2) / n), the
+  // rotor's default element centres (rotor/rotor_model.hpp ElementSpacing::EqualAnnuli, span_quadrature.hpp), so the
+  // rotor step looks the operator up at its nodes, without radial interpolation.
+  const auto edge = [&](int k) { return std::sqrt(root_cutout * root_cutout + k * (R * R - root_cutout * root_cutout) / c.n_radial); };
+  for (int i = 0; i < c.n_radial; ++i) r.push_back(0.5 * (edge(i) + (i + 1 == c.n_radial ? R : edge(i + 1))));
   return r;
 }
 

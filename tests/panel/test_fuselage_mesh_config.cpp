@@ -37,8 +37,9 @@ TEST(FuselageMeshConfig, ParsesTheSectionAndResolvesTheMeshPathRelativeToTheFile
   EXPECT_EQ(c.n_radial, 10);
   const auto r = rotorsim::config::fuselage_grid_radial_stations_m(c, 2.0, 0.4);
   ASSERT_EQ(r.size(), 10u);
-  EXPECT_NEAR(r.front(), 0.48, 1e-12);
-  EXPECT_NEAR(r.back(), 1.92, 1e-12);
+  // Midpoints of equal annuli, by hand: edges sqrt(0.16 + 0.384 k), k = 0..10 (R = 2, r0 = 0.4, 10 annuli).
+  EXPECT_NEAR(r.front(), 0.5 * (0.4 + std::sqrt(0.544)), 1e-12);
+  EXPECT_NEAR(r.back(), 0.5 * (std::sqrt(3.616) + 2.0), 1e-12);
 }
 
 TEST(FuselageMeshConfig, ErrorsAreLocated) {
