@@ -277,11 +277,10 @@ TEST(AircraftTrim, ClimbingSideslippingTurnAtSixtyKnots) {
 // The equilibrium check (item 7, the paper's Fig. 17 remark): from the hover trim the free aircraft
 // (aircraft_step) holds p, q, r within 0.5 deg/s for the first second, and its velocity within 0.1 m/s (the
 // trim's 1e-3 g over 1 s is 1 cm/s; 0.5 deg/s of attitude drift over 1 s tilts gravity by 0.25 deg, 4 cm/s more).
-// DISABLED: it fails on main as of 2026-12-17 (docs/analysis.md): the main rotor's hub moment grows WITH the body's
-// roll and pitch rates (+514 N m roll, +516 N m pitch for 0.01 rad/s at the frozen hover trim, measured; a rotor
-// damps them), so the rates e-fold in about 70 ms from the trim's residual. The rotor's hub moments miss the
-// elastic blade inertia (the lead's fix in src/rotor); enable this test with it (--gtest_also_run_disabled_tests).
-TEST(AircraftTrim, DISABLED_FreeFlightOneSecondFromTheHoverTrim) {
+// It failed (disabled) until the rotor's hub loads took the blades' elastic inertia and the loads were projected
+// in C_i (2026-12-17): the hub moment then grew WITH the body's roll and pitch rates (+514 N m for 0.01 rad/s) and
+// the rates e-folded in about 70 ms; since the fix it holds (0.003 deg/s over 1 s).
+TEST(AircraftTrim, FreeFlightOneSecondFromTheHoverTrim) {
   const aircraft::AircraftModel m(trim_options());
   aircraft::AircraftState st = aircraft::make_aircraft_state(m, {});
   aircraft::AircraftWorkspace ws(m);
