@@ -5,6 +5,7 @@
 // `inflow:` section, wake distortion on: the reference; 0: the first benchmark's), forward flight at 30 m/s with cyclic; the fourth argument puts
 // the fuselage operator in the step (1: config/bo105.yaml's body). Budget: 25 us per frame (issue 14); the Time column is us per frame. The state is restored to a
 // saved one every 200 frames (a plain assignment, no allocation) so the run stays on the same trajectory.
+#include "bo105_rotor.hpp"
 #include "rotorsim/config/aircraft_config.hpp"
 #include "rotorsim/config/blade_config.hpp"
 #include "rotorsim/config/fuselage_flow_build.hpp"
@@ -61,12 +62,7 @@ std::shared_ptr<const panel::RotorPlaneOperator> bo105_fuselage() {
 
 RotorOptions bench_options(int states, int torsion_modes, int distortion, int fuselage = 0) {
   RotorOptions o;
-  o.blade_description =
-      config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
-  o.radius_m = o.blade_description->radius_m;
-  o.root_offset_m = o.blade_description->root_offset_m;
-  o.root_cutout_m = 0.2 * o.radius_m;
-  o.omega_rad_s = o.blade_description->omega_rad_s;
+  test::use_bo105_blade(o);
   o.n_blades = 4;
   o.n_elements = 20;
   o.modes_per_dof = {6, 6, torsion_modes};

@@ -6,6 +6,7 @@
 // (the relative air velocity in b, the section's acceleration and pitch rates, R_b_from_A, the positions
 // in A_i and O), with a non-zero fuselage-induced velocity, body rates and accelerations, cyclic pitch,
 // elastic deflections and rates, both rotation directions and an odd element count.
+#include "bo105_rotor.hpp"
 #include "rotorsim/aero/airfoil_library.hpp"
 #include "rotorsim/config/blade_config.hpp"
 #include "rotorsim/math/units.hpp"
@@ -25,12 +26,7 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
 
 RotorOptions options(Rotation rotation, int n_elements) {
   RotorOptions o;
-  o.blade_description =
-      config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
-  o.radius_m = o.blade_description->radius_m;
-  o.root_offset_m = o.blade_description->root_offset_m;
-  o.root_cutout_m = 0.2 * o.radius_m;
-  o.omega_rad_s = o.blade_description->omega_rad_s;
+  test::use_bo105_blade(o);
   o.n_elements = n_elements;
   o.modes_per_dof = {6, 6, 6};
   o.airfoil = aero::flat_plate_airfoil(aero::IndicialForm::Compressible);

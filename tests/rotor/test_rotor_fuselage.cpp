@@ -3,6 +3,7 @@
 // isolated rotor by exactly the panel operator's output at that element's position"; the ROBIN pattern of
 // upwash ahead of the pylon and downwash behind it), the operator-grid check at set-up, and the multi-blade
 // flap rates that drive the wake distortion (eqs 17-18).
+#include "bo105_rotor.hpp"
 #include "alloc_counter.hpp"
 
 #include "rotorsim/aero/airfoil_library.hpp"
@@ -226,12 +227,7 @@ TEST(RotorFuselageCoupling, AnOperatorBuiltForAnotherRotorIsRefused) {
 // so over the transient it has the opposite sign of the change of beta1c.
 TEST(RotorFlapRates, MultibladeFlapRatesMatchTheDifferenceOfTheCoordinatesAndDriveTheWakeCurvature) {
   RotorOptions o = stiff_rotor(4.91, 44.4, 0.27);
-  o.blade_description =
-      config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
-  o.radius_m = o.blade_description->radius_m;
-  o.root_offset_m = o.blade_description->root_offset_m;
-  o.root_cutout_m = 0.2 * o.radius_m;
-  o.omega_rad_s = o.blade_description->omega_rad_s;
+  test::use_bo105_blade(o);
   o.modes_per_dof = {4, 0, 0};
   o.inflow = InflowChoice::PetersHe;
   o.peters_he.max_harmonic = 2;

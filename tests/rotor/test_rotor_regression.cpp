@@ -28,6 +28,7 @@
 // ROTORSIM_ROTOR_REGRESSION_DUMP=file writes the run's numbers in the same format (to diff two builds).
 // Regenerate (only after an intended change of the model, committed with the reason), from a Release build:
 //   ROTORSIM_REGENERATE_ROTOR_REGRESSION=1 build/release/tests/rotor/rotor_regression_tests --gtest_filter='RotorRegression.*'
+#include "bo105_rotor.hpp"
 #include "rotorsim/config/blade_config.hpp"
 #include "rotorsim/config/lb_parameters_file.hpp"
 #include "rotorsim/inflow/state_set.hpp"
@@ -56,12 +57,7 @@ std::string pin_path() { return std::string(ROTORSIM_SOURCE_DIR) + "/tests/data/
 
 RotorOptions pin_options() {
   RotorOptions o;
-  o.blade_description =
-      config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
-  o.radius_m = o.blade_description->radius_m;
-  o.root_offset_m = o.blade_description->root_offset_m;
-  o.root_cutout_m = 0.2 * o.radius_m;
-  o.omega_rad_s = o.blade_description->omega_rad_s;
+  test::use_bo105_blade(o);
   o.n_blades = 4;
   o.n_elements = 20;
   o.modes_per_dof = {6, 6, 6};

@@ -1,6 +1,7 @@
 // The assembled rotor step (rotor_model.hpp) against independent truth: the blade-element closed form of
 // hover thrust (stiff blades, prescribed uniform inflow), momentum theory with Peters-He in the loop, the
 // mirror image of the rotor, and the step's contract (no allocation, bit-identical reruns, state copies).
+#include "bo105_rotor.hpp"
 #include "alloc_counter.hpp"
 #include "blade_element_reference.hpp"
 
@@ -296,11 +297,7 @@ TEST(RotorStepMirror, ClockwiseRotorInTheMirroredFlightGivesMirroredHubLoads) {
 // (rotor_model.hpp, stage 6).
 TEST(RotorStepElastic, Bo105BladesInHoverStayBoundedForTwoSeconds) {
   RotorOptions o = peters_he_options();
-  o.blade_description = config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
-  o.radius_m = o.blade_description->radius_m;
-  o.root_offset_m = o.blade_description->root_offset_m;
-  o.root_cutout_m = 0.2 * o.radius_m;
-  o.omega_rad_s = o.blade_description->omega_rad_s;
+  test::use_bo105_blade(o);
   o.modes_per_dof = {6, 6, 6};
   o.airfoil = aero::flat_plate_airfoil(aero::IndicialForm::Compressible);
   const RotorModel m(o);
@@ -345,11 +342,7 @@ TEST(RotorStepElastic, Bo105BladesInHoverStayBoundedForTwoSeconds) {
 // the higher flap modes' quasi-static share and the exact kinematics' second-order terms).
 TEST(RotorStepElastic, FirstHarmonicFlapResponseToCyclicMatchesTheCentreSpringEquivalentRotor) {
   RotorOptions o = stiff_hover_options(0.0, 0.0);
-  o.blade_description = config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
-  o.radius_m = o.blade_description->radius_m;
-  o.root_offset_m = o.blade_description->root_offset_m;
-  o.root_cutout_m = 0.2 * o.radius_m;
-  o.omega_rad_s = o.blade_description->omega_rad_s;
+  test::use_bo105_blade(o);
   o.modes_per_dof = {6, 0, 0};
   o.damping_ratio = {0.0, 0.0, 0.0};
   const RotorModel m(o);

@@ -14,17 +14,23 @@
 
 namespace rotorsim::test {
 
-// Peters-He with the highest harmonic M and radial power P (inflow/state_set.hpp: (4, 8) is the paper's 33-state
-// reference, (2, 3) has 6 states, (1, 2) 3), or M < 0 for the prescribed uniform inflow (ratio 0). modes: per DOF
-// (flap, lag, torsion).
-inline rotor::RotorOptions bo105_rotor_options(int max_harmonic, int max_power, std::array<int, 3> modes = {6, 6, 6}) {
-  rotor::RotorOptions o;
+// The Bo105-like elastic blade of config/blades/bo105.yaml on a rotor: its description (solved at set-up), radius,
+// root offset and rotor speed, the aerodynamic blade from 0.2 R.
+inline void use_bo105_blade(rotor::RotorOptions& o) {
   o.blade_description =
       config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
   o.radius_m = o.blade_description->radius_m;
   o.root_offset_m = o.blade_description->root_offset_m;
   o.root_cutout_m = 0.2 * o.radius_m;
   o.omega_rad_s = o.blade_description->omega_rad_s;
+}
+
+// Peters-He with the highest harmonic M and radial power P (inflow/state_set.hpp: (4, 8) is the paper's 33-state
+// reference, (2, 3) has 6 states, (1, 2) 3), or M < 0 for the prescribed uniform inflow (ratio 0). modes: per DOF
+// (flap, lag, torsion).
+inline rotor::RotorOptions bo105_rotor_options(int max_harmonic, int max_power, std::array<int, 3> modes = {6, 6, 6}) {
+  rotor::RotorOptions o;
+  use_bo105_blade(o);
   o.n_blades = 4;
   o.n_elements = 20;
   o.chord_m = 0.27;
