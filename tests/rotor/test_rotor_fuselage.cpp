@@ -119,7 +119,7 @@ TEST(RotorFuselageCoupling, ElementFlowDiffersByExactlyThePanelOperatorOutput) {
       onset.wake_skew_rad = std::atan2(in_plane / WR, -normal / WR + o.prescribed_inflow_ratio);
       coupled.options().fuselage->prepare(onset);
 
-      double worst_lookup = 0.0, worst_norm = 0.0, scale = 0.0;
+      double worst_lookup = 0.0, worst_norm = 0.0, worst_signed = 0.0, scale = 0.0;
       for (int i = 0; i < o.n_blades; ++i) {
         const double psi = std::fmod(s_before.psi_rad + 2.0 * kPi * i / o.n_blades, 2.0 * kPi);
         for (int j = 0; j < o.n_elements; ++j) {
@@ -132,16 +132,23 @@ TEST(RotorFuselageCoupling, ElementFlowDiffersByExactlyThePanelOperatorOutput) {
                                    w_cpl.u_air_b.z[p] - w_iso.u_air_b.z[p]);
           worst_lookup = std::max(worst_lookup, (stored - expected).norm());
           worst_norm = std::max(worst_norm, std::abs(du.norm() - expected.norm()));
+          // Signed: du is the operator's velocity turned from body axes into the section frame b (the step's own
+          // frames of this element: R_b_from_C of its kinematics, R_C_from_O of the blade, the hub's R_O_from_body).
+          const Eigen::Vector3d turned = w_cpl.R_b_from_A[p] * (w_cpl.frames[static_cast<std::size_t>(i)].R_C_from_O *
+                                                                (coupled.hub.R_O_from_body * expected));
+          worst_signed = std::max(worst_signed, (du - turned).norm());
           scale = std::max(scale, expected.norm());
         }
       }
       std::printf("fuselage identity (%s, %s grid): largest |stored - operator lookup| %.2e m/s, largest "
-                  "| |du_element| - |v_operator| | %.2e m/s, largest |v_operator| %.3f m/s (tol 1e-12 relative)\n",
+                  "| |du_element| - |v_operator| | %.2e m/s, |du - R_b_from_body v_operator| %.2e m/s, largest |v_operator| %.3f "
+                  "m/s (tol 1e-12 relative)\n",
                   rotation == Rotation::ClockwiseFromAbove ? "clockwise" : "anticlockwise",
-                  on_element_centres ? "element-centre" : "coarse", worst_lookup, worst_norm, scale);
+                  on_element_centres ? "element-centre" : "coarse", worst_lookup, worst_norm, worst_signed, scale);
       EXPECT_GT(scale, 0.05);  // the body is close enough to matter
       EXPECT_LT(worst_lookup, 1e-12 * scale);
       EXPECT_LT(worst_norm, 1e-12 * scale);
+      EXPECT_LT(worst_signed, 1e-12 * scale);
       // Without the fuselage the stored velocity stays zero.
       EXPECT_EQ(w_iso.fuselage_induced_body_m_s.z[5], 0.0);
     }
