@@ -1,5 +1,6 @@
 // `rotorsim inflow`: steady Peters–He inflow over the disc for a prescribed loading, or the transient
 // after a thrust step (--step); CSV out, optional plot via tools/plot_inflow.py (paper eqs 13–19).
+#include "csv_pairs.hpp"
 #include "command_registry.hpp"
 #include "python_tools.hpp"
 
@@ -40,35 +41,17 @@ struct InflowOptions {
 
 // Radial loading shape f(r/R) from a CSV file "r_over_R,shape" (header line, then rows covering 0..1).
 math::Table1D read_shape_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": expected a readable CSV file with columns r_over_R,shape, got no such file");
-  std::string line;
+  const CsvPairs file = read_csv_pairs(path, "r_over_R,shape");
   std::vector<double> r, f;
-  int line_no = 0;
-  bool header = false;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) {
-      if (line != "r_over_R,shape")
-        throw InputError(fmt::format("{}:{}: expected the header 'r_over_R,shape', got '{}'", path, line_no, line));
-      header = true;
-      continue;
-    }
-    std::istringstream ss(line);
-    double a = 0, b = 0;
-    char comma = 0;
-    if (!(ss >> a >> comma >> b) || comma != ',' || !std::isfinite(a) || !std::isfinite(b))
-      throw InputError(fmt::format("{}:{}: expected two finite numbers 'r_over_R,shape', got '{}'", path, line_no, line));
-    if (!r.empty() && !(a > r.back()))
-      throw InputError(fmt::format("{}:{}: expected r_over_R increasing, got {} after {}", path, line_no, a, r.back()));
-    r.push_back(a);
-    f.push_back(b);
+  for (const CsvPair& row : file.rows) {
+    if (!r.empty() && !(row.a > r.back()))
+      throw InputError(fmt::format("{}:{}: expected r_over_R increasing, got {} after {}", path, row.line, row.a, r.back()));
+    r.push_back(row.a);
+    f.push_back(row.b);
   }
   if (r.size() < 2 || r.front() > 0.0 || r.back() < 1.0)
     throw InputError(fmt::format("{}:{}: expected at least 2 rows with r_over_R covering 0 to 1, got {} rows{}", path,
-                                 line_no, r.size(), r.empty() ? "" : fmt::format(" over [{}, {}]", r.front(), r.back())));
+                                 file.last_line, r.size(), r.empty() ? "" : fmt::format(" over [{}, {}]", r.front(), r.back())));
   return math::Table1D(r, f, math::OutOfRange::Clamp);
 }
 

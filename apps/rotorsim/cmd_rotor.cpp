@@ -5,6 +5,7 @@
 // Conventions (BRIEF_S3): psi from x_O (aft, downstream) in the direction of rotation; theta(psi) = theta0 +
 // theta1c cos psi + theta1s sin psi at the root; inflow ratios positive down through the disc, over Omega R;
 // shaft angle alpha_s positive nose-up, the tunnel's wind in body (= shaft) axes V (-cos alpha_s, 0, -sin alpha_s).
+#include "csv_pairs.hpp"
 #include "command_registry.hpp"
 #include "python_tools.hpp"
 
@@ -108,35 +109,15 @@ struct DiscPoint {
 };
 
 std::vector<DiscPoint> read_points(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": expected a readable CSV file with columns r_over_R,psi_deg, got no such file");
+  const CsvPairs file = read_csv_pairs(path, "r_over_R,psi_deg");
   std::vector<DiscPoint> pts;
-  std::string line;
-  int line_no = 0;
-  bool header = false;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) {
-      if (line != "r_over_R,psi_deg")
-        throw InputError(fmt::format("{}:{}: expected the header 'r_over_R,psi_deg', got '{}'", path, line_no, line));
-      header = true;
-      continue;
-    }
-    const auto comma = line.find(',');
-    char* e1 = nullptr;
-    char* e2 = nullptr;
-    const std::string a = line.substr(0, comma), b = comma == std::string::npos ? "" : line.substr(comma + 1);
-    const double r = std::strtod(a.c_str(), &e1), p = std::strtod(b.c_str(), &e2);
-    if (comma == std::string::npos || a.empty() || b.empty() || *e1 != '\0' || *e2 != '\0' || !std::isfinite(r) ||
-        !std::isfinite(p))
-      throw InputError(fmt::format("{}:{}: expected two finite numbers 'r_over_R,psi_deg', got '{}'", path, line_no, line));
-    if (!(r >= 0.0 && r <= 1.2))
-      throw InputError(fmt::format("{}:{}: r_over_R: expected a number in [0, 1.2], got {:g}", path, line_no, r));
-    pts.push_back({r, p});
+  for (const CsvPair& row : file.rows) {
+    if (!(row.a >= 0.0 && row.a <= 1.2))
+      throw InputError(fmt::format("{}:{}: r_over_R: expected a number in [0, 1.2], got {:g}", path, row.line, row.a));
+    pts.push_back({row.a, row.b});
   }
-  if (pts.empty()) throw InputError(fmt::format("{}:{}: expected at least one point row after the header, got none", path, line_no));
+  if (pts.empty())
+    throw InputError(fmt::format("{}:{}: expected at least one point row after the header, got none", path, file.last_line));
   return pts;
 }
 
