@@ -10,6 +10,7 @@
 #include "rotorsim/config/blade_config.hpp"
 #include "rotorsim/config/fuselage_flow_build.hpp"
 #include "rotorsim/config/lb_parameters_file.hpp"
+#include "rotorsim/config/rotor_config.hpp"
 #include "rotorsim/math/units.hpp"
 #include "rotorsim/rotor/rotor_model.hpp"
 
@@ -36,17 +37,11 @@ void set_inflow(RotorOptions& o, int states, int distortion) {
   o.peters_he.max_harmonic = states == 62 ? 8 : 4;
   o.peters_he.max_power = states == 62 ? 10 : 8;
   if (distortion == 0) return;
-  const config::InflowConfig c = config::load_aircraft_config(std::string(ROTORSIM_SOURCE_DIR) + "/config/bo105.yaml").inflow;
-  inflow::WakeDistortionParams& d = o.peters_he.distortion;
-  d.enabled = c.wake_distortion;
-  if (c.curvature_gain_constant) d.curvature_gain_constant = *c.curvature_gain_constant;
-  else d.curvature_gain_schedule.emplace(c.curvature_gain_airspeed_m_s, c.curvature_gain_values);
-  d.tau_x_coefficient = c.tau_x_coefficient;
-  d.tau_s_coefficient = c.tau_s_coefficient;
-  d.tau_r_coefficient = c.tau_r_coefficient;
-  d.curvature_denominator_min = c.curvature_denominator_min;
+  const inflow::PetersHeOptions c =
+      config::peters_he_options(config::load_aircraft_config(std::string(ROTORSIM_SOURCE_DIR) + "/config/bo105.yaml").inflow);
+  o.peters_he.distortion = c.distortion;
   o.peters_he.skew_refresh_tolerance = c.skew_refresh_tolerance;
-  o.peters_he.min_mass_flow = c.mass_flow_floor;
+  o.peters_he.min_mass_flow = c.min_mass_flow;
 }
 
 // fuselage = 1: the Bo105 stand-in body of config/bo105.yaml (its mesh and rotor-plane grid, direct method) under

@@ -5,6 +5,7 @@
 #include "python_tools.hpp"
 
 #include "rotorsim/config/aircraft_config.hpp"
+#include "rotorsim/config/rotor_config.hpp"
 #include "rotorsim/config/inflow_config.hpp"
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/inflow/peters_he.hpp"
@@ -65,16 +66,7 @@ void run_inflow(const InflowOptions& o) {
     m = a.inflow.max_harmonic;
     p = a.inflow.max_power;
     radius_m = a.main_rotor.radius_m;
-    const config::InflowConfig& c = a.inflow;
-    po.distortion.enabled = c.wake_distortion;
-    if (c.curvature_gain_constant) po.distortion.curvature_gain_constant = *c.curvature_gain_constant;
-    else po.distortion.curvature_gain_schedule.emplace(c.curvature_gain_airspeed_m_s, c.curvature_gain_values);
-    po.distortion.tau_x_coefficient = c.tau_x_coefficient;
-    po.distortion.tau_s_coefficient = c.tau_s_coefficient;
-    po.distortion.tau_r_coefficient = c.tau_r_coefficient;
-    po.distortion.curvature_denominator_min = c.curvature_denominator_min;
-    po.skew_refresh_tolerance = c.skew_refresh_tolerance;
-    po.min_mass_flow = c.mass_flow_floor;
+    po = config::peters_he_options(a.inflow);  // the stations and truncation are set below
   }
   if (o.states != 0) {
     const inflow::StatePreset s = inflow::preset_for_state_count(o.states);
