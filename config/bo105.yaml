@@ -165,4 +165,4 @@ fuselage_mesh:                     # source-panel fuselage model (src/panel, pap
 aero:                              # blade section aerodynamics (src/aero, Leishman-Beddoes; paper section 2.4.3)
   blade_airfoil_file: airfoils/naca23012_lb.yaml  # NACA 23012 = the Bo105 blade section [C]; table and L-B set are ESTIMATES (tools/make_airfoil_table.py)
   lb_mode: full                    # full | attached_only | quasi_steady
-  shed_wake_lag: true              # rotorsim choice: keep the L-B shed-wake lags; set false if the dynamic inflow carries the shed wake
+  shed_wake_lag: false             # rotorsim choice: Peters-He carries the shed wake, so the L-B shed-wake lags stay off (counted once; docs/rotor.md "Decisions")

@@ -63,7 +63,7 @@ blade:                             # [E] the Bo105 estimate scaled to the model 
 aero:
   blade_airfoil_file: airfoils/naca0012_lb.yaml   # [R] NACA 0012; table and L-B set as documented in that file
   lb_mode: full                    # full | attached_only | quasi_steady
-  shed_wake_lag: true              # as config/bo105.yaml (docs/rotor.md: the shed-wake decision is open)
+  shed_wake_lag: false             # as config/bo105.yaml: Peters-He carries the shed wake (docs/rotor.md "Decisions")
 
 inflow:                            # Peters-He + wake distortion; as config/bo105.yaml (paper: 62 states)
   states: 62

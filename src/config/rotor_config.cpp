@@ -227,11 +227,17 @@ void check_mesh_clear_of_disc(const panel::SurfaceMesh& mesh, const rotor::Rotor
   }
 }
 
-RotorFuselageFlow build_wind_tunnel_fuselage(const RotorConfig& c, const rotor::RotorOptions& o,
-                                             const std::string& method, const std::vector<double>& extra_radii_m) {
-  panel::SurfaceMesh mesh = wind_tunnel_mesh(c);
-  const FuselageMeshConfig& fm = *c.fuselage_mesh;
-  check_mesh_clear_of_disc(mesh, o, fmt::format("{}: fuselage_mesh: '{}'", c.fuselage_mesh_location, fm.mesh_path));
+RotorFuselageFlow build_rotor_fuselage(panel::SurfaceMesh mesh, const FuselageMeshConfig& fm,
+                                       const rotor::RotorOptions& o, const std::string& method,
+                                       const std::string& where, const std::vector<double>& extra_radii_m) {
+  // The method first: a bad switch is refused before any set-up work.
+  panel::SourceMethod sm;
+  try {
+    sm = panel::parse_source_method(method.empty() ? fm.method : method);
+  } catch (const std::invalid_argument&) {
+    throw InputError(fmt::format("fuselage method: expected direct or neumann, got '{}'", method));
+  }
+  check_mesh_clear_of_disc(mesh, o, where);
   RotorFuselageFlow out;
   panel::MeshCheckOptions opt;
   opt.warp_split_threshold = fm.warp_split_threshold;
@@ -245,12 +251,6 @@ RotorFuselageFlow build_wind_tunnel_fuselage(const RotorConfig& c, const rotor::
   g.hub_position_m = o.hub.hub_position_body_m;
   g.shaft_tilt_forward_rad = o.hub.shaft_tilt_forward_rad;
   g.counterclockwise_from_above = o.hub.rotation == rotor::Rotation::CounterClockwiseFromAbove;
-  panel::SourceMethod sm;
-  try {
-    sm = panel::parse_source_method(method.empty() ? fm.method : method);
-  } catch (const std::invalid_argument&) {
-    throw InputError(fmt::format("fuselage method: expected direct or neumann, got '{}'", method));
-  }
   const panel::SourceBody body(std::move(panels), sm);
   out.op = std::make_shared<const panel::RotorPlaneOperator>(body, g);
   if (!extra_radii_m.empty()) {
@@ -258,6 +258,15 @@ RotorFuselageFlow build_wind_tunnel_fuselage(const RotorConfig& c, const rotor::
     out.points_op = std::make_shared<const panel::RotorPlaneOperator>(body, g);
   }
   return out;
+}
+
+RotorFuselageFlow build_wind_tunnel_fuselage(const RotorConfig& c, const rotor::RotorOptions& o,
+                                             const std::string& method, const std::vector<double>& extra_radii_m) {
+  panel::SurfaceMesh mesh = wind_tunnel_mesh(c);
+  const FuselageMeshConfig& fm = *c.fuselage_mesh;
+  return build_rotor_fuselage(std::move(mesh), fm, o, method,
+                              fmt::format("{}: fuselage_mesh: '{}'", c.fuselage_mesh_location, fm.mesh_path),
+                              extra_radii_m);
 }
 
 }  // namespace rotorsim::config

@@ -2,3 +2,5 @@
 rotorsim_gtest(config_tests LABEL unit SOURCES test_config_node.cpp)
 # The rotor-only configuration and its mapping onto RotorOptions, the disc check, the tunnel fuselage.
 rotorsim_gtest(config_rotor_tests LABEL unit SOURCES test_rotor_config.cpp)
+# The aircraft configuration mapped onto AircraftOptions (the one place config meets the aircraft physics).
+rotorsim_gtest(config_aircraft_options_tests LABEL unit SOURCES test_aircraft_options.cpp)

@@ -97,6 +97,14 @@ struct RotorFuselageFlow {
   std::size_t n_panels = 0;
 };
 
+// The fuselage-flow operator of a body mesh already in the options' body axes (the rotor's hub position, shaft
+// tilt and rotation on the grid; the element centres as radial stations; the section's azimuth and skew counts;
+// method "direct" | "neumann", empty = the section's). The mesh is checked against the disc first (`where` names
+// it in the message). Shared by the wind tunnel (below) and the aircraft (aircraft_options.hpp).
+RotorFuselageFlow build_rotor_fuselage(panel::SurfaceMesh mesh_body, const FuselageMeshConfig& mesh_config,
+                                       const rotor::RotorOptions& options, const std::string& method,
+                                       const std::string& where, const std::vector<double>& extra_radii_m = {});
+
 // The fuselage-flow operator for `options` (from wind_tunnel_rotor_options): the tunnel mesh checked
 // against the disc, panels, source body (method "direct" | "neumann"; empty = the file's), rotor-plane
 // operator on the rotor's own grid: hub position, shaft (body z), rotation direction, the element centres
