@@ -833,6 +833,11 @@ LbState LbBatch::state(std::size_t i) const noexcept {
   return std::bit_cast<LbState>(v);
 }
 
+void LbBatch::shift_alpha_history(const double* delta_rad) noexcept {
+  double* row = state_.data() + static_cast<std::size_t>(kAlpha) * n_pad_;
+  for (std::size_t i = 0; i < n_; ++i) row[i] += delta_rad[i];
+}
+
 void LbBatch::step(const LbBatchInput& in, double dt_s, const LbBatchOutput& out) noexcept {
   if (model_->options_.mode == LbMode::QuasiSteady) {  // the static table: the scalar step is already short
     for (std::size_t i = 0; i < n_; ++i) {

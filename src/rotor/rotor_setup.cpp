@@ -259,7 +259,8 @@ RotorModel::RotorModel(const RotorOptions& options)
 RotorState make_rotor_state(const RotorModel& model) {
   RotorState s{0.0, make_modal_state(model.modal),
                Eigen::MatrixXd::Zero(model.modal.n_modes(), model.n_blades()), false,
-               aero::LbBatch(model.lb_model, model.size()), inflow::PetersHeState{}};
+               aero::LbBatch(model.lb_model, model.size()), inflow::PetersHeState{},
+               Eigen::MatrixXd::Zero(model.n_elements(), model.n_blades()), false};
   if (model.peters_he) s.peters_he = inflow::make_state(*model.peters_he);
   return s;
 }
@@ -286,6 +287,7 @@ RotorWorkspace::RotorWorkspace(const RotorModel& model)
       q_ddot(Eigen::MatrixXd::Zero(model.modal.n_modes(), model.n_blades())),
       lift_N_m(Eigen::MatrixXd::Zero(model.n_elements(), model.n_blades())),
       lambda_elements(Eigen::MatrixXd::Zero(model.n_elements(), model.n_blades())),
+      alpha_wake_shift_rad(model.size(), 0.0),
       azimuth_rad(Eigen::VectorXd::Zero(model.n_blades())),
       root_A(static_cast<std::size_t>(model.n_blades())),
       flap_rad(static_cast<std::size_t>(model.n_blades())),

@@ -4,7 +4,9 @@
 
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/units.hpp"
+#include "rotorsim/aero/table_grid.hpp"
 #include "rotorsim/rotor/elastic_rates.hpp"
+#include "rotorsim/rotor/flow_angle.hpp"
 
 #include <Eigen/Geometry>
 
@@ -69,6 +71,13 @@ struct Lanes<v2d> {
   static constexpr int n = 2;
 };
 #endif
+
+// The angle L-B keeps in its history (aero/leishman_beddoes.cpp, condition_alpha): wrapped to [-pi, pi), reversed
+// flow folded onto the forward half (a shift in the history is a difference of these).
+inline double lb_angle(double alpha_rad) {
+  const double w = aero::wrap_pi(alpha_rad);
+  return w > 0.5 * math::kPi ? math::kPi - w : (w < -0.5 * math::kPi ? -math::kPi - w : w);
+}
 
 template <class T>
 inline void local_flow_lanes(const LocalFlowBlade& b, const BladeKinematicsArrays& ka, const double* lambda_blade, int j,
@@ -201,6 +210,7 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
     ws.azimuth_rad(i) = ws.psi_blade_rad[i];
   }
   if (m.peters_he) inflow::inflow_at_elements(*m.peters_he, st.peters_he, ws.azimuth_rad, ws.lambda_elements, *ws.peters_he);
+  const bool shift_wake_rate = m.peters_he && o.impulsive_excludes_wake_rate && st.has_lambda_previous;
 
   for (int i = 0; i < nb; ++i) {
     const double cos_psi = std::cos(ws.psi_blade_rad[i]), sin_psi = std::sin(ws.psi_blade_rad[i]);
@@ -251,6 +261,20 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
     for (; j + 2 <= ne; j += 2) local_flow_lanes<v2d>(b, ka, lambda, j, static_cast<std::size_t>(i * ne), ws);
 #endif
     for (; j < ne; ++j) local_flow_lanes<double>(b, ka, lambda, j, static_cast<std::size_t>(i * ne), ws);
+    if (shift_wake_rate)  // the angle change this frame's inflow change makes (rotor_model.hpp)
+      for (int e = 0; e < ne; ++e) {
+        const std::size_t p = static_cast<std::size_t>(i * ne + e);
+        const Eigen::Vector3d d = ws.R_b_from_A[p] * lambda_dir_C;  // a unit inflow ratio's air velocity in b
+        const double dl = lambda[e] - st.lambda_previous(e, i);
+        const double uy = ws.u_air_b.y[p], uz = ws.u_air_b.z[p];
+        ws.alpha_wake_shift_rad[p] =
+            lb_angle(flow_atan2(uz, -uy + 0.0)) - lb_angle(flow_atan2(uz - dl * d.z(), -(uy - dl * d.y()) + 0.0));
+      }
+  }
+  if (shift_wake_rate) st.lb.shift_alpha_history(ws.alpha_wake_shift_rad.data());
+  if (m.peters_he) {
+    st.lambda_previous = ws.lambda_elements;
+    st.has_lambda_previous = true;
   }
 
   // 5. Section loads: one LbBatch step for all elements, D'Alembert (eqs 77-78), loads to A_i,

@@ -4,7 +4,7 @@ rotorsim_gtest(aero_unit_tests LABEL unit SOURCES test_airfoil_table.cpp test_lb
 # The batched (structure-of-arrays, SIMD) step against lb_step, element by element.
 rotorsim_gtest(aero_batch_tests LABEL unit SOURCES test_lb_batch.cpp TIMEOUT 120)
 # The copy contract of LbBatch (a value: copies and moves outlive the original).
-rotorsim_gtest(aero_batch_copy_tests LABEL unit SOURCES test_lb_batch_copy.cpp TIMEOUT 60)
+rotorsim_gtest(aero_batch_copy_tests LABEL unit SOURCES test_lb_batch_copy.cpp test_lb_alpha_history.cpp TIMEOUT 60)
 rotorsim_gtest(aero_validation_tests LABEL validation SOURCES test_lb_indicial.cpp test_lb_theodorsen.cpp
                test_lb_steady.cpp test_lb_dynamic_stall.cpp test_lb_submodels.cpp
                test_lb_pitch_rate.cpp test_lb_theodorsen_total.cpp test_lb_regression.cpp TIMEOUT 300)

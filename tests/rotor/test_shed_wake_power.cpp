@@ -4,8 +4,14 @@
 //     L-B's shed-wake lags off (Peters-He alone carries the shed wake: the rotor's default) against on (both), with
 //     the delay predicted from the L-B indicial (Wagner-type) function at the 0.75 R section;
 //  2. power split and figure of merit in hover: induced power sum lambda Omega R dT plus profile power sum D U
-//     against the shaft power, the figure of merit against the momentum ideal C_T^1.5 / sqrt 2.
+//     against the shaft power, the figure of merit against the momentum ideal C_T^1.5 / sqrt 2;
+//  3. the wake's induced-flow change kept out of L-B's impulsive loads (RotorOptions::impulsive_excludes_wake_rate,
+//     docs/rotor.md "Decisions"): the Bo105's elastic rotor with the 62- and 96-state wakes stays bounded and
+//     settles in hover, against the alternative (the change in the impulsive terms), reported.
 #include "rotor_test_support.hpp"
+
+#include "rotorsim/config/rotor_config.hpp"
+#include "rotorsim/core/errors.hpp"
 
 #include "rotorsim/config/lb_parameters_file.hpp"
 #include "rotorsim/math/units.hpp"
@@ -14,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -205,6 +212,66 @@ TEST(RotorValidationPower, HoverInducedPlusProfilePowerIsTheShaftPowerAndTheFigu
     } else {
       EXPECT_NEAR(kappa, o.prescribed_inflow_ratio / std::sqrt(ct / 2.0), 1e-9);
     }
+  }
+}
+
+
+// Hover from rest at 8 deg collective, the rotor of config/bo105.yaml (its elastic blade, NACA 23012, precone, 6
+// modes per DOF, full L-B, shed-wake lags off) at the state preset: the mean thrust of each revolution of `seconds`
+// and the frame of a DivergenceError (-1: none).
+struct HoverRun {
+  long diverged_at_frame = -1;
+  std::vector<double> revolution_thrust_N;
+};
+HoverRun hover_from_rest(int states, bool excludes_wake_rate, double seconds) {
+  RotorOptions o = config::wind_tunnel_rotor_options(
+      config::load_rotor_config(std::string(ROTORSIM_SOURCE_DIR) + "/config/bo105.yaml"), states);
+  o.impulsive_excludes_wake_rate = excludes_wake_rate;
+  const RotorModel model(o);
+  RotorState st = make_rotor_state(model);
+  RotorWorkspace ws(model);
+  RotorInputs in;
+  in.theta0_rad = deg_to_rad(8.0);
+  const long frames = std::lround(seconds / o.dt_s);
+  const long per_rev = std::lround(2.0 * kPi / (o.omega_rad_s * o.dt_s));  // 71 frames of 2 ms
+  HoverRun run;
+  double sum = 0.0;
+  for (long n = 0; n < frames; ++n) {
+    try {
+      sum += rotor_step(model, in, o.dt_s, st, ws).performance.thrust_N;
+    } catch (const DivergenceError&) {
+      run.diverged_at_frame = n;
+      return run;
+    }
+    if ((n + 1) % per_rev == 0) {
+      run.revolution_thrust_N.push_back(sum / static_cast<double>(per_rev));
+      sum = 0.0;
+    }
+  }
+  return run;
+}
+
+TEST(RotorValidationImpulsiveLoads, HighOrderWakesStayBoundedWhenTheWakesInflowChangeIsKeptOutOfTheImpulsiveLoads) {
+  // 8 s of hover: with the decision, the revolution-mean thrust settles (the last two revolutions within 0.1 %:
+  // the wake's slowest time constant at this loading is ~0.3 s, so 8 s is ~25 of them); the alternative is
+  // reported (it diverged within 4 s at 62 and 96 states when this was written: an explicit added-mass loop).
+  for (const int states : {62, 96}) {
+    const HoverRun chosen = hover_from_rest(states, true, 8.0);
+    ASSERT_EQ(chosen.diverged_at_frame, -1) << states << " states diverged at frame " << chosen.diverged_at_frame;
+    const std::size_t n = chosen.revolution_thrust_N.size();
+    ASSERT_GE(n, 3u);
+    const double last = chosen.revolution_thrust_N[n - 1], before = chosen.revolution_thrust_N[n - 2];
+    const double change = std::abs(last - before) / last;
+    std::printf("%d states, wake change out of the impulsive loads: thrust %.1f N, last revolution change %.2e "
+                "(tolerance 1e-3)\n", states, last, change);
+    EXPECT_LT(change, 1e-3);
+    const HoverRun alternative = hover_from_rest(states, false, 4.0);
+    if (alternative.diverged_at_frame >= 0)
+      std::printf("%d states, wake change in the impulsive loads (the alternative): diverged at %.3f s\n", states,
+                  alternative.diverged_at_frame * 0.002);
+    else
+      std::printf("%d states, wake change in the impulsive loads (the alternative): bounded for 4 s, thrust %.1f N\n",
+                  states, alternative.revolution_thrust_N.back());
   }
 }
 

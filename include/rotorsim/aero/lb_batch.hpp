@@ -71,6 +71,11 @@ class LbBatch {
   // lb_steady_state of element i at `in` (in.dt_s is not used).
   void set_steady(std::size_t i, const LbInput& in) noexcept;
   LbState state(std::size_t i) const noexcept;
+  // Adds delta_rad[i] to element i's stored angle of the last step (LbState::alpha_rad), n values: the next
+  // step's rate of alpha (the impulsive alpha terms and the stall logic's direction) then leaves that part of
+  // the change out. For a caller whose inflow model carries a part of the flow's unsteadiness itself (the rotor:
+  // the wake's induced-flow change, rotor_model.hpp). The circulatory loads still see the whole angle.
+  void shift_alpha_history(const double* delta_rad) noexcept;
 
   // Advances every element by dt_s (> 0), reading in.*[0..n) and writing out.*[0..n); the same as
   // lb_step(model, state_i, {alpha_i, pitch_rate_i, mach_i, speed_i, chord_i, dt_s}) for each i.

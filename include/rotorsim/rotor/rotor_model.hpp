@@ -14,6 +14,8 @@
 //  3. element kinematics (eqs 60-74);
 //  4. local flow in b = wind + inflow (Peters-He at (r, psi), or the prescribed uniform ratio) + the
 //     fuselage-induced velocity - the element's velocity;
+//     and (Peters-He) the angle change of this frame's inflow change, shifted into L-B's angle history so the
+//     impulsive loads see the blade's motion only (RotorOptions::impulsive_excludes_wake_rate);
 //  5. section loads (one LbBatch step for all elements of all blades), D'Alembert (eqs 77-78), the
 //     generalised forces (loads resolved in A_i) and the root loads (eq 80). The lag modes' in-plane
 //     centrifugal softening -Omega^2 m w_L is in their frequencies (blade/modal_analysis.hpp) and in the
@@ -120,6 +122,15 @@ struct RotorOptions {
   // Inflow.
   InflowChoice inflow = InflowChoice::PetersHe;
   inflow::PetersHeOptions peters_he{};
+  // L-B's impulsive (non-circulatory) loads driven by the blade's motion only, not by the change of the wake's
+  // induced flow (docs/rotor.md "Decisions"): in the finite-state airloads Peters-He rests on, the induced
+  // inflow enters the circulatory lift alone (Peters, Karunamoorthy & Cao 1995: L = pi rho b^2 (h'' + U a' - b a
+  // a'') + 2 pi rho U b (h' + U a + b (1/2 - a) a' - lambda_0)), the wake's own apparent mass being in the
+  // Peters-He M. Stage 5 shifts each element's L-B angle history by the angle change the inflow change of this
+  // frame makes. With the change in the impulsive terms instead (false), the 62- and 96-state wakes diverge
+  // with the Bo105's elastic blades: an explicit added-mass loop between the high radial inflow states and
+  // the impulsive lift.
+  bool impulsive_excludes_wake_rate = true;
   double prescribed_inflow_ratio = 0.0;  // positive down through the disc, over Omega R
   // Fuselage: the rotor-plane operator of the body under the rotor (null: an isolated rotor). Its grid must
   // be this rotor's (radius, hub position, shaft tilt, rotation direction; checked at set-up).
@@ -180,6 +191,8 @@ struct RotorState {
   bool has_Q_previous = false;
   aero::LbBatch lb;                // the L-B state of every element (a value by its copy contract)
   inflow::PetersHeState peters_he; // empty for the prescribed inflow
+  Eigen::MatrixXd lambda_previous; // the wake's inflow ratio at every element last frame (n_elements x n_blades)
+  bool has_lambda_previous = false;
 };
 
 // Undeflected blades at rest at psi = 0, L-B at zero state, Peters-He with no circulation.
@@ -206,6 +219,7 @@ struct RotorWorkspace {
   Eigen::MatrixXd q_ddot;             // modal accelerations at t_n (stage 6)
   Eigen::MatrixXd lift_N_m;           // n_elements x n_blades
   Eigen::MatrixXd lambda_elements;    // n_elements x n_blades
+  std::vector<double> alpha_wake_shift_rad;  // per element: the angle change of this frame's inflow change
   Eigen::VectorXd azimuth_rad;        // n_blades
   std::vector<BladeRootLoads> root_A;
   std::vector<double> flap_rad, lag_rad;  // equivalent tip angles per blade at t_n (eq 61 at R)
