@@ -328,6 +328,8 @@ AircraftTrimResult trim_aircraft(const aircraft::AircraftModel& model, const Fli
   m << "Solver: " << o.reason << " after " << r.iterations << " iterations and " << r.residual_evaluations << " marches";
   if (c.diverged > 0) m << " (" << c.diverged << " trial points diverged)";
   if (!o.kinsol_message.empty()) m << "; KINSOL: " << o.kinsol_message;
+  // Not one point could be marched, the aircraft diverged at each one tried: a divergence, not a bad request.
+  if (!o.have_last && c.diverged > 0) throw DivergenceError(m.str());
   throw InputError(m.str());
 }
 
@@ -353,6 +355,9 @@ std::vector<AircraftTrimResult> trim_aircraft_sweep(const aircraft::AircraftMode
     } catch (const InputError& e) {
       throw InputError("aircraft trim sweep: point " + std::to_string(i + 1) + " of " +
                        std::to_string(airspeeds_m_s.size()) + " (V = " + number(c.airspeed_m_s) + " m/s): " + e.what());
+    } catch (const DivergenceError& e) {
+      throw DivergenceError("aircraft trim sweep: point " + std::to_string(i + 1) + " of " +
+                            std::to_string(airspeeds_m_s.size()) + " (V = " + number(c.airspeed_m_s) + " m/s): " + e.what());
     }
     start = results.back().point;
     if (progress != nullptr) progress->trimmed(i, airspeeds_m_s.size(), results.back(), state);

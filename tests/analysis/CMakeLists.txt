@@ -4,3 +4,6 @@ rotorsim_gtest(analysis_wind_tunnel_tests LABEL unit SOURCES test_wind_tunnel.cp
 rotorsim_gtest(analysis_march_tests LABEL validation SOURCES test_rotor_march.cpp TIMEOUT 120)
 rotorsim_gtest(analysis_trim_tests LABEL validation SOURCES test_rotor_trim.cpp TIMEOUT 300)
 rotorsim_gtest(analysis_aircraft_trim_tests LABEL validation SOURCES test_aircraft_trim.cpp TIMEOUT 300)
+# Issue 15's trim validation list on config/bo105.yaml (33 states, explicit switches): the sweep to mu 0.36, the power
+# minimum, hover thrust and downloads, the fuselage-interaction findings, the CR-3144 hover trim.
+rotorsim_gtest(analysis_aircraft_trim_validation LABEL validation SOURCES test_aircraft_trim_validation.cpp TIMEOUT 300)

@@ -10,3 +10,8 @@ target_compile_definitions(rotor_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:r
 rotorsim_gtest(rotor_cli_validation LABEL validation SOURCES test_rotor_cli_validation.cpp)
 add_dependencies(rotor_cli_validation rotorsim_cli)
 target_compile_definitions(rotor_cli_validation PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
+# `rotorsim trim` on a fast model (15 states, fuselage off, modes 2,1,1): CSV and JSON, a hover trim balanced by hand,
+# the sweep's warm starts, every bad input -> exit 2, unreachable -> 2 with the residuals, divergence -> 3.
+rotorsim_gtest(trim_cli_tests LABEL unit SOURCES test_trim_cli.cpp)
+add_dependencies(trim_cli_tests rotorsim_cli)
+target_compile_definitions(trim_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")

@@ -121,7 +121,8 @@ AircraftMarchResult march_aircraft_to_periodic(const aircraft::AircraftModel& mo
 // Trims from the guess, marching from `state` (its rotor and tail-rotor states continue; left at the trimmed
 // state with the trim's body and zero last_rates, ready for aircraft_step). Throws InputError for bad input
 // (naming the field) and when the trim is not reached (the condition, the last iterate in % and deg, the
-// residuals, the periodicity error, the solver's reason); never hangs (bounded as above).
+// residuals, the periodicity error, the solver's reason); DivergenceError (the same message) when the aircraft diverged
+// at every point tried, so that no residual could be evaluated; never hangs (bounded as above).
 AircraftTrimResult trim_aircraft(const aircraft::AircraftModel& model, const FlightCondition& condition,
                                  const AircraftTrimOptions& options, const AircraftTrimPoint& guess,
                                  aircraft::AircraftState& state, aircraft::AircraftWorkspace& ws);
@@ -140,8 +141,8 @@ class TrimProgress {
 };
 
 // Trims at each airspeed in order (the other fields of `condition` kept), each from the previous solution and
-// the state it left (the first from `guess`). InputError as trim_aircraft's, naming the point (index, speed);
-// the points trimmed before it are lost with the exception, but the progress callback has seen them.
+// the state it left (the first from `guess`). InputError and DivergenceError as trim_aircraft's, naming the point
+// (index, speed); the points trimmed before it are lost with the exception, but the progress callback has seen them.
 std::vector<AircraftTrimResult> trim_aircraft_sweep(const aircraft::AircraftModel& model, const FlightCondition& condition,
                                                     const std::vector<double>& airspeeds_m_s,
                                                     const AircraftTrimOptions& options, const AircraftTrimPoint& guess,
