@@ -412,6 +412,12 @@ void run_trim(const TrimCliOptions& o, const AircraftSwitchArgs& sw) {
   if (!o.plot.empty() && mu.size() < 2)
     bad_option("--sweep-mu", "at least two points with --plot", fmt::format("'{}' (1 point)", o.sweep_mu));
   const config::AircraftSwitches switches = sw.switches();
+  if (!o.out.empty()) {
+    // Refused before the trim, not after it (opened for appending: an existing file is kept until the end).
+    std::FILE* f = std::fopen(o.out.c_str(), "a");
+    if (!f) throw InputError(fmt::format("rotorsim trim: --out: expected a writable file, got an error opening '{}'", o.out));
+    std::fclose(f);
+  }
 
   // 2. The configuration: the altitude replaces environment.altitude_m before the build (the file's range).
   config::AircraftConfig cfg = config::load_aircraft_config(o.config);

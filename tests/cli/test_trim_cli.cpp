@@ -129,6 +129,17 @@ TEST(TrimCli, HoverCsvIsAnEquilibriumByHand) {
   EXPECT_NEAR(c.num(0, "theta1c_deg"), -7.0 + 14.0 * c.num(0, "lateral_pct") / 100.0, 1e-3);
   EXPECT_NEAR(c.num(0, "theta0_tr_deg"), -8.0 + 30.0 * c.num(0, "pedal_pct") / 100.0, 1e-3);
 
+  // The same command again: the same numbers, bit for bit (all but the wall time trim_s).
+  const std::string again = tmp("hover_again.csv");
+  ASSERT_EQ(run_cli(kFast + "--speed-kt 0 --out " + again).exit_code, 0);
+  const Csv c2 = read_csv(again);
+  ASSERT_EQ(c2.rows.size(), 1u);
+  for (const auto& [col, cell] : c.rows[0])
+    if (col != "trim_s") {
+      EXPECT_EQ(c2.rows[0].at(col), cell) << col;
+    }
+  std::remove(again.c_str());
+
   // The table on stdout carries the units and the model; progress on stderr.
   for (const char* s : {"15 inflow states", "fuselage off", "theta0_deg (%)", "power_kW", "thrust_N", "mu = V / (Omega R)",
                         "71 frames per revolution", "weight 21574.6 N"})
@@ -231,6 +242,7 @@ TEST(TrimCli, BadOptionsExitTwoNamingTheOption) {
       {"--speed-kt 0 --elements 2", {"--elements", "4 to 100"}},
       {"--speed-kt 0 --modes 11,1,1", {"--modes", "0 to 10"}},
       {"--speed-kt 0 --mesh /no/such.obj", {"--mesh", "no such file"}},
+      {"--speed-kt 0 --out /no/such/dir/trim.csv", {"--out", "writable", "/no/such/dir/trim.csv"}},
   };
   for (const auto& [args, needles] : cases) {
     const auto r = run_cli(base + args);
