@@ -10,3 +10,8 @@ target_compile_definitions(rotor_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:r
 rotorsim_gtest(rotor_cli_validation LABEL validation SOURCES test_rotor_cli_validation.cpp)
 add_dependencies(rotor_cli_validation rotorsim_cli)
 target_compile_definitions(rotor_cli_validation PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
+# `rotorsim fly` on a fast model: columns and units, a schedule step read back, the trimmed start holds, a divergence
+# flushed and dumped, bad schedule rows and options -> exit 2 naming file:line / the option.
+rotorsim_gtest(fly_cli_tests LABEL unit SOURCES test_fly_cli.cpp TIMEOUT 120)
+add_dependencies(fly_cli_tests rotorsim_cli)
+target_compile_definitions(fly_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
