@@ -4,3 +4,8 @@ rotorsim_gtest(aircraft_rigid_body_tests LABEL validation SOURCES test_rigid_bod
 rotorsim_gtest(aircraft_tail_rotor_tests LABEL validation SOURCES test_tail_rotor.cpp)
 rotorsim_gtest(aircraft_empennage_tests LABEL validation SOURCES test_empennage.cpp)
 rotorsim_gtest(aircraft_step_tests LABEL validation SOURCES test_aircraft_step.cpp TIMEOUT 120)
+# The loads held over the RK4 stages against a CVODE reference that re-evaluates the airframe loads at every right
+# side and interpolates the rotor's frame loads (docs/aircraft.md "Held loads vs a CVODE reference"); CVODE for this
+# test only.
+rotorsim_gtest(aircraft_held_loads_cvode_tests LABEL validation SOURCES test_held_loads_cvode.cpp TIMEOUT 300
+               LIBS SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
