@@ -92,8 +92,7 @@ struct Airframe {
   TailRotorOutputs tail;
 };
 
-Airframe airframe_loads(const AircraftModel& m, const RigidBodyState& b, double lambda0, double tail_collective_rad,
-                        double lambda_m, double skew_rad) {
+TailRotorInputs tail_inputs(const AircraftModel& m, const RigidBodyState& b, double tail_collective_rad) {
   const rotor::RotorOptions& ro = m.rotor->options();
   const Eigen::Vector3d wind_body = Eigen::Vector3d::Zero();  // still air
   TailRotorInputs ti;
@@ -101,8 +100,15 @@ Airframe airframe_loads(const AircraftModel& m, const RigidBodyState& b, double 
   ti.main_rotor_omega_rad_s = ro.omega_rad_s;
   ti.density_kg_m3 = ro.density_kg_m3;
   ti.air_velocity_at_hub_body_m_s = wind_body - (b.uvw_m_s + b.pqr_rad_s.cross(m.tail_rotor.options.hub_position_body_m));
+  return ti;
+}
+
+Airframe airframe_loads(const AircraftModel& m, const RigidBodyState& b, double lambda0, double tail_collective_rad,
+                        double lambda_m, double skew_rad) {
+  const rotor::RotorOptions& ro = m.rotor->options();
+  const Eigen::Vector3d wind_body = Eigen::Vector3d::Zero();  // still air
   Airframe a;
-  a.tail = tail_rotor_loads(m.tail_rotor, ti, TailRotorState{lambda0});
+  a.tail = tail_rotor_loads(m.tail_rotor, tail_inputs(m, b, tail_collective_rad), TailRotorState{lambda0});
   const RotorWakeAtTail wake{&m.main_disc, lambda_m * ro.omega_rad_s * ro.radius_m, skew_rad};
   const BodyForces hs = lifting_surface_loads(m.horizontal_stabiliser, b, wind_body, wake, ro.density_kg_m3).on_body;
   const BodyForces vf = lifting_surface_loads(m.vertical_fin, b, wind_body, wake, ro.density_kg_m3).on_body;
@@ -173,10 +179,16 @@ struct ReferenceStats {
   double seconds = 0.0;
 };
 
+// Full: the reference (the top of the file). Lagged: the same with aircraft_step's one-frame lag of the accelerations
+// into the rotor. Held: aircraft_step's own approximations in the reference's machinery (all loads of t_n held over
+// the frame, the lag, the tail inflow by tail_rotor_step): it must reproduce aircraft_step to the RK4 truncation, a
+// check that the reference's plumbing (state layout, rotor inputs, wake, interpolation ends) is the step's.
+enum class Mode { Full, Lagged, Held };
+
 class CvodeReference {
  public:
-  CvodeReference(const AircraftModel& m, double rtol, bool lagged_accelerations)
-      : m_(m), lagged_(lagged_accelerations) {
+  CvodeReference(const AircraftModel& m, double rtol, Mode mode)
+      : m_(m), lagged_(mode != Mode::Full), held_(mode == Mode::Held) {
     if (SUNContext_Create(nullptr, &ctx_) != 0) throw std::runtime_error("SUNContext_Create");
     y_ = N_VNew_Serial(kN, ctx_);
     atol_ = N_VNew_Serial(kN, ctx_);
@@ -243,9 +255,19 @@ class CvodeReference {
         end.rates.pqr_dot_rad_s2 = 2.0 * at.rates.pqr_dot_rad_s2 - previous_rates.pqr_dot_rad_s2;
       }
       RigidBodyState body1;
-      double lambda01 = 0.0, change = 1.0;
+      double lambda01 = 0.0, change = held_ ? 0.0 : 1.0;
       int it = 0;
-      for (; it < 60 && change > 1e-10; ++it) {
+      if (held_) {
+        const double tail_collective = m_.options().pedal.angle_rad(cn.pedal_pct);
+        const Airframe af = airframe_loads(m_, body, lambda0, tail_collective, seg_.lm0, seg_.sk0);
+        seg_.held_total = add(at.rotor_loads, af.total);
+        integrate(body, lambda0, tn, tn1, body1, lambda01);
+        TailRotorState ts{lambda0};
+        tail_rotor_step(m_.tail_rotor, tail_inputs(m_, body, tail_collective), h, ts);
+        lambda01 = ts.lambda0;
+        end = instant(rotor_next, body1, lambda01, cn1, rotor_next, at.rates, true);
+      }
+      for (; !held_ && it < 60 && change > 1e-10; ++it) {
         seg_.F1 = end.rotor_loads;
         integrate(body, lambda0, tn, tn1, body1, lambda01);
         const Instant next = instant(rotor_next, body1, lambda01, cn, rotor_next, lagged_ ? at.rates : end.rates, true);
@@ -255,7 +277,7 @@ class CvodeReference {
       stats_.max_iterations = std::max(stats_.max_iterations, it);
       stats_.worst_fixed_point = std::max(stats_.worst_fixed_point, change);
       // The right end becomes the next frame's start: with new controls, the rotor at t_{n+1} again (+ side).
-      if (!same(cn, cn1)) end = instant(rotor_next, body1, lambda01, cn1, rotor_next, lagged_ ? at.rates : end.rates, false);
+      if (!held_ && !same(cn, cn1)) end = instant(rotor_next, body1, lambda01, cn1, rotor_next, lagged_ ? at.rates : end.rates, false);
       have_previous = same(cn, cn1);
       previous_loads = at.rotor_loads;
       previous_rates = at.rates;
@@ -279,6 +301,7 @@ class CvodeReference {
     BodyForces F0, F1;
     double lm0 = 0, lm1 = 0, sk0 = 0, sk1 = 0;
     double tail_collective = 0;
+    BodyForces held_total;  // Mode::Held: the total load of t_n over the whole frame
   };
   struct Instant {  // the rotor at a frame instant: its loads on the body, the body's rates there, the state after
     BodyForces rotor_loads;
@@ -353,11 +376,23 @@ class CvodeReference {
       const double w = std::clamp((t - s.t0) / s.h, 0.0, 1.0);
       const double* d = N_VGetArrayPointer(y);
       const RigidBodyState b = body_of(d);
+      double* o = N_VGetArrayPointer(ydot);
+      if (self->held_) {
+        const RigidBodyRates r = rigid_body_rates(self->m_.body, b, s.held_total);
+        for (int i = 0; i < 3; ++i) {
+          o[i] = r.uvw_dot_m_s2(i);
+          o[3 + i] = r.pqr_dot_rad_s2(i);
+          o[6 + i] = r.euler_dot_rad_s(i);
+          o[9 + i] = r.position_dot_ned_m_s(i);
+        }
+        o[12] = 0.0;  // advanced by tail_rotor_step after the frame
+        ++self->stats_.rhs_calls;
+        return 0;
+      }
       const BodyForces rotor{(1.0 - w) * s.F0.force_N + w * s.F1.force_N, (1.0 - w) * s.F0.moment_N_m + w * s.F1.moment_N_m};
       const Airframe af =
           airframe_loads(self->m_, b, d[12], s.tail_collective, (1.0 - w) * s.lm0 + w * s.lm1, (1.0 - w) * s.sk0 + w * s.sk1);
       const RigidBodyRates r = rigid_body_rates(self->m_.body, b, add(rotor, af.total));
-      double* o = N_VGetArrayPointer(ydot);
       for (int i = 0; i < 3; ++i) {
         o[i] = r.uvw_dot_m_s2(i);
         o[3 + i] = r.pqr_dot_rad_s2(i);
@@ -374,7 +409,7 @@ class CvodeReference {
   }
 
   const AircraftModel& m_;
-  bool lagged_;
+  bool lagged_, held_;
   SUNContext ctx_ = nullptr;
   N_Vector y_ = nullptr, atol_ = nullptr;
   void* mem_ = nullptr;
@@ -516,14 +551,19 @@ TEST(HeldLoadsCvode, AircraftStepAgainstTheCvodeReference) {
     const Trajectory step2 = fly_aircraft_step(m2, t2.state, t2.controls, n2);
     const Trajectory step05 = fly_aircraft_step(m05, t05.state, t05.controls, n05);
     const double step_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
-    CvodeReference ref2(m2, 1e-10, false), ref05(m05, 1e-10, false), lag2(m2, 1e-10, true), loose2(m2, 1e-8, false);
+    CvodeReference ref2(m2, 1e-10, Mode::Full), ref05(m05, 1e-10, Mode::Full), lag2(m2, 1e-10, Mode::Lagged),
+        loose2(m2, 1e-8, Mode::Full), held2(m2, 1e-10, Mode::Held);
+    const Trajectory h2 = held2.fly(t2.state, t2.controls, n2);
     const Trajectory r2 = ref2.fly(t2.state, t2.controls, n2);
     const Trajectory r05 = ref05.fly(t05.state, t05.controls, n05);
     const Trajectory l2 = lag2.fly(t2.state, t2.controls, n2);
     const Trajectory q2 = loose2.fly(t2.state, t2.controls, n2);
-    for (const auto* s : {&ref2.stats(), &ref05.stats(), &lag2.stats(), &loose2.stats()})
-      std::printf("  reference: %ld frames, %ld rotor steps, %ld CVODE steps, %ld right sides, at most %d fixed-point "
-                  "passes a frame (worst end-load change %.1e), %.2f s\n", s->frames, s->rotor_steps, s->cvode_steps,
+    const char* labels[] = {"reference 2 ms", "reference 0.5 ms", "lagged reference 2 ms", "reference 2 ms rtol 1e-8",
+                            "held reference 2 ms"};
+    int li = 0;
+    for (const auto* s : {&ref2.stats(), &ref05.stats(), &lag2.stats(), &loose2.stats(), &held2.stats()})
+      std::printf("  %s: %ld frames, %ld rotor steps, %ld CVODE steps, %ld right sides, at most %d fixed-point "
+                  "passes a frame (worst end-load change %.1e), %.2f s\n", labels[li++], s->frames, s->rotor_steps, s->cvode_steps,
                   s->rhs_calls, s->max_iterations, s->worst_fixed_point, s->seconds);
     std::printf("  aircraft_step: %.2f s for both flights\n", step_s);
 
@@ -540,6 +580,8 @@ TEST(HeldLoadsCvode, AircraftStepAgainstTheCvodeReference) {
     print_row("aircraft_step 0.5 ms - reference 2 ms (resp.)", e05_vs_r2);
     print_row("aircraft_step 0.5 ms - 2 ms (responses)", e_dt);
     print_row("reference rtol 1e-8 - rtol 1e-10", e_tol);
+    const Nine e_held = max_difference(step2, h2);
+    print_row("aircraft_step 2 ms - held reference 2 ms", e_held);
     const Nine xdot = max_rate_of_change(r2);
     for (std::size_t k = 0; k < 9; ++k)
       std::printf("  %-5s: error %.2e %s = %.2f %% of the response %.3f %s at 2 ms, %.2f of dt max|dx/dt| (%.3g %s/s); "
@@ -553,9 +595,12 @@ TEST(HeldLoadsCvode, AircraftStepAgainstTheCvodeReference) {
       EXPECT_LT(st->max_iterations, 60);
     }
     for (std::size_t k = 0; k < 9; ++k) EXPECT_LT(e_tol[k], 1e-2 * e2[k]) << kNames[k];
-    // (2) The rates' coupling error at the 2 ms frame below 5 % of their response: the accuracy at which a rate
-    // response is used (the paper's Figs. 16-17 are read to about 10 % of the peak against flight test; the
-    // coupling must not be a visible part of that). Measured 0.6-2.9 %.
+    // The held reference (aircraft_step's approximations in the reference's machinery) reproduces aircraft_step to
+    // below 1e-3 of the differences measured (RK4 against CVODE with the same held loads: both near 1e-10).
+    for (std::size_t k = 0; k < 9; ++k) EXPECT_LT(e_held[k], 1e-3 * e2[k]) << kNames[k];
+    // (2) The rates' coupling error at the 2 ms frame below 5 % of their response: a budget set here (not a figure
+    // from a source): the coupling must be a small part of the model's error against flight test, for which the
+    // paper gives only words ("very good" on-axis, "reasonable" off-axis correlation, Fig. 17). Measured 0.6-2.9 %.
     // (3) It is a first-order error (a zero-order hold over the frame, a one-frame lag): it falls about 4 times
     // when dt does (measured 4.0-6.5 for the rates); asserted at least 2, which an error that did not vanish with
     // the frame would fail.
