@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <array>
+#include <iterator>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -404,6 +405,8 @@ void run_fly(const FlyOptions& o) {
   double last_row_t = 0.0;
   const Eigen::Vector3d still_air = Eigen::Vector3d::Zero();
   const long progress_every = std::max(1L, n_last / 10);
+  fmt::memory_buffer line;
+  double step_s = 0.0;  // aircraft_step alone (the real-time budget's part)
   const auto t_fly = clock::now();
   for (long n = 0; n <= n_last; ++n) {
     const double t = static_cast<double>(n) * dt;
@@ -412,13 +415,17 @@ void run_fly(const FlyOptions& o) {
     std::string diverged;
     aircraft::AircraftOutputs step_out;
     try {
+      const auto t_step = clock::now();
       step_out = aircraft::aircraft_step(model, c, still_air, dt, state, ws);
+      step_s += std::chrono::duration<double>(clock::now() - t_step).count();
       const Row row = make_row(t, history.ring[static_cast<std::size_t>(n % History::kFrames)].body, c, step_out);
       if (const int bad = first_non_finite(row); bad >= 0)
         diverged = fmt::format("non-finite {} ({})", kColumns[static_cast<std::size_t>(bad)], row[static_cast<std::size_t>(bad)]);
       else if (n % every == 0) {
-        for (std::size_t i = 0; i < row.size(); ++i) std::fprintf(out, "%s%.10g", i ? "," : "", row[i] + 0.0);  // + 0: no "-0"
-        std::fprintf(out, "\n");
+        line.clear();  // keeps its capacity: no allocation after the first row
+        for (std::size_t i = 0; i < row.size(); ++i) fmt::format_to(std::back_inserter(line), "{}{:.10g}", i ? "," : "", row[i] + 0.0);
+        line.push_back('\n');  // (+ 0 above: no "-0")
+        std::fwrite(line.data(), 1, line.size(), out);
         ++rows;
         last_row_t = t;
       }
@@ -460,8 +467,8 @@ void run_fly(const FlyOptions& o) {
              "p, q, r {:.3f}, {:.3f}, {:.3f} deg/s, phi, theta, psi {:.3f}, {:.3f}, {:.3f} deg\n", simulated_s, speed_kt, n_last + 1,
              dt, b.uvw_m_s.x(), b.uvw_m_s.y(), b.uvw_m_s.z(), rad_to_deg(b.pqr_rad_s.x()), rad_to_deg(b.pqr_rad_s.y()),
              rad_to_deg(b.pqr_rad_s.z()), rad_to_deg(b.euler_rad.x()), rad_to_deg(b.euler_rad.y()), rad_to_deg(b.euler_rad.z()));
-  fmt::print("rotorsim fly: compute {:.3f} s for {:.3f} s simulated: time ratio {:.4f} (trim {:.2f} s)\n", compute_s, simulated_s,
-             compute_s / simulated_s, trim_s);
+  fmt::print("rotorsim fly: compute {:.3f} s for {:.3f} s simulated: time ratio {:.4f} (aircraft_step alone {:.4f}; trim {:.2f} s)\n",
+             compute_s, simulated_s, compute_s / simulated_s, step_s / simulated_s, trim_s);
   set_exit_code(kExitOk);
 }
 
