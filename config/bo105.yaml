@@ -70,13 +70,19 @@ controls:                          # pilot input in % of travel maps linearly on
     at_0_pct_deg: 0.0
     at_100_pct_deg: 22.0
     travel_m: 0.2286
+  # Cyclic senses (rotor/rotor_controls.hpp: theta = theta0 + theta1c cos psi + theta1s sin psi, psi from aft in the
+  # direction of rotation, counterclockwise from above: 90 deg = starboard): a hingeless blade's flapping peaks
+  # about 90 deg after its pitch, so theta1s > 0 tilts the disc back (nose up) and theta1c < 0 tilts it to
+  # starboard (roll right). Forward stick therefore needs theta1s < 0 and right stick theta1c < 0. (Before
+  # 2026-12-17 both ranges ran the other way; the trim measured +2 % longitudinal pitching the nose up and
+  # +2 % lateral rolling left: docs/trim_cli.md.)
   longitudinal_cyclic:             # [E] theta_1s, forward stick (100 %) = nose-down cyclic; travel [C]
-    at_0_pct_deg: -11.0
-    at_100_pct_deg: 11.0
+    at_0_pct_deg: 11.0
+    at_100_pct_deg: -11.0
     travel_m: 0.3078
-  lateral_cyclic:                  # [E] theta_1c, right stick (100 %); travel [C]
-    at_0_pct_deg: -7.0
-    at_100_pct_deg: 7.0
+  lateral_cyclic:                  # [E] theta_1c, right stick (100 %) = roll-right cyclic; travel [C]
+    at_0_pct_deg: 7.0
+    at_100_pct_deg: -7.0
     travel_m: 0.2197
   pedal:                           # [E] tail-rotor collective, right pedal (100 %); travel [C]
     at_0_pct_deg: -8.0

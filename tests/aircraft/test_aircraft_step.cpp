@@ -48,8 +48,8 @@ TEST(AircraftStep, AFrameIsItsStagesInOrder) {
   rotor::RotorInputs ri;
   ri.body = {before.body.uvw_m_s, before.last_rates.uvw_dot_m_s2, before.body.pqr_rad_s, before.last_rates.pqr_dot_rad_s2};
   ri.theta0_rad = 0.55 * 22.0 * kDeg;
-  ri.theta1s_rad = -11.0 * kDeg + 0.40 * 22.0 * kDeg;
-  ri.theta1c_rad = -7.0 * kDeg + 0.52 * 14.0 * kDeg;
+  ri.theta1s_rad = 11.0 * kDeg - 0.40 * 22.0 * kDeg;  // 40 % of 11..-11 deg
+  ri.theta1c_rad = 7.0 * kDeg - 0.52 * 14.0 * kDeg;   // 52 % of 7..-7 deg
   ri.wind_body_m_s = body_from_earth(before.body.euler_rad) * wind;
   const rotor::RotorOutputs ro = rotor::rotor_step(*m.rotor, ri, m.dt_s(), rs, rw);
   EXPECT_NEAR(out.theta0_rad, ri.theta0_rad, 1e-15);

@@ -339,6 +339,10 @@ TEST(AircraftTrimValidation, Cr3144HoverTrimAt2096Kilograms) {
                          m->options().main_rigging.lateral_cyclic.angle_rad(0.0)),
               d_lat(3), d_lat(3) > 0 ? "roll right" : "roll LEFT", d_lat(4),
               d_lat(3) > 0 ? "consistent" : "REVERSED (more % rolls the aircraft left: a left-stick effect)");
+  // Forward stick pitches the nose down, right stick rolls right (config/bo105.yaml `controls:`: the senses from
+  // the flapping's 90 deg lag behind the cyclic pitch).
+  EXPECT_LT(d_lon(4), 0.0);
+  EXPECT_GT(d_lat(3), 0.0);
 
   // The hub ahead of the CG as CR-3144's stations put it.
   cfg.main_rotor.hub_position_m.x() = 0.018;

@@ -125,8 +125,8 @@ TEST(TrimCli, HoverCsvIsAnEquilibriumByHand) {
 
   // The rigging (% of travel -> deg), to the CSV's 4-5 decimals.
   EXPECT_NEAR(c.num(0, "theta0_deg"), 22.0 * c.num(0, "collective_pct") / 100.0, 1e-3);
-  EXPECT_NEAR(c.num(0, "theta1s_deg"), -11.0 + 22.0 * c.num(0, "longitudinal_pct") / 100.0, 1e-3);
-  EXPECT_NEAR(c.num(0, "theta1c_deg"), -7.0 + 14.0 * c.num(0, "lateral_pct") / 100.0, 1e-3);
+  EXPECT_NEAR(c.num(0, "theta1s_deg"), 11.0 - 22.0 * c.num(0, "longitudinal_pct") / 100.0, 1e-3);  // 11..-11 deg
+  EXPECT_NEAR(c.num(0, "theta1c_deg"), 7.0 - 14.0 * c.num(0, "lateral_pct") / 100.0, 1e-3);       // 7..-7 deg
   EXPECT_NEAR(c.num(0, "theta0_tr_deg"), -8.0 + 30.0 * c.num(0, "pedal_pct") / 100.0, 1e-3);
 
   // The same command again: the same numbers, bit for bit (all but the wall time trim_s).

@@ -26,7 +26,7 @@ inline aircraft::AircraftOptions bo105_aircraft_options() {
   o.fuselage.polynomials = {30.48, {-580.6, -454.0, 6.2, 4648.9}, {-6.9, -2399.0, -1.7, 12.7},
                             {-51.1, -1202.0, 1515.7, -604.2}, {-1191.8, 12752.0, 8201.3, -5796.7}, {0.0, -10028.0}};
   o.mass = {2200.0, 1433.0, 4973.0, 4099.0, 660.0};
-  o.main_rigging = {{0.0, 22.0 * kDeg}, {-11.0 * kDeg, 11.0 * kDeg}, {-7.0 * kDeg, 7.0 * kDeg}};
+  o.main_rigging = {{0.0, 22.0 * kDeg}, {11.0 * kDeg, -11.0 * kDeg}, {7.0 * kDeg, -7.0 * kDeg}};  // config's senses
   o.pedal = {-8.0 * kDeg, 22.0 * kDeg};
   return o;
 }
