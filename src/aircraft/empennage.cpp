@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -32,6 +33,8 @@ LiftingSurfaceModel make_lifting_surface(const LiftingSurfaceOptions& o) {
   require(std::isfinite(o.cd_90) && o.cd_90 >= 0.0 && o.cd_90 < 3.0, "cd_90 must be in [0, 3)", o.cd_90);
   require(std::isfinite(o.wake_factor) && o.wake_factor >= 0.0 && o.wake_factor <= 2.5, "wake_factor must be in [0, 2.5]",
           o.wake_factor);
+  require(std::isfinite(o.wake_edge_half_width_m) && o.wake_edge_half_width_m > 0.0 && o.wake_edge_half_width_m < 5.0,
+          "wake_edge_half_width_m must be in (0, 5)", o.wake_edge_half_width_m);
   LiftingSurfaceModel m;
   m.options = o;
   m.options.normal_body.normalize();
@@ -48,9 +51,13 @@ SurfaceLoads lifting_surface_loads(const LiftingSurfaceModel& m, const RigidBody
   const LiftingSurfaceOptions& o = m.options;
   SurfaceLoads out;
   Eigen::Vector3d air = wind_body_m_s;  // air velocity at the surface, body axes
-  if (wake.disc && panel::wake_covers_point(*wake.disc, wake.skew_rad, o.position_body_m)) {
-    out.in_wake = true;
-    air += o.wake_factor * wake.mean_induced_m_s * panel::shaft_down_body(*wake.disc);
+  if (wake.disc) {
+    const double h = o.wake_edge_half_width_m;
+    const double s = std::clamp((panel::wake_edge_inset_m(*wake.disc, wake.skew_rad, o.position_body_m) + h) / (2.0 * h),
+                                0.0, 1.0);
+    out.wake_fraction = s * s * (3.0 - 2.0 * s);
+    out.in_wake = out.wake_fraction > 0.0;
+    if (out.in_wake) air += (out.wake_fraction * o.wake_factor * wake.mean_induced_m_s) * panel::shaft_down_body(*wake.disc);
   }
   const Eigen::Vector3d u = body.uvw_m_s + body.pqr_rad_s.cross(o.position_body_m) - air;
   const Eigen::Vector3d& n = o.normal_body;

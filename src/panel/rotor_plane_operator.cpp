@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace rotorsim::panel {
@@ -25,17 +26,21 @@ Eigen::Vector3d disc_point_body(const RotorDiscGrid& g, double r, double psi) {
 
 Eigen::Vector3d shaft_down_body(const RotorDiscGrid& g) { return R_body_from_hub(g).col(2); }
 
-bool wake_covers_point(const RotorDiscGrid& g, double chi, const Eigen::Vector3d& p_body_m) {
+double wake_edge_inset_m(const RotorDiscGrid& g, double chi, const Eigen::Vector3d& p_body_m) {
   const Eigen::Matrix3d R = R_body_from_hub(g);
   const Eigen::Vector3d z_hub = R.col(2), x_hub = R.col(0);
   const double c = std::cos(chi);
-  if (c < 1e-9) return false;
+  if (c < 1e-9) return -std::numeric_limits<double>::infinity();
   const Eigen::Vector3d axis = c * z_hub - std::sin(chi) * x_hub;
   const Eigen::Vector3d q = p_body_m - g.hub_position_m;
   const double depth = q.dot(z_hub);
-  if (depth <= 0.0) return false;
+  if (depth <= 0.0) return -std::numeric_limits<double>::infinity();
   const Eigen::Vector3d on_disc = q - (depth / c) * axis;  // back along the column to the disc plane
-  return on_disc.norm() <= g.rotor_radius_m;
+  return g.rotor_radius_m - on_disc.norm();
+}
+
+bool wake_covers_point(const RotorDiscGrid& g, double chi, const Eigen::Vector3d& p_body_m) {
+  return wake_edge_inset_m(g, chi, p_body_m) >= 0.0;
 }
 
 std::vector<char> wake_covered_panels(const std::vector<Panel>& panels, const RotorDiscGrid& g, double chi) {

@@ -137,6 +137,36 @@ TEST(Empennage, TailplaneInTheRotorWakeInHoverFeelsADownload) {
   EXPECT_FALSE(lifting_surface_loads(m, fast, Eigen::Vector3d::Zero(), {&disc, w, 85.0 * kDeg}, 1.225).in_wake);
 }
 
+// The wake column's edge as a smooth step (empennage.hpp): the tailplane moved out radially across the edge of the
+// hover column (chi = 0) in 1 cm steps sees the full downwash 0.25 m inside the edge, half of it on the edge
+// (smoothstep(1/2) = 1/2, by hand), none 0.25 m outside; the vertical load changes smoothly (no step larger than the
+// smoothstep's steepest slope 1.5 / (2 h) per metre times 1 cm allows on the downwash, here < 4 % of it per step).
+TEST(Empennage, TheWakeColumnsEdgeIsASmoothStepAcrossAShearLayer) {
+  panel::RotorDiscGrid disc;
+  disc.rotor_radius_m = 4.91;
+  disc.hub_position_m = {0.0, 0.0, -1.48};
+  const double w = 10.0, h = 0.25;
+  const auto at = [&](double x) {
+    LiftingSurfaceOptions o = tailplane();
+    o.position_body_m = {-x, 0.0, -0.5};  // distance x from the shaft (chi = 0: the column straight down)
+    return lifting_surface_loads(make_lifting_surface(o), RigidBodyState{}, Eigen::Vector3d::Zero(), {&disc, w, 0.0}, 1.225);
+  };
+  const SurfaceLoads inside = at(4.91 - h), edge = at(4.91), outside = at(4.91 + h);
+  std::printf("wake fraction 0.25 m inside the edge %.6f (1), on it %.6f (0.5), 0.25 m outside %.6f (0)\n",
+              inside.wake_fraction, edge.wake_fraction, outside.wake_fraction);
+  EXPECT_NEAR(inside.wake_fraction, 1.0, 1e-12);
+  EXPECT_NEAR(edge.wake_fraction, 0.5, 1e-12);
+  EXPECT_EQ(outside.wake_fraction, 0.0);
+  EXPECT_FALSE(outside.in_wake);
+  double worst = 0.0;
+  const double full = std::abs(inside.on_body.force_N.z());
+  for (double x = 4.91 - 2 * h; x < 4.91 + 2 * h; x += 0.01)
+    worst = std::max(worst, std::abs(at(x + 0.01).on_body.force_N.z() - at(x).on_body.force_N.z()) / full);
+  std::printf("largest change of the tailplane's vertical load per 1 cm across the edge: %.2f %% of the load inside "
+              "(bound 6 %%)\n", 100.0 * worst);
+  EXPECT_LT(worst, 0.06);
+}
+
 TEST(Empennage, BadOptionsAreRefusedAndTheLoadsAllocateNothing) {
   LiftingSurfaceOptions o = tailplane();
   o.area_m2 = -1.0;

@@ -18,7 +18,11 @@
 // the extra downwash k_w w along the shaft, w the rotor's mean induced velocity (lambda_m Omega R), with k_w = 2 by
 // default (the far wake of momentum theory; the surfaces lie about one radius below and behind the disc, where
 // the contraction is mostly complete). At high speed the skew carries the column clear of the tail and only the
-// free stream remains; near hover the tailplane sits in the wake.
+// free stream remains; near hover the tailplane sits in the wake. The column's edge is not a step: the downwash is
+// scaled by a smoothstep 3s^2 - 2s^3 of s = (d + h) / 2h across a shear layer of half width h = 0.25 m [E] (about
+// 0.05 R: of the order of the tip vortices' cores and the shear layer's spread a radius downstream), d the point's
+// inset from the edge (panel::wake_edge_inset_m). A step made the trim's residual jump where a surface crossed the
+// edge (docs/trim_cli.md: at mu = 0.24 the tailplane load flipped from +230 N to -165 N for 0.25 deg of pitch).
 #pragma once
 
 #include "rotorsim/aircraft/rigid_body.hpp"
@@ -38,6 +42,7 @@ struct LiftingSurfaceOptions {
   double cd0 = 0.01;               // [E] a smooth symmetric section
   double cd_90 = 1.2;              // [E] flat plate normal to the flow (Hoerner)
   double wake_factor = 2.0;        // [E] k_w, see the top of the file
+  double wake_edge_half_width_m = 0.25;  // [E] the column's edge as a shear layer of this half width (see the top)
 };
 
 struct LiftingSurfaceModel {
@@ -57,7 +62,8 @@ struct SurfaceLoads {
   BodyForces on_body;
   double alpha_effective_rad = 0.0;
   double dynamic_pressure_Pa = 0.0;
-  bool in_wake = false;
+  bool in_wake = false;        // any part of the wake's downwash acts (wake_fraction > 0)
+  double wake_fraction = 0.0;  // 0 outside the column, 1 inside it, a smooth step across its edge
 };
 
 SurfaceLoads lifting_surface_loads(const LiftingSurfaceModel& m, const RigidBodyState& body,

@@ -38,6 +38,10 @@ Eigen::Vector3d shaft_down_body(const RotorDiscGrid& grid);
 std::vector<char> wake_covered_panels(const std::vector<Panel>& panels, const RotorDiscGrid& grid, double chi_rad);
 // The same test for one point (body axes): below the disc and inside the column swept along the skewed axis.
 bool wake_covers_point(const RotorDiscGrid& grid, double chi_rad, const Eigen::Vector3d& p_body_m);
+// How far inside the column's edge the point is, m: R minus the distance from the axis of the point carried back
+// along the skewed column to the disc plane (negative outside the column; -infinity above the disc or at
+// chi -> 90 deg). wake_covers_point is this >= 0.
+double wake_edge_inset_m(const RotorDiscGrid& grid, double chi_rad, const Eigen::Vector3d& p_body_m);
 
 // Onset normal velocity of the wake downwash w (m/s, along shaft_down_body) on the covered panels.
 Eigen::VectorXd wake_onset_normal(const std::vector<Panel>& panels, const RotorDiscGrid& grid, double chi_rad,
