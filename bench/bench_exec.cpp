@@ -13,7 +13,8 @@ using namespace rotorsim::exec;
 
 namespace {
 std::unique_ptr<FrameModel> rigid_body() {
-  const auto a = rotorsim::config::load_aircraft_config(std::string(ROTORSIM_SOURCE_DIR) + "/config/bo105.yaml");
+  auto a = rotorsim::config::load_aircraft_config(std::string(ROTORSIM_SOURCE_DIR) + "/config/bo105.yaml");
+  a.executive.model = rotorsim::config::RunModel::DemoRigidBody;  // the file flies the aircraft (bench_flight)
   return make_configured_model(a);
 }
 }  // namespace

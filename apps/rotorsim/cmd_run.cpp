@@ -1,15 +1,18 @@
-// `rotorsim run`: flies the model the configuration names (today the executive's demonstration
-// models; the trimmed Bo105 later) at a fixed frame in realtime, scaled or fast mode, with LCM state
-// out / controls in, scenario files, input recording and exact replay.
+// `rotorsim run`: flies the model the configuration names (executive.model: bo105 = the aircraft, trimmed
+// first at --speed-kt; or the executive's demonstration models) at a fixed frame in realtime, scaled or
+// fast mode, with LCM state out / controls in, scenario files, input recording and exact replay.
+#include "aircraft_cli.hpp"
 #include "command_registry.hpp"
 
 #include "rotorsim/config/executive_config.hpp"
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/exec/run_session.hpp"
+#include "rotorsim/flight/configured_aircraft.hpp"
 
 #include <fmt/format.h>
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <memory>
 #include <optional>
@@ -41,15 +44,22 @@ struct RunArgs {
   std::string scenario, record, replay, out;
   int rt_priority = 0;
   bool lock_memory = false;
+  double speed_kt = 0.0;
+  std::string divergence_dump;
 };
 
 const CommandRegistration kRun{"run", 40, [](CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
+  auto sw = std::make_shared<AircraftSwitchArgs>();
   auto* run = app.add_subcommand(
       "run",
-      "Fly the model the config names in real time (fixed frame, LCM state out / controls in). Today the models are\n"
-      "the executive's DEMONSTRATION models (executive.model: demo_rigid_body | demo_spring_mass), not the Bo105.\n"
-      "Ctrl-C / SIGTERM stop the run (records are flushed); SIGUSR1 toggles hold (simulated time frozen).");
+      "Fly the model the config names at a fixed frame (realtime, scaled or fast; LCM state out / controls in, % of\n"
+      "travel). executive.model: bo105 (the default) builds the aircraft of the file with the model switches below,\n"
+      "trims it in level flight at --speed-kt and flies it from that trim: the trim's controls hold until\n"
+      "rotorsim-inject, a --scenario (absolute % or % added to the trim) or a --replay changes them.\n"
+      "demo_rigid_body | demo_spring_mass fly the executive's DEMONSTRATION test models instead.\n"
+      "Ctrl-C / SIGTERM stop the run (records are flushed); SIGUSR1 toggles hold (simulated time frozen).\n"
+      "A diverged model (non-finite state) stops the run with exit code 3 and a dump of its state and last inputs.");
   run->add_option("--config", a->config, "Aircraft YAML file (its executive: section sets frame, rates, LCM)")->required();
   auto* dur = run->add_option("--duration", a->duration_s,
                               "Simulated time to run, s (default: the replay's or scenario's length, else until Ctrl-C)");
@@ -66,7 +76,14 @@ const CommandRegistration kRun{"run", 40, [](CLI::App& app) {
   run->add_option("--rt-priority", a->rt_priority, "SCHED_FIFO priority 1..99 of the frame thread (warns if not permitted)")
       ->check(CLI::Range(1, 99));
   run->add_flag("--lock-memory", a->lock_memory, "mlockall the process memory (warns if not permitted)");
-  run->callback([a, dur, rate, lcm] {
+  auto* speed = run->add_option("--speed-kt", a->speed_kt,
+                                fmt::format("executive.model bo105: trim airspeed, kt (level flight, still air), 0 (hover, "
+                                            "the default) to {:g}", flight::kMaxRunSpeedKt));
+  run->add_option("--divergence-dump", a->divergence_dump,
+                  "Where a divergence writes the state and the last inputs (default: <--out>.divergence.txt, else "
+                  "rotorsim-divergence.txt in the working directory)");
+  add_aircraft_switches(run, sw);
+  run->callback([a, sw, dur, rate, lcm, speed] {
     exec::RunOptions o;
     o.config_path = a->config;
     if (dur->count()) o.duration_s = a->duration_s;
@@ -87,11 +104,26 @@ const CommandRegistration kRun{"run", 40, [](CLI::App& app) {
     o.out_path = a->out;
     o.rt_priority = a->rt_priority;
     o.lock_memory = a->lock_memory;
+    o.divergence_dump_path = a->divergence_dump;
+    flight::AircraftRunSettings fs;
+    fs.switches = sw->switches();
+    if (speed->count()) {
+      if (!std::isfinite(a->speed_kt)) throw InputError(fmt::format("--speed-kt: expected a finite airspeed in kt, got {}", a->speed_kt));
+      fs.speed_kt = a->speed_kt;
+    }
+    o.aircraft_factory = flight::aircraft_model_factory(fs);  // checks --speed-kt before anything is built
 
     exec::RunSession session(o);
     const auto& ec = session.aircraft().executive;
-    fmt::print(stderr, "rotorsim run: {} (DEMONSTRATION model of the executive), frame {:g} ms, mode {}{}, {}\n",
-               ec.model == config::RunModel::DemoRigidBody ? "demo_rigid_body" : "demo_spring_mass",
+    const bool aircraft = ec.model == config::RunModel::Bo105;
+    if (!aircraft && (speed->count() || !sw->fuselage.empty() || !sw->wake_distortion.empty() || sw->states ||
+                      sw->elements || !sw->modes.empty() || !sw->mesh.empty()))
+      fmt::print(stderr, "rotorsim run: warning: --speed-kt and the model switches apply to executive.model: bo105 only; "
+                 "ignored for {}\n", config::run_model_name(ec.model));
+    fmt::print(stderr, "rotorsim run: {}, frame {:g} ms, mode {}{}, {}\n",
+               aircraft ? fmt::format("{} (the aircraft, from its trim at {:g} kt)", session.model().name(), fs.speed_kt)
+                        : fmt::format("{} (DEMONSTRATION model of the executive, not the aircraft)",
+                                      config::run_model_name(ec.model)),
                ec.frame_period_s * 1e3, a->mode, o.mode == exec::PacingMode::Scaled ? fmt::format(" x{:g}", o.rate) : "",
                session.bridge() ? fmt::format("LCM state on {} (controls in on {})", ec.channels.state, ec.channels.controls)
                                 : std::string("no LCM"));
@@ -113,6 +145,14 @@ const CommandRegistration kRun{"run", 40, [](CLI::App& app) {
     fmt::print("{}", exec::format_summary(r, o.mode));
     if (g_signal) fmt::print("  stopped by signal {}; records flushed\n", static_cast<int>(g_signal));
     if (!o.record_path.empty()) fmt::print("  applied inputs: {} entries in {}\n", r.inputs_recorded, o.record_path);
+    if (r.result.end == exec::RunEnd::Diverged) {
+      fmt::print(stderr, "rotorsim run: the model diverged in frame {} (t = {:.3f} s): {}\n  records flushed; {}\n",
+                 r.result.frames, static_cast<double>(r.result.frames) * ec.frame_period_s, r.result.abort_reason,
+                 r.divergence_dump_path.empty() ? std::string("the dump could not be written")
+                                                : "state and last inputs dumped to " + r.divergence_dump_path);
+      set_exit_code(kExitDiverged);
+      return;
+    }
     set_exit_code(r.result.end == exec::RunEnd::Aborted ? kExitFailure : kExitOk);
   });
 }};

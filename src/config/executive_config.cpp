@@ -63,8 +63,8 @@ ExecutiveConfig parse_executive(const ConfigNode& n) {
   e.overrun.max_catch_up_debt_s = o.number("max_catch_up_debt_s", Range::non_negative());
   e.overrun.abort_consecutive = o.integer("abort_consecutive", 1, 1'000'000);
   e.overrun.abort_overrun_s = o.number("abort_overrun_s", Range::positive());
-  const std::string m = n.choice("model", {"demo_rigid_body", "demo_spring_mass"});
-  e.model = m == "demo_spring_mass" ? RunModel::DemoSpringMass : RunModel::DemoRigidBody;
+  const std::string m = n.choice("model", {"bo105", "demo_rigid_body", "demo_spring_mass"});
+  e.model = m == "bo105" ? RunModel::Bo105 : m == "demo_spring_mass" ? RunModel::DemoSpringMass : RunModel::DemoRigidBody;
   const ConfigNode r = n.child("demo_rigid_body");
   r.expect_keys({"thrust_per_pct_N", "roll_moment_per_pct_N_m", "pitch_moment_per_pct_N_m", "yaw_moment_per_pct_N_m"});
   e.rigid_body.thrust_N_per_pct = r.number("thrust_per_pct_N", Range::positive());

@@ -2,6 +2,7 @@
 // spring-mass). Rigid-body kinematics use paper eqs 45-47 through math/rotations.hpp.
 #include "rotorsim/exec/demo_models.hpp"
 
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/rotations.hpp"
 #include "rotorsim/math/units.hpp"
 
@@ -97,6 +98,9 @@ double spring_mass_step_response_m(const SpringMassDemoModel& m, double a, doubl
 
 std::unique_ptr<FrameModel> make_configured_model(const config::AircraftConfig& a) {
   const config::ExecutiveConfig& e = a.executive;
+  if (e.model == config::RunModel::Bo105)
+    throw InputError(a.source_file + ": executive.model: bo105 is the aircraft (src/flight builds and trims it: "
+                     "rotorsim run); this builds only demo_rigid_body or demo_spring_mass");
   if (e.model == config::RunModel::DemoSpringMass) {
     const SpringMassDemoModel m{math::kTwoPi * e.spring_mass.natural_frequency_Hz, e.spring_mass.damping_ratio,
                                 e.spring_mass.acceleration_m_s2_per_pct};

@@ -1,8 +1,11 @@
 // The executive's frame loop (see executive.hpp): a fixed sequence per frame, readable top to bottom.
 #include "rotorsim/exec/executive.hpp"
 
+#include "rotorsim/core/errors.hpp"
+
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <thread>
 
@@ -79,6 +82,18 @@ void Executive::task_trajectory(void* self, std::int64_t frame) {
   e->push_lossless(e->trajectory_record_, e->scratch_record_);
 }
 
+void Executive::note_applied(const AppliedInput& a) {
+  recent_[n_applied_ % kRecentInputs] = a;
+  ++n_applied_;
+}
+
+std::vector<AppliedInput> Executive::recent_inputs() const {
+  std::vector<AppliedInput> v;
+  const std::uint64_t n = std::min<std::uint64_t>(n_applied_, kRecentInputs);
+  for (std::uint64_t i = n_applied_ - n; i < n_applied_; ++i) v.push_back(recent_[i % kRecentInputs]);
+  return v;
+}
+
 void Executive::hold_loop() {
   // Simulated time is frozen; wall time passes in steps of one frame period and is not counted in
   // the pacing ratio. Leaving hold re-anchors the schedule so no catch-up burst follows.
@@ -101,6 +116,8 @@ RunResult Executive::run(std::int64_t n_frames) {
   frame_.store(0, std::memory_order_relaxed);
   AppliedInput applied;
   if (!latch_.latch(0, applied)) applied = latch_.current();
+  n_applied_ = 0;
+  note_applied(applied);
   if (settings_.record_inputs) push_lossless(input_record_, applied);
   if (settings_.publish && !applied_out_.try_push(applied)) ++publish_drops_;
   tasks_.run_due(0);  // the initial state at frame 0
@@ -132,6 +149,7 @@ RunResult Executive::run(std::int64_t n_frames) {
     const std::int64_t t_start = clock_.now_ns();
     // 2. Controls due at this frame (frame 0 was latched at start-up).
     if (!first && latch_.latch(k, applied)) {
+      note_applied(applied);
       if (settings_.record_inputs) push_lossless(input_record_, applied);
       if (settings_.publish && !applied_out_.try_push(applied)) ++publish_drops_;
     }
@@ -139,7 +157,20 @@ RunResult Executive::run(std::int64_t n_frames) {
     stale_ = latch_.last_live_frame() >= 0 && k - latch_.last_live_frame() > stale_after_frames_;
     // 3. Physics: one fixed step from t = k * period.
     const double dt_s = static_cast<double>(settings_.pacing.frame_period_ns) * 1e-9;
-    model_.step(latch_.current().values, static_cast<double>(k) * dt_s, dt_s);
+    try {
+      model_.step(latch_.current().values, static_cast<double>(k) * dt_s, dt_s);
+    } catch (const DivergenceError& e) {
+      // The run ends here: frame k is not counted and nothing of it is published (the caller dumps the
+      // state and the inputs that led there; the records so far are complete).
+      result.end = RunEnd::Diverged;
+      result.abort_reason = e.what();
+      result.diverged_input = latch_.current();
+      stats_.add_wall_ns(clock_.now_ns() - wall_start_ns_);
+      result.frames = k;
+      snapshot(result.stats, false);
+      if (settings_.publish) stats_out_.try_push(result.stats);
+      return result;
+    }
     ++k;
     frame_.store(k, std::memory_order_relaxed);
     // 4. Outputs due at the new frame.

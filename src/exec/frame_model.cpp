@@ -22,10 +22,15 @@ void FrameModel::restore_state(std::span<const double> x) {
   if (x.size() != state_size())
     throw InputError(fmt::format("{} state: expected {} values, got {}", name(), state_size(), x.size()));
   for (std::size_t i = 0; i < x.size(); ++i)
-    if (!std::isfinite(x[i]))
-      throw InputError(fmt::format("{} state: expected finite values, got {} at index {}", name(), x[i], i));
+    if (!std::isfinite(x[i])) {
+      const std::string label = state_label(i);
+      throw InputError(fmt::format("{} state: expected finite values, got {} at index {}{}", name(), x[i], i,
+                                   label.empty() ? "" : " (" + label + ")"));
+    }
   do_restore_state(x);
 }
+
+std::string FrameModel::state_label(std::size_t) const { return {}; }
 
 std::vector<double> FrameModel::state_snapshot() const {
   std::vector<double> x(state_size());

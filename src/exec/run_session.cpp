@@ -53,7 +53,21 @@ RunSession::RunSession(const RunOptions& o)
   if (!o.scenario_path.empty() && !o.replay_path.empty())
     throw InputError("--scenario and --replay: expected one source of scripted inputs, got both");
 
-  model_ = make_configured_model(aircraft_);
+  if (ec.model == config::RunModel::Bo105) {
+    if (!o.aircraft_factory)
+      throw InputError(fmt::format("{}: executive.model: bo105 needs the aircraft's model factory (rotorsim run gives "
+                                   "it); this caller only flies demo_rigid_body or demo_spring_mass", o.config_path));
+    ModelBuild b = o.aircraft_factory(aircraft_, o.messages);
+    model_ = std::move(b.model);
+    if (!b.fingerprint_key.empty()) {
+      Fnv1a h;
+      h.h = fingerprint_;
+      h.add(b.fingerprint_key);
+      fingerprint_ = h.h;
+    }
+  } else {
+    model_ = make_configured_model(aircraft_);
+  }
   latch_ = std::make_unique<InputLatch>(static_cast<std::size_t>(ec.lcm_queue_capacity), 256);
   latch_->set_initial(model_->initial_controls());
 
@@ -159,7 +173,20 @@ RunReport RunSession::run() {
   }
   rep.result = executive_->run(n_frames_);
   const char* reason = rep.result.end == RunEnd::Completed ? "completed"
-                       : rep.result.end == RunEnd::Stopped ? "stopped" : "aborted";
+                       : rep.result.end == RunEnd::Stopped ? "stopped"
+                       : rep.result.end == RunEnd::Diverged ? "diverged" : "aborted";
+  if (rep.result.end == RunEnd::Diverged) {
+    rep.divergence_dump_path = !options_.divergence_dump_path.empty() ? options_.divergence_dump_path
+                               : !options_.out_path.empty()           ? options_.out_path + ".divergence.txt"
+                                                                      : std::string("rotorsim-divergence.txt");
+    try {
+      write_divergence_dump(rep.divergence_dump_path, rep.result, *model_, executive_->recent_inputs(), fingerprint_,
+                            static_cast<double>(aircraft_.executive.frame_period_ns) * 1e-9);
+    } catch (const InputError& e) {
+      fmt::print(options_.messages, "rotorsim: warning: {}\n", e.what());
+      rep.divergence_dump_path.clear();
+    }
+  }
   if (impl_->recorder) {
     impl_->recorder->finish(rep.result.frames, reason);
     rep.trajectory_hash = impl_->recorder->trajectory_hash();
@@ -177,13 +204,48 @@ RunReport RunSession::run() {
   return rep;
 }
 
+void write_divergence_dump(const std::string& path, const RunResult& r, const FrameModel& model,
+                           const std::vector<AppliedInput>& recent, std::uint64_t fingerprint, double period_s) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw InputError(fmt::format("{}: cannot write the divergence dump: {}", path, std::strerror(errno)));
+  const std::vector<double> x = model.state_snapshot();
+  fmt::print(f, "# rotorsim divergence dump\n");
+  fmt::print(f, "model {}\nconfig_fingerprint {:016x}\n", model.name(), fingerprint);
+  fmt::print(f, "diverged_in_frame {} (t = {:.6f} s to {:.6f} s; frames completed {})\n", r.frames,
+             static_cast<double>(r.frames) * period_s, static_cast<double>(r.frames + 1) * period_s, r.frames);
+  fmt::print(f, "message {}\n", r.abort_reason);
+  const ControlInputs& u = r.diverged_input.values;
+  fmt::print(f, "controls_of_the_failed_step_pct collective {:.17g} longitudinal {:.17g} lateral {:.17g} pedal {:.17g} "
+             "(sequence {}, source {}, applied at frame {})\n",
+             u.collective_pct, u.longitudinal_pct, u.lateral_pct, u.pedal_pct, r.diverged_input.sequence,
+             r.diverged_input.source_id, r.diverged_input.frame);
+  fmt::print(f, "# the last {} applied inputs, oldest first: frame sequence source collective longitudinal lateral "
+             "pedal (%)\n", recent.size());
+  for (const AppliedInput& a : recent)
+    fmt::print(f, "input {} {} {} {:.17g} {:.17g} {:.17g} {:.17g}\n", a.frame, a.sequence, a.source_id,
+               a.values.collective_pct, a.values.longitudinal_pct, a.values.lateral_pct, a.values.pedal_pct);
+  std::size_t n_bad = 0;
+  for (double v : x) n_bad += std::isfinite(v) ? 0 : 1;
+  fmt::print(f, "# state as the failed step left it: {} values, {} not finite (listed first)\n", x.size(), n_bad);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (!std::isfinite(x[i])) fmt::print(f, "nonfinite {} {} {}\n", i, x[i], model.state_label(i));
+  fmt::print(f, "# index value (17 digits) label\n");
+  for (std::size_t i = 0; i < x.size(); ++i) fmt::print(f, "state {} {:.17g} {}\n", i, x[i], model.state_label(i));
+  const bool ok = std::fflush(f) == 0;
+  std::fclose(f);
+  if (!ok) throw InputError(fmt::format("{}: writing the divergence dump failed: {}", path, std::strerror(errno)));
+}
+
 std::string format_summary(const RunReport& r, PacingMode mode) {
   const StatsSnapshot& s = r.result.stats;
   const auto us = [](double sec) { return sec * 1e6; };
   std::string out = fmt::format(
       "run: {} frames ({:.3f} s simulated, frame {:.3f} ms), {}\n", r.result.frames,
       static_cast<double>(r.result.frames) * s.frame_period_s, s.frame_period_s * 1e3,
-      r.result.end == RunEnd::Completed ? "completed" : r.result.end == RunEnd::Stopped ? "stopped" : "ABORTED: " + r.result.abort_reason);
+      r.result.end == RunEnd::Completed ? "completed"
+      : r.result.end == RunEnd::Stopped ? "stopped"
+      : r.result.end == RunEnd::Diverged ? "DIVERGED: " + r.result.abort_reason
+                                         : "ABORTED: " + r.result.abort_reason);
   out += fmt::format("  compute per frame  p50 {:.1f} us  p99 {:.1f} us  p99.9 {:.1f} us  max {:.1f} us\n",
                      us(s.compute_p50_s), us(s.compute_p99_s), us(s.compute_p999_s), us(s.compute_max_s));
   if (mode != PacingMode::Fast)

@@ -12,10 +12,29 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <unistd.h>
 
 namespace rotorsim::exec::test {
 
-std::string source_config() { return std::string(ROTORSIM_SOURCE_DIR) + "/config/bo105.yaml"; }
+std::string aircraft_config() { return std::string(ROTORSIM_SOURCE_DIR) + "/config/bo105.yaml"; }
+
+namespace {
+// config/bo105.yaml's text with the executive flying its demonstration rigid body.
+std::string demo_text() {
+  std::string text = read_file(aircraft_config());
+  const std::string from = "  model: bo105 ", to = "  model: demo_rigid_body ";
+  const auto pos = text.find(from);
+  if (pos == std::string::npos || text.find(from, pos + 1) != std::string::npos)
+    throw std::runtime_error("exec tests: '" + from + "' must occur exactly once in config/bo105.yaml");
+  text.replace(pos, from.size(), to);
+  return text;
+}
+}  // namespace
+
+std::string source_config() {
+  static const std::string path = write_config("bo105_demo_rigid_body.yaml", demo_text());
+  return path;
+}
 
 std::string temp_path(const std::string& name) {
   const std::filesystem::path dir = std::filesystem::path(ROTORSIM_BINARY_DIR) / "tests" / "exec_tmp";
@@ -52,12 +71,16 @@ std::string write_config(const std::string& name, const std::string& text) {
   std::error_code ec;
   fs::create_directory_symlink(src / "meshes", root / "meshes", ec);
   const std::string path = (dir / name).string();
-  std::ofstream(path) << text;
+  // Written whole, then renamed: test processes running in parallel write the same files and must never read
+  // a half-written one.
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  std::ofstream(tmp) << text;
+  fs::rename(tmp, path);
   return path;
 }
 
 std::string config_variant(const std::string& name, const std::string& from, const std::string& to) {
-  std::string text = read_file(source_config());
+  std::string text = demo_text();
   const auto pos = text.find(from);
   if (pos == std::string::npos || text.find(from, pos + 1) != std::string::npos)
     throw std::runtime_error("config_variant: '" + from + "' must occur exactly once in bo105.yaml");

@@ -10,8 +10,11 @@
 
 namespace rotorsim::exec::test {
 
-std::string source_config();  // config/bo105.yaml
-// A copy of config/bo105.yaml in the build tree with `from` replaced by `to` (must occur once).
+// config/bo105.yaml with `executive.model: demo_rigid_body` (the executive's tests fly its demonstration model,
+// selected explicitly: the file's default is the aircraft), written once into the build tree.
+std::string source_config();
+std::string aircraft_config();  // config/bo105.yaml itself
+// A copy of source_config() (the demo-model file) in the build tree with `from` replaced by `to` (must occur once).
 std::string config_variant(const std::string& name, const std::string& from, const std::string& to);
 // Writes an aircraft file where its relative paths (airfoils/, ../meshes/) resolve; returns its path.
 std::string write_config(const std::string& name, const std::string& text);

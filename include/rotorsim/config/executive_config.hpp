@@ -22,7 +22,7 @@ struct OverrunConfig {
   double abort_overrun_s = 0.0;      // abort: one overrun longer than this ends the run
 };
 
-// Demonstration models (src/exec/demo_models.cpp) flown until the aircraft model exists.
+// Demonstration models (src/exec/demo_models.cpp): the executive's own tests fly them (closed-form answers).
 struct RigidBodyDemoConfig {      // mass and inertia come from the aircraft's `mass:` section
   double thrust_N_per_pct;        // thrust along -z body per % collective
   double roll_moment_N_m_per_pct; // per % lateral stick away from 50 %
@@ -35,7 +35,11 @@ struct SpringMassDemoConfig {
   double acceleration_m_s2_per_pct;  // per % collective away from 50 %
 };
 
-enum class RunModel { DemoRigidBody, DemoSpringMass };
+// bo105: the aircraft of the file, trimmed and flown (src/flight; `rotorsim run` supplies its factory).
+enum class RunModel { Bo105, DemoRigidBody, DemoSpringMass };
+inline const char* run_model_name(RunModel m) {
+  return m == RunModel::Bo105 ? "bo105" : m == RunModel::DemoSpringMass ? "demo_spring_mass" : "demo_rigid_body";
+}
 
 struct ExecutiveConfig {
   double frame_period_s = 0.002;
@@ -50,7 +54,7 @@ struct ExecutiveConfig {
   int lcm_queue_capacity = 0;
   double input_timeout_s = 0.0;
   OverrunConfig overrun;
-  RunModel model = RunModel::DemoRigidBody;
+  RunModel model = RunModel::Bo105;
   RigidBodyDemoConfig rigid_body{};
   SpringMassDemoConfig spring_mass{};
 };

@@ -1,5 +1,5 @@
-// Demonstration models the executive flies until the aircraft model exists: a 6-DOF rigid body under
-// gravity with control moments, and a damped spring-mass. Both have closed-form or conserved answers.
+// Demonstration models of the executive (its own tests fly them; `rotorsim run` flies the aircraft): a 6-DOF
+// rigid body under gravity with control moments, and a damped spring-mass. Both have closed-form or conserved answers.
 #pragma once
 
 #include "rotorsim/config/aircraft_config.hpp"
@@ -92,7 +92,8 @@ class SpringMassDemo final : public FrameModel {
 // x(tau) = a/w^2 [1 - e^{-zeta w tau} (cos(wd tau) + zeta/sqrt(1-zeta^2) sin(wd tau))], wd = w sqrt(1-zeta^2).
 double spring_mass_step_response_m(const SpringMassDemoModel& m, double step_acceleration_m_s2, double tau_s);
 
-// The model `executive.model` names, built from the aircraft file (rigid body: its mass section).
+// The demonstration model `executive.model` names, built from the aircraft file (rigid body: its mass section).
+// InputError for executive.model: bo105 (the aircraft is built by src/flight, RunOptions::aircraft_factory).
 std::unique_ptr<FrameModel> make_configured_model(const config::AircraftConfig& aircraft);
 
 }  // namespace rotorsim::exec

@@ -10,9 +10,11 @@
 #include "rotorsim/exec/lockfree.hpp"
 #include "rotorsim/exec/scheduler.hpp"
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace rotorsim::exec {
 
@@ -38,12 +40,15 @@ struct ExecutiveSettings {
   std::size_t queue_capacity = 4096;
 };
 
-enum class RunEnd { Completed, Stopped, Aborted };
+// Diverged: the model's step threw DivergenceError (a non-finite state); the frame it was stepping is
+// `frames` (the last completed frame is frames - 1), nothing of it was published.
+enum class RunEnd { Completed, Stopped, Aborted, Diverged };
 
 struct RunResult {
   std::int64_t frames = 0;
   RunEnd end = RunEnd::Completed;
-  std::string abort_reason;
+  std::string abort_reason;  // Aborted: the overrun limit; Diverged: the model's message
+  AppliedInput diverged_input;  // Diverged: the controls the failed step was given
   StatsSnapshot stats;
 };
 
@@ -73,6 +78,10 @@ class Executive {
     clamped_ = clamped;
   }
 
+  // The last applied inputs (at most kRecentInputs, oldest first): what led to a divergence. Allocates.
+  static constexpr std::size_t kRecentInputs = 64;
+  std::vector<AppliedInput> recent_inputs() const;
+
   const FrameStats& stats() const { return stats_; }
   const FrameScheduler& scheduler() const { return scheduler_; }
   const ExecutiveSettings& settings() const { return settings_; }
@@ -81,6 +90,7 @@ class Executive {
   void make_record(std::int64_t frame, StateRecord& r) const;
   void snapshot(StatsSnapshot& s, bool running) const;
   void hold_loop();
+  void note_applied(const AppliedInput& a);
   template <class T>
   void push_lossless(SpscQueue<T>& q, const T& v);
   static void task_state(void* self, std::int64_t frame);
@@ -105,6 +115,8 @@ class Executive {
   SpscQueue<StateRecord> state_out_, blade_loads_out_, trajectory_record_;
   SpscQueue<AppliedInput> applied_out_, input_record_;
   SpscQueue<StatsSnapshot> stats_out_;
+  std::array<AppliedInput, kRecentInputs> recent_{};  // ring of the last applied inputs
+  std::uint64_t n_applied_ = 0;
   StateRecord scratch_record_;
   StatsSnapshot scratch_stats_;
   std::atomic<bool> stop_{false};

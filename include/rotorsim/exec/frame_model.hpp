@@ -1,5 +1,6 @@
 // The interface the executive flies: a model with a constant configuration, a state it owns, a fixed
-// step and the outputs published over LCM. The trimmed Bo105 implements it later; demo models now.
+// step and the outputs published over LCM. The trimmed aircraft implements it (src/flight), and the
+// executive's demonstration models (demo_models.hpp) for its own tests.
 #pragma once
 
 #include "rotorsim/exec/controls.hpp"
@@ -7,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -54,7 +56,9 @@ class FrameModel {
   virtual ControlInputs initial_controls() const = 0;
   // Back to the initial state.
   virtual void reset() = 0;
-  // Advances the state from t_s to t_s + dt_s with the controls held constant over the step.
+  // Advances the state from t_s to t_s + dt_s with the controls held constant over the step. A model whose
+  // state stops being finite throws DivergenceError (core/errors.hpp) before publishing it: the executive
+  // then ends the run (RunEnd::Diverged) without calling outputs() again.
   virtual void step(const ControlInputs& u, double t_s, double dt_s) = 0;
   virtual void outputs(VehicleOutputs& y) const = 0;
 
@@ -67,6 +71,9 @@ class FrameModel {
   void restore_state(std::span<const double> x);
   // The state as a value (allocates: for analyses and tests, not for the frame path).
   std::vector<double> state_snapshot() const;
+  // What state value i is, e.g. "body.uvw_m_s[0]" (empty if the model does not say): for dumps and the
+  // messages of restore_state. Allocates; never called on the frame path.
+  virtual std::string state_label(std::size_t i) const;
 
  private:
   virtual std::size_t do_state_size() const = 0;
