@@ -126,8 +126,8 @@ executive:                         # real-time executive (src/exec); rates must 
     max_catch_up_debt_s: 0.02      # [E] 10 frames; the VM timer hiccups reach 4.5 ms (reference note 5)
     abort_consecutive: 250         # abort policy only: 0.5 s of consecutive overruns
     abort_overrun_s: 0.1           # abort policy only: one overrun of 50 frames
-  model: demo_rigid_body           # DEMONSTRATION model until the aircraft model exists (demo_rigid_body | demo_spring_mass)
-  demo_rigid_body:                 # [E] demonstration values, no aircraft data: mass and inertia from `mass:`
+  model: bo105                     # what `rotorsim run` flies: bo105 (this aircraft, trimmed) | demo_rigid_body | demo_spring_mass (the executive's test models)
+  demo_rigid_body:                 # [E] demonstration values (executive tests), no aircraft data: mass and inertia from `mass:`
     thrust_per_pct_N: 400.0        # [E] hover at 53.9 % collective with mass_kg and gravity above
     roll_moment_per_pct_N_m: 100.0 # [E] 10 % lateral stick -> 0.7 rad/s^2 roll acceleration
     pitch_moment_per_pct_N_m: 200.0  # [E]
@@ -166,4 +166,4 @@ fuselage_mesh:                     # source-panel fuselage model (src/panel, pap
 aero:                              # blade section aerodynamics (src/aero, Leishman-Beddoes; paper section 2.4.3)
   blade_airfoil_file: airfoils/naca23012_lb.yaml  # NACA 23012 = the Bo105 blade section [C]; table and L-B set are ESTIMATES (tools/make_airfoil_table.py)
   lb_mode: full                    # full | attached_only | quasi_steady
-  shed_wake_lag: true              # rotorsim choice: keep the L-B shed-wake lags; set false if the dynamic inflow carries the shed wake
+  shed_wake_lag: false             # rotorsim choice: Peters-He carries the shed wake, so the L-B shed-wake lags stay off (counted once; docs/rotor.md "Decisions")
