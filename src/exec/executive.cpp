@@ -165,11 +165,7 @@ RunResult Executive::run(std::int64_t n_frames) {
       result.end = RunEnd::Diverged;
       result.abort_reason = e.what();
       result.diverged_input = latch_.current();
-      stats_.add_wall_ns(clock_.now_ns() - wall_start_ns_);
-      result.frames = k;
-      snapshot(result.stats, false);
-      if (settings_.publish) stats_out_.try_push(result.stats);
-      return result;
+      break;
     }
     ++k;
     frame_.store(k, std::memory_order_relaxed);

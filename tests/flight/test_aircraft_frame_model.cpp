@@ -3,6 +3,8 @@
 // name the index), no allocation in step() and outputs(), a divergence thrown before anything non-finite is
 // published, and the published hub loads against the rotor's own hub-frame loads.
 #include "rotorsim/core/errors.hpp"
+#include "rotorsim/exec/clock.hpp"
+#include "rotorsim/exec/executive.hpp"
 #include "rotorsim/flight/aircraft_frame_model.hpp"
 
 #include "alloc_counter.hpp"
@@ -272,4 +274,34 @@ TEST_F(AircraftFrameModelTest, PublishedHubLoadsMatchTheRotorsHubFrameLoads) {
               worst_F, tol_F, scale_F, worst_M, tol_M, scale_M);
   EXPECT_LT(worst_F, tol_F);
   EXPECT_LT(worst_M, tol_M);
+}
+
+// The whole executive flying the aircraft (fake clock, every queue filled: state and blade-load publication,
+// trajectory and input recording, input changes): no allocation after start-up, reset() included.
+TEST_F(AircraftFrameModelTest, TheExecutiveFlyingTheAircraftAllocatesNothing) {
+  AircraftFrameModel& m = model();
+  exec::InputLatch latch;
+  latch.set_initial(m.initial_controls());
+  exec::FakeClock clock;
+  exec::ExecutiveSettings s;
+  s.pacing.mode = exec::PacingMode::Realtime;  // deadlines, sleeps and statistics on the fake clock
+  s.publish = true;
+  s.record_inputs = true;
+  s.record_trajectory = true;
+  s.queue_capacity = 8192;
+  exec::Executive e(m, clock, latch, s);
+  for (int i = 0; i < 10; ++i) {
+    exec::ControlCommand c;
+    c.values = m.initial_controls();
+    c.values.lateral_pct += i % 2 ? 5.0 : -5.0;
+    c.apply_frame = 50 * i;
+    latch.offer(c);
+  }
+  test::AllocationCounter c;
+  const exec::RunResult r = e.run(600);
+  std::printf("executive flying the aircraft, 600 frames with publication, recording and 10 input changes: %zu "
+              "allocations (expected 0), end %d\n", c.count(), static_cast<int>(r.end));
+  EXPECT_EQ(c.count(), 0u);
+  EXPECT_EQ(r.frames, 600);
+  EXPECT_EQ(r.end, exec::RunEnd::Completed);
 }
