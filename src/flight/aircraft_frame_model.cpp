@@ -118,7 +118,8 @@ AircraftFrameModel::AircraftFrameModel(std::unique_ptr<const aircraft::AircraftM
   off_Q_ = off_modal_ + 2 * nm * nb;
   off_lb_ = off_Q_ + nm * nb + 1;
   off_ph_ = off_lb_ + kLbFields * r.size();
-  off_tail_ = off_ph_ + (has_peters_he_ ? n_cos_ + n_sin_ + kPhScalars : 0);
+  off_lp_ = off_ph_ + (has_peters_he_ ? n_cos_ + n_sin_ + kPhScalars : 0);
+  off_tail_ = off_lp_ + (has_peters_he_ ? r.size() + 1 : 0);
   off_pub_ = off_tail_ + 1;
   size_ = off_pub_ + PublishedLoads::kSize;
 
@@ -229,6 +230,8 @@ void AircraftFrameModel::do_save_state(std::span<double> x) const {
     x[k++] = static_cast<double>(ph.mass_flow_floor_count);
     x[k++] = static_cast<double>(ph.skew_clamp_count);
     x[k++] = static_cast<double>(ph.curvature_floor_count);
+    for (Eigen::Index i = 0; i < s.rotor.lambda_previous.size(); ++i) x[k++] = s.rotor.lambda_previous.data()[i];
+    x[k++] = s.rotor.has_lambda_previous ? 1.0 : 0.0;
   }
   x[k++] = s.tail_rotor.lambda0;
   published_to(published_, &x[k]);
@@ -249,6 +252,7 @@ void AircraftFrameModel::do_restore_state(std::span<const double> x) {
     flag(s0 + 6);
     for (std::size_t i = s0 + 7; i < s0 + 10; ++i)
       if (!(x[i] >= 0.0 && x[i] <= 9007199254740992.0 && x[i] == std::floor(x[i]))) refuse(i, "a whole count >= 0");
+    flag(off_tail_ - 1);  // has_lambda_previous
   }
 
   aircraft::AircraftState& s = state_;
@@ -278,6 +282,8 @@ void AircraftFrameModel::do_restore_state(std::span<const double> x) {
     ph.mass_flow_floor_count = static_cast<std::uint64_t>(x[k++]);
     ph.skew_clamp_count = static_cast<std::uint64_t>(x[k++]);
     ph.curvature_floor_count = static_cast<std::uint64_t>(x[k++]);
+    for (Eigen::Index i = 0; i < s.rotor.lambda_previous.size(); ++i) s.rotor.lambda_previous.data()[i] = x[k++];
+    s.rotor.has_lambda_previous = x[k++] == 1.0;
   }
   s.tail_rotor.lambda0 = x[k++];
   published_ = published_from(&x[k]);
@@ -311,6 +317,11 @@ std::string AircraftFrameModel::state_label(std::size_t i) const {
     const std::size_t e = (i - off_lb_) / kLbFields, f = (i - off_lb_) % kLbFields;
     const std::size_t ne = static_cast<std::size_t>(r.n_elements());
     return fmt::format("rotor.lb[blade {}, element {}].{}", e / ne + 1, e % ne + 1, kLbNames[f]);
+  }
+  if (i >= off_lp_ && i < off_tail_) {
+    if (i == off_tail_ - 1) return "rotor.has_lambda_previous";
+    const std::size_t j = i - off_lp_, ne = static_cast<std::size_t>(r.n_elements());
+    return fmt::format("rotor.lambda_previous[blade {}, element {}]", j / ne + 1, j % ne + 1);
   }
   if (i < off_tail_) {
     const std::size_t j = i - off_ph_;

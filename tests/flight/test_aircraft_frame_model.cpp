@@ -87,8 +87,9 @@ TEST_F(AircraftFrameModelTest, StateLayoutIsTheDocumentedOne) {
   const std::size_t n_sin = static_cast<std::size_t>(s.rotor.peters_he.beta.size());
   ASSERT_EQ(nm, 18u);
   ASSERT_EQ(n_cos + n_sin, 33u);  // the 33-state preset
-  // The header's table: 1 + 12 + 12 + 1 + 2 nm nb + nm nb + 1 + 17 nb ne + n_cos + n_sin + 10 + 1 + 20.
-  const std::size_t expected = 1 + 12 + 12 + 1 + 2 * nm * nb + nm * nb + 1 + 17 * nb * ne + n_cos + n_sin + 10 + 1 + 20;
+  // The header's table: 1 + 12 + 12 + 1 + 2 nm nb + nm nb + 1 + 17 nb ne + n_cos + n_sin + 10 + ne nb + 1 + 1 + 20.
+  const std::size_t expected =
+      1 + 12 + 12 + 1 + 2 * nm * nb + nm * nb + 1 + 17 * nb * ne + n_cos + n_sin + 10 + ne * nb + 1 + 1 + 20;
   std::printf("state size %zu (18 modes x 4 blades, 80 elements x 17 L-B fields, 33 inflow states), expected %zu\n",
               m.state_size(), expected);
   ASSERT_EQ(m.state_size(), expected);
@@ -119,7 +120,10 @@ TEST_F(AircraftFrameModelTest, StateLayoutIsTheDocumentedOne) {
   at(ph0 + n_cos + n_sin, s.rotor.peters_he.lambda_m, "rotor.peters_he.lambda_m");
   at(ph0 + n_cos + n_sin + 4, s.rotor.peters_he.distortion.kappa_s, "rotor.peters_he.distortion.kappa_s");
   at(ph0 + n_cos + n_sin + 6, s.rotor.peters_he.factored ? 1.0 : 0.0, "rotor.peters_he.factored");
-  const std::size_t tail = ph0 + n_cos + n_sin + 10;
+  const std::size_t lp0 = ph0 + n_cos + n_sin + 10;
+  at(lp0 + 2 * ne + 13, s.rotor.lambda_previous(13, 2), "rotor.lambda_previous[blade 3, element 14]");
+  at(lp0 + ne * nb, s.rotor.has_lambda_previous ? 1.0 : 0.0, "rotor.has_lambda_previous");
+  const std::size_t tail = lp0 + ne * nb + 1;
   at(tail, s.tail_rotor.lambda0, "tail_rotor.lambda0");
   at(tail + 1, m.published().thrust_N, "published.thrust_N");
   at(tail + 20, m.published().hub_moment_body_N_m[2], "published.hub_moment_body_N_m[2]");

@@ -1,7 +1,8 @@
 // The aircraft's time ratio (compute / simulated time) in `rotorsim run --mode fast` (label timing, run serially),
 // at the reference configuration of issue 15: 33 Peters-He states, fuselage direct, wake distortion on, 20 elements,
-// 6 modes per DOF. Goal 0.02; asserted: <= 0.04 (twice the goal). Also reported: 47 states, and the cost of one
-// outputs() call (the blade moments' curvature form included).
+// 6 modes per DOF. Goal 0.02; asserted: <= 0.04 (twice the goal). And at the file's default, 62 states: goal 0.04,
+// asserted <= 0.08 (twice it). Also reported: 47 states, and the cost of one outputs() call (the blade moments'
+// curvature form included).
 //
 // Two ratios: the executive's own (wall time of the frames; on the shared 2-core machine it includes the time the
 // frame thread was preempted by other processes, visible as a p99.9 of several ms), and the frame thread's CPU time
@@ -59,11 +60,15 @@ Measured measure(int states, double duration_s) {
 TEST(FlightTiming, AircraftTimeRatioInFastModeAtTheReferenceConfiguration) {
   const Measured m33 = measure(33, 6.0);
   const Measured m47 = measure(47, 6.0);
-  for (const auto& [n, m] : {std::pair{33, m33}, std::pair{47, m47}})
+  const Measured m62 = measure(62, 6.0);
+  for (const auto& [n, m] : {std::pair{33, m33}, std::pair{47, m47}, std::pair{62, m62}}) {
+    const double goal = n == 62 ? 0.04 : 0.02;
     std::printf("bo105, %d states, fuselage direct, wake distortion on, 20 elements, 6/6/6 modes, 6 s from the hover "
-                "trim in fast mode: time ratio CPU %.4f, wall %.4f (goal 0.02; asserted <= 0.04 for 33 states, CPU); "
-                "frame p50 %.1f us p99 %.1f us p99.9 %.1f us; one outputs() call %.2f us%s\n",
-                n, m.cpu_ratio, m.wall_ratio, m.p50_us, m.p99_us, m.p999_us, m.outputs_us,
-                m.cpu_ratio <= 0.02 ? "" : "  (goal 0.02 NOT MET)");
+                "trim in fast mode: time ratio CPU %.4f, wall %.4f (goal %.2f; asserted <= %.2f for 33 and 62 states, "
+                "CPU); frame p50 %.1f us p99 %.1f us p99.9 %.1f us; one outputs() call %.2f us%s\n",
+                n, m.cpu_ratio, m.wall_ratio, goal, 2.0 * goal, m.p50_us, m.p99_us, m.p999_us, m.outputs_us,
+                m.cpu_ratio <= goal ? "" : "  (goal NOT MET)");
+  }
   EXPECT_LE(m33.cpu_ratio, 0.04);
+  EXPECT_LE(m62.cpu_ratio, 0.08);
 }
