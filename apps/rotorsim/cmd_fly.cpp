@@ -6,6 +6,7 @@
 // exit 3. No non-finite number is ever written to the trajectory.
 #include "aircraft_cli.hpp"
 #include "command_registry.hpp"
+#include "option_numbers.hpp"
 #include "python_tools.hpp"
 
 #include "rotorsim/aircraft/aircraft_model.hpp"
@@ -38,34 +39,12 @@ using math::deg_to_rad;
 using math::rad_to_deg;
 
 // ---- strict option parsing: finite, in range; the message names option, value and range (exit 2) ----------
-struct Interval {
-  double lo, hi;
-  bool lo_open = false, hi_open = false;
-  std::string describe() const {
-    return fmt::format("{}{:g}, {:g}{}", lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]");
-  }
-  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
-};
-
 [[noreturn]] void bad_option(const std::string& option, const std::string& expected, const std::string& got) {
-  throw InputError(fmt::format("rotorsim fly: {}: expected {}, got {}", option, expected, got));
-}
-
-// The whole text one finite number (strtod), in range.
-bool parse_double(const std::string& text, double& v) {
-  const char* s = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  v = std::strtod(s, &end);
-  return !text.empty() && end != s && *end == '\0' && errno != ERANGE && std::isfinite(v);
+  bad_option_of("fly", option, expected, got);
 }
 
 double parse_number(const std::string& option, const std::string& text, const Interval& range, const char* unit) {
-  const std::string what = fmt::format("a finite number in {}{}{}", range.describe(), *unit ? " " : "", unit);
-  double v = 0.0;
-  if (!parse_double(text, v)) bad_option(option, what, "'" + text + "'");
-  if (!range.contains(v)) bad_option(option, what, fmt::format("{:g}", v));
-  return v;
+  return parse_number_of("fly", option, text, range, unit);
 }
 
 // ---- the control schedule ---------------------------------------------------------------------------------

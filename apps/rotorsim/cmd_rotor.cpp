@@ -7,6 +7,8 @@
 // shaft angle alpha_s positive nose-up, the tunnel's wind in body (= shaft) axes V (-cos alpha_s, 0, -sin alpha_s).
 #include "csv_pairs.hpp"
 #include "command_registry.hpp"
+#include "json_text.hpp"
+#include "option_numbers.hpp"
 #include "python_tools.hpp"
 
 #include "rotorsim/config/rotor_config.hpp"
@@ -52,31 +54,12 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kMaxHarmonic = 8;  // the issue's 1P..8P
 
 // ---- strict option parsing: finite, in range; the message names option, value and range (exit 2) ----------
-struct Interval {
-  double lo, hi;
-  bool lo_open = false, hi_open = false;
-  std::string describe() const {
-    return fmt::format("{}{:g}, {:g}{}", lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]");
-  }
-  bool contains(double v) const {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
-};
-
 [[noreturn]] void bad_option(const std::string& option, const std::string& expected, const std::string& got) {
-  throw InputError(fmt::format("rotorsim rotor: {}: expected {}, got {}", option, expected, got));
+  bad_option_of("rotor", option, expected, got);
 }
 
 double parse_number(const std::string& option, const std::string& text, const Interval& range, const char* unit = "") {
-  const std::string what = fmt::format("a finite number in {}{}{}", range.describe(), *unit ? " " : "", unit);
-  const char* s = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s, &end);
-  if (text.empty() || end == s || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-    bad_option(option, what, "'" + text + "'");
-  if (!range.contains(v)) bad_option(option, what, fmt::format("{:g}", v));
-  return v;
+  return parse_number_of("rotor", option, text, range, unit);
 }
 
 std::vector<double> parse_list(const std::string& option, const std::string& text, std::size_t n, const Interval& range,
@@ -339,15 +322,6 @@ void write_loads(const std::string& path, const LoadsObserver& obs, const rotor:
   std::fclose(h);
 }
 
-std::string json_number(double v) { return std::isfinite(v) ? fmt::format("{:.10g}", v) : "null"; }
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o + "\"";
-}
 
 struct RunSummary {
   std::string config, name, mode, fuselage;

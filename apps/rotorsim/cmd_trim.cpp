@@ -11,6 +11,8 @@
 // multi-blade coordinates of the equivalent tip angles (eq 61).
 #include "aircraft_cli.hpp"
 #include "command_registry.hpp"
+#include "json_text.hpp"
+#include "option_numbers.hpp"
 #include "python_tools.hpp"
 
 #include "rotorsim/analysis/aircraft_trim.hpp"
@@ -44,29 +46,12 @@ constexpr double kMaxMu = 0.5;
 constexpr std::size_t kMaxSweepPoints = 100;
 
 // ---- strict option parsing: finite, in range; the message names option, value and range (exit 2) ----------
-struct Interval {
-  double lo, hi;
-  bool lo_open = false, hi_open = false;
-  std::string describe() const {
-    return fmt::format("{}{:g}, {:g}{}", lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]");
-  }
-  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
-};
-
 [[noreturn]] void bad_option(const std::string& option, const std::string& expected, const std::string& got) {
-  throw InputError(fmt::format("rotorsim trim: {}: expected {}, got {}", option, expected, got));
+  bad_option_of("trim", option, expected, got);
 }
 
 double parse_number(const std::string& option, const std::string& text, const Interval& range, const char* unit = "") {
-  const std::string what = fmt::format("a finite number in {}{}{}", range.describe(), *unit ? " " : "", unit);
-  const char* s = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s, &end);
-  if (text.empty() || end == s || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-    bad_option(option, what, "'" + text + "'");
-  if (!range.contains(v)) bad_option(option, what, fmt::format("{:g}", v));
-  return v;
+  return parse_number_of("trim", option, text, range, unit);
 }
 
 // --sweep-mu A:B:STEP -> A, A + STEP, ..., the last at most B (B itself when (B - A) / STEP is whole to 1e-9).
@@ -234,15 +219,6 @@ void trim_points(const Aircraft& a, const analysis::FlightCondition& condition, 
 }
 
 // ---- outputs ---------------------------------------------------------------------------------------------------
-std::string json_number(double v) { return std::isfinite(v) ? fmt::format("{:.10g}", v) : "null"; }
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o + "\"";
-}
 
 // The printed quantities of a row, in the CSV's order (the issue's 14 columns first, then ours).
 struct Column {

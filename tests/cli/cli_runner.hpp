@@ -1,10 +1,16 @@
 // Runs the rotorsim CLI from the source directory and captures its exit code, stdout and stderr.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 
 namespace rotorsim::test {
@@ -32,6 +38,28 @@ inline CliResult run_cli(const std::string& args) {
   }
   std::remove(err_file.c_str());
   return r;
+}
+
+// Runs python3 (the standard library's json) on a JSON document; `expr` (over `d`, the document) prints
+// space-separated values (True/False as 1/0, None as NaN). Scratch files in the build directory, per process.
+inline std::vector<double> json_values(const std::string& json, const std::string& expr) {
+  const std::string base = std::string(ROTORSIM_BINARY_DIR) + "/cli_json_" + std::to_string(::getpid());
+  const std::string doc = base + "_doc.json", script = base + "_read.py";
+  std::ofstream(doc) << json;
+  std::ofstream(script) << "import json, sys\nd = json.load(open(sys.argv[1]))\nprint(" << expr << ")\n";
+  FILE* p = ::popen(("python3 '" + script + "' '" + doc + "'").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  std::size_t n;
+  while (p && (n = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  const int status = p ? ::pclose(p) : -1;
+  EXPECT_EQ(status, 0) << "python3 could not read the JSON:\n" << json;
+  std::remove(doc.c_str());
+  std::remove(script.c_str());
+  std::vector<double> v;
+  std::stringstream ss(out);
+  for (std::string t; ss >> t;) v.push_back(t == "True" ? 1.0 : t == "False" ? 0.0 : t == "None" ? NAN : std::stod(t));
+  return v;
 }
 
 }  // namespace rotorsim::test
