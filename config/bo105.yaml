@@ -161,7 +161,7 @@ fuselage_mesh:                     # source-panel fuselage model (src/panel, pap
   scale: 1.0                       # the mesh is already in metres
   rotation_deg: {x: 0.0, y: 0.0, z: 0.0}      # the mesh is already in body axes (x fwd, y stbd, z down)
   translation_m: {x: 0.0, y: 0.0, z: 0.0}     # origin at the CG, hub at main_rotor.hub_position_m
-  method: direct                   # paper eq. 8 (no solve); neumann = full no-penetration solve
+  method: direct                   # paper eq. 8 (no solve); neumann = full no-penetration solve; off = no fuselage interaction
   warp_split_threshold: 0.02       # rotorsim choice: quads warped more than 2 % of their size become two triangles
   evaluation_grid:                 # rotor-plane operator grid (hub axes)
     n_radial: 20                   # midpoints of equal annuli from root_cutout_m to the tip

@@ -2,6 +2,7 @@
 #include "rotorsim/config/fuselage_flow_build.hpp"
 
 #include "rotorsim/config/mesh_file.hpp"
+#include "rotorsim/core/errors.hpp"
 
 namespace rotorsim::config {
 
@@ -29,6 +30,9 @@ RotorPlaneCase rotor_plane_case(const RotorPlaneCaseConfig& rc, const FuselageMe
 }
 
 FuselageFlowModel build_fuselage_flow(const FuselageMeshConfig& c, const MainRotorConfig& rotor) {
+  if (c.method == "off")
+    throw InputError("fuselage_mesh.method: expected direct or neumann to build the fuselage-flow operator, got off (the "
+                     "file flies without fuselage interaction; pass the method explicitly)");
   SurfaceMesh mesh = load_mesh(c.mesh_path, mesh_transform(c));
   FuselageFlowModel m;
   MeshCheckOptions opt;

@@ -35,7 +35,7 @@ FuselageMeshConfig parse_fuselage_mesh(const ConfigNode& n) {
     t.expect_keys({"x", "y", "z"});
     c.translation_m = {t.number("x"), t.number("y"), t.number("z")};
   }
-  c.method = n.choice("method", {"direct", "neumann"});
+  c.method = n.choice("method", {"direct", "neumann", "off"});  // off: the aircraft without fuselage interaction
   c.warp_split_threshold = n.number("warp_split_threshold", Range::open_closed(0.0, 1.0));
   const ConfigNode g = n.child("evaluation_grid");
   g.expect_keys({"n_radial", "radial_stations_r_over_R", "n_azimuth", "n_skew"});

@@ -233,7 +233,10 @@ RotorFuselageFlow build_rotor_fuselage(panel::SurfaceMesh mesh, const FuselageMe
   // The method first: a bad switch is refused before any set-up work.
   panel::SourceMethod sm;
   try {
-    sm = panel::parse_source_method(method.empty() ? fm.method : method);
+    const std::string m = method.empty() ? fm.method : method;
+    if (m == "off")
+      throw InputError("fuselage method: expected direct or neumann for the fuselage-flow operator, got off (fuselage_mesh.method)");
+    sm = panel::parse_source_method(m);
   } catch (const std::invalid_argument&) {
     throw InputError(fmt::format("fuselage method: expected direct or neumann, got '{}'", method));
   }

@@ -4,6 +4,7 @@
 // fuselage operator sits on the main rotor's own grid (the rotor accepts it at set-up), and bad switches are
 // refused by name.
 #include "rotorsim/config/aircraft_options.hpp"
+#include "rotorsim/config/fuselage_flow_build.hpp"
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/inflow/state_set.hpp"
 #include "rotorsim/math/units.hpp"
@@ -108,6 +109,21 @@ TEST(AircraftOptions, FuselageOperatorSitsOnTheMainRotorsGridAndTheAircraftAccep
   EXPECT_EQ(g.radial_stations_m.size(), 20u);
   // The rotor checks the grid against its own hub, shaft, radius and stations at set-up.
   EXPECT_NO_THROW(aircraft::AircraftModel model(b.options));
+}
+
+// The file's own switch: fuselage_mesh.method off flies without the fuselage interaction (no operator built), and
+// the operator builders refuse it by name.
+TEST(AircraftOptions, TheFilesMethodOffMeansNoFuselageInteraction) {
+  AircraftConfig c = load_aircraft_config(kBo105);
+  c.fuselage_mesh.method = "off";
+  const AircraftBuild b = build_aircraft_options(c, {});
+  EXPECT_EQ(b.fuselage_method, "off");
+  EXPECT_EQ(b.options.main_rotor.fuselage, nullptr);
+  EXPECT_EQ(b.fuselage_panels, 0u);
+  const AircraftBuild d = build_aircraft_options(c, with_fuselage("direct"));  // the CLI switch wins
+  EXPECT_NE(d.options.main_rotor.fuselage, nullptr);
+  const std::string m = test::input_error_message([&] { build_fuselage_flow(c.fuselage_mesh, c.main_rotor); });
+  EXPECT_NE(m.find("fuselage_mesh.method"), std::string::npos) << m;
 }
 
 TEST(AircraftOptions, BadSwitchesAreRefusedByName) {

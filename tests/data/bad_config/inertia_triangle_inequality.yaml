@@ -71,13 +71,19 @@ controls:                          # pilot input in % of travel maps linearly on
     at_0_pct_deg: 0.0
     at_100_pct_deg: 22.0
     travel_m: 0.2286
+  # Cyclic senses (rotor/rotor_controls.hpp: theta = theta0 + theta1c cos psi + theta1s sin psi, psi from aft in the
+  # direction of rotation, counterclockwise from above: 90 deg = starboard): a hingeless blade's flapping peaks
+  # about 90 deg after its pitch, so theta1s > 0 tilts the disc back (nose up) and theta1c < 0 tilts it to
+  # starboard (roll right). Forward stick therefore needs theta1s < 0 and right stick theta1c < 0. (Before
+  # 2026-12-17 both ranges ran the other way; the trim measured +2 % longitudinal pitching the nose up and
+  # +2 % lateral rolling left: docs/trim_cli.md.)
   longitudinal_cyclic:             # [E] theta_1s, forward stick (100 %) = nose-down cyclic; travel [C]
-    at_0_pct_deg: -11.0
-    at_100_pct_deg: 11.0
+    at_0_pct_deg: 11.0
+    at_100_pct_deg: -11.0
     travel_m: 0.3078
-  lateral_cyclic:                  # [E] theta_1c, right stick (100 %); travel [C]
-    at_0_pct_deg: -7.0
-    at_100_pct_deg: 7.0
+  lateral_cyclic:                  # [E] theta_1c, right stick (100 %) = roll-right cyclic; travel [C]
+    at_0_pct_deg: 7.0
+    at_100_pct_deg: -7.0
     travel_m: 0.2197
   pedal:                           # [E] tail-rotor collective, right pedal (100 %); travel [C]
     at_0_pct_deg: -8.0
@@ -156,7 +162,7 @@ fuselage_mesh:                     # source-panel fuselage model (src/panel, pap
   scale: 1.0                       # the mesh is already in metres
   rotation_deg: {x: 0.0, y: 0.0, z: 0.0}      # the mesh is already in body axes (x fwd, y stbd, z down)
   translation_m: {x: 0.0, y: 0.0, z: 0.0}     # origin at the CG, hub at main_rotor.hub_position_m
-  method: direct                   # paper eq. 8 (no solve); neumann = full no-penetration solve
+  method: direct                   # paper eq. 8 (no solve); neumann = full no-penetration solve; off = no fuselage interaction
   warp_split_threshold: 0.02       # rotorsim choice: quads warped more than 2 % of their size become two triangles
   evaluation_grid:                 # rotor-plane operator grid (hub axes)
     n_radial: 20                   # midpoints of equal annuli from root_cutout_m to the tip
