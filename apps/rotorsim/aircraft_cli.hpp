@@ -43,19 +43,27 @@ struct AircraftSwitchArgs {
   }
 };
 
+// Which switches a command takes: `rotorsim bench` sweeps the state count and makes its own meshes, so it leaves
+// --states and --mesh out (its own --states is a list).
+struct AircraftSwitchSet {
+  bool states = true, mesh = true;
+};
+
 // Adds the switches to `command`; the values land in *args when the command line is parsed.
-inline void add_aircraft_switches(CLI::App* command, const std::shared_ptr<AircraftSwitchArgs>& args) {
+inline void add_aircraft_switches(CLI::App* command, const std::shared_ptr<AircraftSwitchArgs>& args,
+                                  AircraftSwitchSet set = {}) {
   command->add_option("--fuselage", args->fuselage,
                       "Fuselage-induced flow at the blades: off | direct (paper eq. 8) | neumann (full solve); "
                       "default fuselage_mesh.method of the config");
   command->add_option("--wake-distortion", args->wake_distortion,
                       "Peters-He wake distortion (paper eqs 16-19): on | off; default inflow.wake_distortion");
-  command->add_option("--states", args->states, "Peters-He inflow states: preset 15, 33, 47, 62 or 96; default the config's");
+  if (set.states)
+    command->add_option("--states", args->states, "Peters-He inflow states: preset 15, 33, 47, 62 or 96; default the config's");
   command->add_option("--elements", args->elements, "Blade elements per blade, 4 to 100 (default 20)");
   command->add_option("--modes", args->modes, "Blade modes per DOF F,L,T (flap, lag, torsion), each 0 to 10 (default 6,6,6)")
       ->delimiter(',')
       ->expected(3);
-  command->add_option("--mesh", args->mesh, "Fuselage mesh file replacing fuselage_mesh.mesh (same transform)");
+  if (set.mesh) command->add_option("--mesh", args->mesh, "Fuselage mesh file replacing fuselage_mesh.mesh (same transform)");
 }
 
 }  // namespace rotorsim::cli
