@@ -32,6 +32,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -156,6 +157,9 @@ struct Row {
   long frames = 0;
   double simulated_s = 0, compute_s = 0;
   double time_ratio = std::numeric_limits<double>::quiet_NaN();
+  // The thread's CPU time over the flight loop / simulated: what the loop cost when it ran, without the time other
+  // processes held the core (on an idle pinned core the two ratios agree).
+  double cpu_time_ratio = std::numeric_limits<double>::quiet_NaN();
   double p50_us = std::numeric_limits<double>::quiet_NaN(), p99_us = p50_us, mean_us = p50_us, max_us = p50_us;
   int trim_iterations = 0;
   int cpu_start = -1, cpu_end = -1;
@@ -163,6 +167,12 @@ struct Row {
   std::string status = "ok";  // ok | trim_failed | diverged
   std::string message;
 };
+
+double thread_cpu_s() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 // Nearest-rank percentile of sorted values: the smallest value with at least p % of them at or below it.
 double percentile(const std::vector<double>& sorted, double p) {
@@ -269,6 +279,7 @@ Row run_combination(const Plan& plan, int states, int panels, double speed_kt, s
   const Eigen::Vector3d still_air = Eigen::Vector3d::Zero();
   frame_s.assign(static_cast<std::size_t>(row.frames), 0.0);  // before the loop: nothing allocated in it
   row.cpu_start = ::sched_getcpu();
+  const double cpu0 = thread_cpu_s();
   long n = 0;
   try {
     for (; n < row.frames; ++n) {
@@ -281,7 +292,9 @@ Row run_combination(const Plan& plan, int states, int panels, double speed_kt, s
     row.message = fmt::format("at t = {:.4f} s (frame {}): {}", static_cast<double>(n) * dt, n, e.what());
     return row;
   }
+  const double cpu_loop_s = thread_cpu_s() - cpu0;
   row.cpu_end = ::sched_getcpu();
+  row.cpu_time_ratio = cpu_loop_s / row.simulated_s;
   double sum = 0.0;
   for (double s : frame_s) sum += s;
   row.compute_s = sum;
@@ -313,16 +326,16 @@ std::string json_string(const std::string& s) {
 // The seven columns first (exactly), then ours.
 constexpr const char* kCsvHeader =
     "states,panels,speed_kt,time_ratio,frame_p50_us,frame_p99_us,startup_s,actual_panels,fuselage,mesh_s,operator_s,"
-    "modes_s,trim_s,trim_iterations,frames,simulated_s,compute_s,frame_mean_us,frame_max_us,cpu_start,cpu_end,load_1min,"
+    "modes_s,trim_s,trim_iterations,frames,simulated_s,compute_s,frame_mean_us,frame_max_us,cpu_time_ratio,cpu_start,cpu_end,load_1min,"
     "status";
 
 std::string csv_line(const Row& r) {
-  return fmt::format("{},{},{:g},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", r.states, r.panels, r.speed_kt,
+  return fmt::format("{},{},{:g},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", r.states, r.panels, r.speed_kt,
                      num(r.time_ratio, "{:.6f}"), num(r.p50_us, "{:.3f}"), num(r.p99_us, "{:.3f}"), num(r.startup_s, "{:.4f}"),
                      r.actual_panels, r.fuselage, num(r.mesh_s, "{:.4f}"), num(r.operator_s, "{:.4f}"),
                      num(r.modes_s, "{:.4f}"), num(r.trim_s, "{:.4f}"), r.trim_iterations, r.frames,
-                     num(r.simulated_s, "{:.4f}"), num(r.compute_s, "{:.5f}"), num(r.mean_us, "{:.3f}"),
-                     num(r.max_us, "{:.3f}"), r.cpu_start, r.cpu_end, num(r.load_1min, "{:.2f}"), r.status);
+                     num(r.simulated_s, "{:.4f}"), num(r.compute_s, "{:.7g}"), num(r.mean_us, "{:.3f}"),
+                     num(r.max_us, "{:.3f}"), num(r.cpu_time_ratio, "{:.6f}"), r.cpu_start, r.cpu_end, num(r.load_1min, "{:.2f}"), r.status);
 }
 
 struct Header {
@@ -339,13 +352,13 @@ void print_table(const Header& h, const std::vector<Row>& rows) {
              m.cpu_model, m.cpu_at_start, m.cpus_allowed, m.cpus_allowed == 1 ? "" : "s",
              m.cpus_allowed == 1 ? ": pinned" : ": NOT pinned, use taskset -c 0", m.load_1min);
   fmt::print("  fast mode, aircraft_step alone timed per frame (steady_clock), {:g} s flown from each trim; time ratio = "
-             "compute / simulated; start-up = mesh + operator + modes + trim\n", h.seconds);
-  fmt::print("  {:>6} {:>6} {:>8} {:>10} {:>9} {:>9} {:>9} {:>7} {:>7} {:>8} {:>7} {:>7} {:>5} {:>5} {}\n", "states", "panels",
-             "speed_kt", "time_ratio", "p50_us", "p99_us", "startup_s", "actual", "mesh_s", "operator", "modes_s", "trim_s",
+             "compute / simulated (cpu_ratio: the thread's CPU time instead); start-up = mesh + operator + modes + trim\n", h.seconds);
+  fmt::print("  {:>6} {:>6} {:>8} {:>10} {:>10} {:>9} {:>9} {:>9} {:>7} {:>7} {:>8} {:>7} {:>7} {:>5} {:>5} {}\n", "states", "panels",
+             "speed_kt", "time_ratio", "cpu_ratio", "p50_us", "p99_us", "startup_s", "actual", "mesh_s", "operator", "modes_s", "trim_s",
              "cpu", "load", "status");
   for (const Row& r : rows)
-    fmt::print("  {:>6} {:>6} {:>8g} {:>10} {:>9} {:>9} {:>9} {:>7} {:>7} {:>8} {:>7} {:>7} {:>5} {:>5} {}\n", r.states, r.panels,
-               r.speed_kt, num(r.time_ratio, "{:.5f}"), num(r.p50_us, "{:.2f}"), num(r.p99_us, "{:.2f}"),
+    fmt::print("  {:>6} {:>6} {:>8g} {:>10} {:>10} {:>9} {:>9} {:>9} {:>7} {:>7} {:>8} {:>7} {:>7} {:>5} {:>5} {}\n", r.states, r.panels,
+               r.speed_kt, num(r.time_ratio, "{:.5f}"), num(r.cpu_time_ratio, "{:.5f}"), num(r.p50_us, "{:.2f}"), num(r.p99_us, "{:.2f}"),
                num(r.startup_s, "{:.3f}"), r.actual_panels, num(r.mesh_s, "{:.3f}"), num(r.operator_s, "{:.3f}"),
                num(r.modes_s, "{:.3f}"), num(r.trim_s, "{:.3f}"),
                r.cpu_start == r.cpu_end ? std::to_string(r.cpu_start) : fmt::format("{}>{}", r.cpu_start, r.cpu_end),
@@ -376,10 +389,10 @@ void print_json(const Header& h, const std::vector<Row>& rows) {
     s += fmt::format("\"startup\": {{\"mesh_s\": {}, \"operator_s\": {}, \"modes_s\": {}, \"trim_s\": {}}}, ",
                      json_number(r.mesh_s), json_number(r.operator_s), json_number(r.modes_s), json_number(r.trim_s));
     s += fmt::format("\"actual_panels\": {}, \"fuselage\": {}, \"trim_iterations\": {}, \"frames\": {}, \"simulated_s\": {}, "
-                     "\"compute_s\": {}, \"frame_mean_us\": {}, \"frame_max_us\": {}, \"cpu_start\": {}, \"cpu_end\": {}, "
+                     "\"compute_s\": {}, \"frame_mean_us\": {}, \"frame_max_us\": {}, \"cpu_time_ratio\": {}, \"cpu_start\": {}, \"cpu_end\": {}, "
                      "\"load_1min\": {}, \"status\": {}, \"message\": {}}}",
                      r.actual_panels, json_string(r.fuselage), r.trim_iterations, r.frames, json_number(r.simulated_s),
-                     json_number(r.compute_s), json_number(r.mean_us), json_number(r.max_us), r.cpu_start, r.cpu_end,
+                     json_number(r.compute_s), json_number(r.mean_us), json_number(r.max_us), json_number(r.cpu_time_ratio), r.cpu_start, r.cpu_end,
                      json_number(r.load_1min), json_string(r.status), json_string(r.message));
   }
   s += "\n  ]\n}\n";
@@ -479,9 +492,9 @@ void run_bench(const BenchOptions& o) {
         rows.push_back(run_combination(plan, n_states, n_panels, v, frame_s));
         const Row& r = rows.back();
         if (r.status == "ok")
-          fmt::print(stderr, "rotorsim bench: [{}/{}] time ratio {:.5f}, frame p50 {:.2f} us, p99 {:.2f} us; start-up {:.3f} s "
+          fmt::print(stderr, "rotorsim bench: [{}/{}] time ratio {:.5f} (CPU time {:.5f}), frame p50 {:.2f} us, p99 {:.2f} us; start-up {:.3f} s "
                      "(mesh {:.3f}, operator {:.3f}, modes {:.3f}, trim {:.3f}: {} iterations){}\n", rows.size(), count,
-                     r.time_ratio, r.p50_us, r.p99_us, r.startup_s, r.mesh_s, r.operator_s, r.modes_s, r.trim_s,
+                     r.time_ratio, r.cpu_time_ratio, r.p50_us, r.p99_us, r.startup_s, r.mesh_s, r.operator_s, r.modes_s, r.trim_s,
                      r.trim_iterations, r.panels ? fmt::format("; {} panels built", r.actual_panels) : std::string());
         else
           fmt::print(stderr, "rotorsim bench: [{}/{}] FAILED ({}): {}\n", rows.size(), count, r.status, r.message);

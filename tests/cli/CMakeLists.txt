@@ -20,3 +20,8 @@ target_compile_definitions(trim_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:ro
 rotorsim_gtest(fly_cli_tests LABEL unit SOURCES test_fly_cli.cpp TIMEOUT 120)
 add_dependencies(fly_cli_tests rotorsim_cli)
 target_compile_definitions(fly_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
+# `rotorsim bench` on a fast model (modes 2,1,1, 0.1-0.2 s flights): the CSV's columns and rows, the ratios' definitions
+# from the printed numbers, the generated mesh's panel count, 3 states, the JSON, every bad option -> exit 2.
+rotorsim_gtest(bench_cli_tests LABEL unit SOURCES test_bench_cli.cpp TIMEOUT 120)
+add_dependencies(bench_cli_tests rotorsim_cli)
+target_compile_definitions(bench_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
