@@ -4,7 +4,8 @@ ratio (compute / simulated) against the fuselage panel count (0 = the fuselage i
 inflow state count and airspeed (solid: hover / the lowest speed, dashed and dotted: the others), with the paper's
 ~1.2 at 33 states and 625 panels (2.3 GHz dual-core PC, its section 3.6) marked for reference. Rows whose status is
 not ok are left out (and listed on stderr). The time ratio axis is logarithmic (ours is ~50 x below the paper's).
-Usage: plot_bench.py IN.csv OUT.png   (numpy + matplotlib)."""
+Usage: plot_bench.py IN.csv OUT.png [COLUMN]   (numpy + matplotlib; COLUMN default time_ratio, e.g. cpu_time_ratio: the
+thread CPU time, which a loaded machine inflates less)."""
 import csv
 import sys
 
@@ -17,7 +18,7 @@ PAPER_STATES, PAPER_PANELS, PAPER_RATIO = 33, 625, 1.2
 STYLES = ["-", "--", ":", "-."]
 
 
-def main(csv_path, png):
+def main(csv_path, png, column="time_ratio"):
     with open(csv_path, newline="") as f:
         rows = list(csv.DictReader(f))
     if not rows:
@@ -36,7 +37,7 @@ def main(csv_path, png):
     for i, n in enumerate(states):
         colour = cmap(i / max(1, len(states) - 1) * 0.9)
         for k, v in enumerate(speeds):
-            g = sorted((int(r["panels"]), float(r["time_ratio"])) for r in ok
+            g = sorted((int(r["panels"]), float(r[column])) for r in ok
                        if int(r["states"]) == n and float(r["speed_kt"]) == v)
             if not g:
                 continue
@@ -47,10 +48,10 @@ def main(csv_path, png):
     ax.axhline(1.0, color="grey", lw=0.8, ls="--")
     ax.text(0, 1.05, "real time", color="grey", fontsize=8)
     ax.axhline(0.02, color="tab:red", lw=0.8, ls=":")
-    ax.text(0, 0.021, "issue 17 target 0.02 (33 states, 625 panels)", color="tab:red", fontsize=8)
+    ax.text(900, 0.021, "issue 17 target 0.02 (33 states, 625 panels)", color="tab:red", fontsize=8)
     ax.set_yscale("log")
     ax.set_xlabel("fuselage panels (0 = fuselage interaction off)")
-    ax.set_ylabel("computational time ratio (compute / simulated)")
+    ax.set_ylabel("computational time ratio (compute / simulated)" if column == "time_ratio" else column)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7, ncol=2)
     ax.set_title("rotorsim bench: time ratio vs states and panels (cf. the paper's Fig. 18)")
@@ -59,6 +60,6 @@ def main(csv_path, png):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
+    if len(sys.argv) not in (3, 4):
         sys.exit(__doc__)
-    main(sys.argv[1], sys.argv[2])
+    main(*sys.argv[1:])
