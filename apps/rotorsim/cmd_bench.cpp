@@ -162,6 +162,7 @@ struct Row {
   double cpu_time_ratio = std::numeric_limits<double>::quiet_NaN();
   double p50_us = std::numeric_limits<double>::quiet_NaN(), p99_us = p50_us, mean_us = p50_us, max_us = p50_us;
   int trim_iterations = 0;
+  int states_built = 0;  // the Peters-He state count of the model as built (set.total())
   int cpu_start = -1, cpu_end = -1;
   double load_1min = -1.0;
   std::string status = "ok";  // ok | trim_failed | diverged
@@ -247,6 +248,7 @@ Row run_combination(const Plan& plan, int states, int panels, double speed_kt, s
   t = Clock::now();
   const aircraft::AircraftModel model(build.options);
   row.modes_s = seconds_since(t);
+  row.states_built = model.rotor->peters_he ? model.rotor->peters_he->set.total() : 0;
   const double dt = model.dt_s();
   row.frames = std::max(1L, std::lround(std::ceil(plan.seconds / dt - 1e-9)));
   row.simulated_s = static_cast<double>(row.frames) * dt;
@@ -327,15 +329,15 @@ std::string json_string(const std::string& s) {
 constexpr const char* kCsvHeader =
     "states,panels,speed_kt,time_ratio,frame_p50_us,frame_p99_us,startup_s,actual_panels,fuselage,mesh_s,operator_s,"
     "modes_s,trim_s,trim_iterations,frames,simulated_s,compute_s,frame_mean_us,frame_max_us,cpu_time_ratio,cpu_start,cpu_end,load_1min,"
-    "status";
+    "states_built,status";
 
 std::string csv_line(const Row& r) {
-  return fmt::format("{},{},{:g},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", r.states, r.panels, r.speed_kt,
+  return fmt::format("{},{},{:g},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", r.states, r.panels, r.speed_kt,
                      num(r.time_ratio, "{:.6f}"), num(r.p50_us, "{:.3f}"), num(r.p99_us, "{:.3f}"), num(r.startup_s, "{:.4f}"),
                      r.actual_panels, r.fuselage, num(r.mesh_s, "{:.4f}"), num(r.operator_s, "{:.4f}"),
                      num(r.modes_s, "{:.4f}"), num(r.trim_s, "{:.4f}"), r.trim_iterations, r.frames,
                      num(r.simulated_s, "{:.4f}"), num(r.compute_s, "{:.7g}"), num(r.mean_us, "{:.3f}"),
-                     num(r.max_us, "{:.3f}"), num(r.cpu_time_ratio, "{:.6f}"), r.cpu_start, r.cpu_end, num(r.load_1min, "{:.2f}"), r.status);
+                     num(r.max_us, "{:.3f}"), num(r.cpu_time_ratio, "{:.6f}"), r.cpu_start, r.cpu_end, num(r.load_1min, "{:.2f}"), r.states_built, r.status);
 }
 
 struct Header {
@@ -390,10 +392,10 @@ void print_json(const Header& h, const std::vector<Row>& rows) {
                      json_number(r.mesh_s), json_number(r.operator_s), json_number(r.modes_s), json_number(r.trim_s));
     s += fmt::format("\"actual_panels\": {}, \"fuselage\": {}, \"trim_iterations\": {}, \"frames\": {}, \"simulated_s\": {}, "
                      "\"compute_s\": {}, \"frame_mean_us\": {}, \"frame_max_us\": {}, \"cpu_time_ratio\": {}, \"cpu_start\": {}, \"cpu_end\": {}, "
-                     "\"load_1min\": {}, \"status\": {}, \"message\": {}}}",
+                     "\"load_1min\": {}, \"states_built\": {}, \"status\": {}, \"message\": {}}}",
                      r.actual_panels, json_string(r.fuselage), r.trim_iterations, r.frames, json_number(r.simulated_s),
                      json_number(r.compute_s), json_number(r.mean_us), json_number(r.max_us), json_number(r.cpu_time_ratio), r.cpu_start, r.cpu_end,
-                     json_number(r.load_1min), json_string(r.status), json_string(r.message));
+                     json_number(r.load_1min), r.states_built, json_string(r.status), json_string(r.message));
   }
   s += "\n  ]\n}\n";
   std::fputs(s.c_str(), stdout);

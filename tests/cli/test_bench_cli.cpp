@@ -74,6 +74,7 @@ TEST(BenchCli, CsvHasOneRowPerCombination) {
     EXPECT_EQ(c.num(i, "panels"), panels);
     EXPECT_EQ(c.num(i, "speed_kt"), 0.0);
     EXPECT_EQ(c.rows[i].at("status"), "ok");
+    EXPECT_EQ(c.num(i, "states_built"), 15.0);  // the model's own Peters-He count
     // 0.2 s at the config's 2 ms frame: 100 frames (by hand), 0.2 s simulated.
     EXPECT_EQ(c.num(i, "frames"), 100.0);
     EXPECT_NEAR(c.num(i, "simulated_s"), 0.2, 1e-9);
@@ -111,7 +112,7 @@ TEST(BenchCli, ThreeStatesAndJson) {
   const std::string doc = tmp("doc.json"), script = tmp("read.py");
   std::ofstream(doc) << r.out;
   std::ofstream(script) << "import json, sys\nd = json.load(open(sys.argv[1]))\nr = d['runs']\n"
-                           "s = r[0]['startup']\nprint(len(r), r[0]['states'], r[0]['frames'], r[0]['time_ratio'] > 0,\n"
+                           "s = r[0]['startup']\nprint(len(r), r[0]['states'], r[0]['states_built'], r[0]['frames'], r[0]['time_ratio'] > 0,\n"
                            "      abs(r[0]['startup_s'] - (s['mesh_s'] + s['operator_s'] + s['modes_s'] + s['trim_s'])) < 1e-6,\n"
                            "      d['model']['modes_per_dof'] == [2, 1, 1], r[0]['status'] == 'ok')\n";
   FILE* p = ::popen(("python3 '" + script + "' '" + doc + "'").c_str(), "r");
@@ -122,8 +123,8 @@ TEST(BenchCli, ThreeStatesAndJson) {
   ASSERT_EQ(p ? ::pclose(p) : -1, 0) << r.out;
   std::remove(doc.c_str());
   std::remove(script.c_str());
-  // One run, 3 states, 0.1 s = 50 frames of 2 ms (by hand), a positive ratio, the start-up's breakdown summing to it.
-  EXPECT_EQ(out, "1 3 50 True True True True\n");
+  // One run, 3 states asked and built ((M, P) = (1, 1): N = 1 + 2 x 1), 0.1 s = 50 frames of 2 ms (by hand), a positive ratio, the start-up's breakdown summing to it.
+  EXPECT_EQ(out, "1 3 3 50 True True True True\n");
 }
 
 TEST(BenchCli, BadOptionsExit2NamingTheOption) {
