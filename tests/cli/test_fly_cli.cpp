@@ -207,8 +207,9 @@ TEST(FlyCli, ADivergenceIsFlushedAndDumped) {
   const auto r = run_cli(kFast + "--speed-kt 120 --duration 10 --inputs '" + sched + "' --out '" + out + "'");
   const auto last_line = r.err.rfind("rotorsim:");
   std::printf("exit %d; %s\n", r.exit_code, last_line == std::string::npos ? r.err.c_str() : r.err.substr(last_line).c_str());
-  if (r.exit_code == 0) GTEST_SKIP() << "the manoeuvre no longer diverges: the divergence path is not exercised";
-  ASSERT_EQ(r.exit_code, 3);
+  // A model that rides this manoeuvre out fails here on purpose: the divergence path must stay exercised (find a
+  // harder manoeuvre then).
+  ASSERT_EQ(r.exit_code, 3) << "the manoeuvre no longer diverges: the divergence path is not exercised";
   EXPECT_NE(r.err.find("diverged at t = "), std::string::npos);
   EXPECT_NE(r.err.find(dump), std::string::npos);
   const Csv c = read_csv(out);

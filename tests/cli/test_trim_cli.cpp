@@ -258,8 +258,8 @@ TEST(TrimCli, UnreachableTrimIsExitTwoWithTheResidualsAndTheLastIterate) {
 TEST(TrimCli, DivergenceIsExitThree) {
   const auto r = run_cli(kFast + "--speed-kt 100 --climb-deg 40");
   std::printf("exit %d\n%s", r.exit_code, r.err.c_str());
-  if (r.exit_code != 3)
-    GTEST_SKIP() << "the 40 deg climb at 100 kt no longer diverges (exit " << r.exit_code << "): find another diverging case";
+  // A model that trims this fails here on purpose: the divergence path must stay exercised (find another case then).
+  ASSERT_EQ(r.exit_code, 3) << "the 40 deg climb at 100 kt no longer diverges: find another diverging case";
   EXPECT_NE(r.err.find("rotorsim: diverged:"), std::string::npos);
   EXPECT_NE(r.err.find("diverged at the initial guess"), std::string::npos);
   EXPECT_NE(r.err.find("not trimmed at V = 51.4444 m/s (100 kt), flight path 40 deg"), std::string::npos);

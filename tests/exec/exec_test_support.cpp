@@ -1,4 +1,5 @@
 // Shared helpers of the executive tests (see exec_test_support.hpp).
+#include "test_files.hpp"
 #include "exec_test_support.hpp"
 
 #include "input_error_of.hpp"
@@ -36,18 +37,8 @@ std::string source_config() {
   return path;
 }
 
-std::string temp_path(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(ROTORSIM_BINARY_DIR) / "tests" / "exec_tmp";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string temp_path(const std::string& name) { return rotorsim::test::scratch_path("exec_tmp", name); }
+std::string read_file(const std::string& path) { return rotorsim::test::read_whole_file(path); }
 
 std::uint64_t file_hash(const std::string& path) {
   const std::string s = read_file(path);

@@ -6,6 +6,7 @@
 //    refused (the fingerprint holds the switches);
 //  - a divergence inside a step ends the run (RunEnd::Diverged) with the records flushed, nothing non-finite
 //    written, and a dump of the state and the last inputs.
+#include "test_files.hpp"
 #include "rotorsim/exec/lcm_bridge.hpp"
 #include "rotorsim/exec/run_session.hpp"
 
@@ -35,18 +36,8 @@ using namespace rotorsim::exec;
 
 namespace {
 
-std::string temp_path(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(ROTORSIM_BINARY_DIR) / "tests" / "flight_tmp";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string temp_path(const std::string& name) { return rotorsim::test::scratch_path("flight_tmp", name); }
+std::string read_file(const std::string& path) { return rotorsim::test::read_whole_file(path); }
 
 struct Csv {
   std::map<std::string, std::size_t> column;
