@@ -166,7 +166,7 @@ AircraftConfig load_aircraft_config(const std::string& path, std::vector<ConfigN
   // Top-level sections; a new module section adds its key here and its parse call below.
   root.expect_keys({"schema_version", "name", "environment", "mass", "main_rotor", "tail_rotor",
                     "horizontal_stabiliser", "vertical_fin", "fuselage_polynomials", "controls",
-                    "blade", "executive", "inflow", "fuselage_mesh", "aero"});
+                    "blade", "executive", "inflow", "fuselage_mesh", "aero", "rotor_model"});
   root.integer("schema_version", 1, 1);  // the only schema so far; a future change bumps it
   const MainRotorConfig main_rotor = parse_main_rotor(root.child("main_rotor"));
   // Designated initialisers run in member order, so sections are read (and fail) top to bottom.
@@ -186,7 +186,9 @@ AircraftConfig load_aircraft_config(const std::string& path, std::vector<ConfigN
       .inflow = parse_inflow(root.child("inflow")),
       .fuselage_mesh = parse_fuselage_mesh(root.child("fuselage_mesh")),
       .executive = parse_executive(root.child("executive")),
+      .rotor_model = {},
   };
+  if (const auto m = root.optional_child("rotor_model")) a.rotor_model = parse_rotor_model(*m);
   if (resolved) *resolved = root.resolved();
   return a;
 }

@@ -35,7 +35,7 @@ RotorConfig rotor_config_of(const AircraftConfig& c, const AircraftSwitches& s) 
       .inflow = c.inflow,
       .fuselage_mesh = c.fuselage_mesh,
       .fuselage_mesh_location = c.source_file + ": fuselage_mesh",
-      .rotor_model = {},
+      .rotor_model = c.rotor_model,  // the file's `rotor_model:` (defaults without it), then the switches
   };
   if (s.wake_distortion) r.inflow.wake_distortion = *s.wake_distortion;
   if (s.n_elements != 0) {

@@ -126,6 +126,25 @@ TEST(AircraftOptions, TheFilesMethodOffMeansNoFuselageInteraction) {
   EXPECT_NE(m.find("fuselage_mesh.method"), std::string::npos) << m;
 }
 
+// The file's `rotor_model:` section sets the elements and modes; the CLI's switches override it.
+TEST(AircraftOptions, TheFilesRotorModelSectionSetsElementsAndModesAndTheSwitchesOverrideIt) {
+  AircraftConfig c = load_aircraft_config(kBo105);
+  EXPECT_EQ(c.rotor_model.n_elements, 20);  // config/bo105.yaml rotor_model.n_elements
+  c.rotor_model.n_elements = 12;
+  c.rotor_model.modes_per_dof = {4, 3, 2};
+  c.rotor_model.damping_ratio = {0.02, 0.03, 0.04};
+  const AircraftBuild b = build_aircraft_options(c, with_fuselage("off"));
+  EXPECT_EQ(b.options.main_rotor.n_elements, 12);
+  EXPECT_EQ(b.options.main_rotor.modes_per_dof, (std::array<int, 3>{4, 3, 2}));
+  EXPECT_EQ(b.options.main_rotor.damping_ratio, (std::array<double, 3>{0.02, 0.03, 0.04}));
+  AircraftSwitches s = with_fuselage("off");
+  s.n_elements = 16;
+  s.modes_per_dof = std::array<int, 3>{6, 1, 1};
+  const AircraftBuild d = build_aircraft_options(c, s);
+  EXPECT_EQ(d.options.main_rotor.n_elements, 16);
+  EXPECT_EQ(d.options.main_rotor.modes_per_dof, (std::array<int, 3>{6, 1, 1}));
+}
+
 TEST(AircraftOptions, BadSwitchesAreRefusedByName) {
   const AircraftConfig c = load_aircraft_config(kBo105);
   const auto msg = [&](const std::string& fuselage, auto edit) {

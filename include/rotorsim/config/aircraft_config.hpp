@@ -8,6 +8,7 @@
 #include "rotorsim/config/executive_config.hpp"
 #include "rotorsim/config/fuselage_mesh_config.hpp"
 #include "rotorsim/config/inflow_config.hpp"
+#include "rotorsim/config/rotor_model_config.hpp"
 
 #include <Eigen/Core>
 
@@ -102,6 +103,7 @@ struct AircraftConfig {
   InflowConfig inflow;                // `inflow:`         (config/inflow_config.hpp)
   FuselageMeshConfig fuselage_mesh;   // `fuselage_mesh:`  (config/fuselage_mesh_config.hpp)
   ExecutiveConfig executive;          // `executive:`      (config/executive_config.hpp)
+  RotorModelConfig rotor_model;       // `rotor_model:`    (optional; config/rotor_model_config.hpp)
 };
 
 // Loads and validates an aircraft file; every error is an InputError "file:line:col: key: expected ...".

@@ -25,8 +25,8 @@ struct AircraftSwitches {
   std::string fuselage;
   std::optional<bool> wake_distortion;           // empty: inflow.wake_distortion of the file
   int inflow_states = 0;                         // 0: the file's; else a preset (15, 33, 47, 62, 96)
-  int n_elements = 0;                            // 0: 20 per blade (issue 14's default)
-  std::optional<std::array<int, 3>> modes_per_dof;  // flap, lag, torsion; empty: 6 each
+  int n_elements = 0;                            // 0: the file's rotor_model.n_elements (20 without the section)
+  std::optional<std::array<int, 3>> modes_per_dof;  // flap, lag, torsion; empty: the file's (6 each without it)
   std::string mesh_path;                         // empty: fuselage_mesh.mesh of the file
 };
 

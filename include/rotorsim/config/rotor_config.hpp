@@ -15,6 +15,7 @@
 #include "rotorsim/config/config_node.hpp"
 #include "rotorsim/config/fuselage_mesh_config.hpp"
 #include "rotorsim/config/inflow_config.hpp"
+#include "rotorsim/config/rotor_model_config.hpp"
 #include "rotorsim/inflow/peters_he.hpp"
 #include "rotorsim/panel/mesh.hpp"
 #include "rotorsim/panel/rotor_plane_operator.hpp"
@@ -29,16 +30,6 @@
 #include <vector>
 
 namespace rotorsim::config {
-
-// `rotor_model:` (optional section, every key optional): the discretisation of the assembled rotor.
-struct RotorModelConfig {
-  int n_elements = 20;                                        // per blade (issue 14's default)
-  rotor::ElementSpacing spacing = rotor::ElementSpacing::EqualAnnuli;
-  std::array<int, 3> modes_per_dof = {6, 6, 6};               // flap, lag, torsion (paper: 6 each)
-  std::array<double, 3> damping_ratio = {0.01, 0.01, 0.01};   // structural, of critical, per DOF
-  double dt_s = 0.002;                                        // the 2 ms frame
-};
-RotorModelConfig parse_rotor_model(const ConfigNode& section);
 
 struct RotorConfig {
   std::string name;

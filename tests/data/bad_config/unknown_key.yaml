@@ -143,6 +143,13 @@ executive:                         # real-time executive (src/exec); rates must 
     damping_ratio: 0.2
     acceleration_per_pct_m_s2: 0.1
 
+rotor_model:                       # the assembled rotor's discretisation (src/rotor; every key optional)
+  n_elements: 20                   # per blade (the paper's 20)
+  element_spacing: equal_annuli    # equal_annuli | equal_width
+  modes_per_dof: {flap: 6, lag: 6, torsion: 6}   # the paper's 6 per DOF
+  damping_ratio: {flap: 0.01, lag: 0.01, torsion: 0.01}   # [E] structural, fraction of critical (no public Bo105 figure)
+  dt_s: 0.002                      # the rotor's step for trims and `rotorsim rotor` (`rotorsim run` uses executive.frame_period_s)
+
 inflow:                            # Peters–He dynamic wake + Zhao–Prasad wake distortion (src/inflow, paper §2.4)
   states: 62                       # paper: 62 states in most results = (M, P) = (8, 10) (peters_he_inflow.md §3); or give max_harmonic + max_power
   wake_distortion: on              # on | off (off = the paper's "(nwd)" runs)
