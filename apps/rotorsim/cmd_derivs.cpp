@@ -371,11 +371,13 @@ std::string json_run(const Run& run, const Aircraft& a, double speed_m_s, const 
   for (std::size_t i = 0; i < d.modes.size(); ++i) {
     const analysis::FlightMode& m = d.modes[i];
     s += fmt::format("{}\n{}    {{\"name\": \"{}\", \"re\": {}, \"im\": {}, \"oscillatory\": {}, \"natural_frequency_rad_s\": {}, "
-                     "\"damping_ratio\": {}, \"period_s\": {}, \"time_to_half_s\": {}, \"time_to_double_s\": {}, \"dominant\": \"{}\"}}",
+                     "\"damping_ratio\": {}, \"period_s\": {}, \"time_to_half_s\": {}, \"time_to_double_s\": {}, \"dominant\": \"{}\", "
+                     "\"share\": {}}}",
                      i ? "," : "", indent, m.name, json_number(m.eigenvalue.real()), json_number(m.eigenvalue.imag()),
                      m.oscillatory ? "true" : "false", json_number(m.natural_frequency_rad_s), json_number(m.damping_ratio),
                      m.oscillatory ? json_number(m.period_s) : "null", m.time_to_half_s > 0 ? json_number(m.time_to_half_s) : "null",
-                     m.time_to_double_s > 0 ? json_number(m.time_to_double_s) : "null", m.dominant);
+                     m.time_to_double_s > 0 ? json_number(m.time_to_double_s) : "null", m.dominant,
+                     json_matrix(m.share.transpose()).substr(1, json_matrix(m.share.transpose()).size() - 2));
   }
   s += "\n" + indent + "  ]\n" + indent + "}";
   return s;

@@ -125,7 +125,7 @@ std::vector<FlightMode> modes_of(const Matrix8d& A8, double reference_speed_m_s)
     std::string name;
     if (m.oscillatory) {
       if (longitudinal) name = s(0) > s(2) ? "phugoid" : "short period";
-      else name = (s(1) + s(5)) > 0.25 * lat ? "Dutch roll" : "roll oscillation";
+      else name = s(1) >= 0.1 ? "Dutch roll" : "roll-yaw oscillation";  // Dutch roll: the sideslip takes part
     } else if (longitudinal) {
       const double pitch = 0.5 * (s(4) + s(7));
       if (s(2) >= s(0) && s(2) >= pitch) name = "heave";

@@ -7,3 +7,7 @@ rotorsim_gtest(analysis_aircraft_trim_tests LABEL validation SOURCES test_aircra
 # Issue 15's trim validation list on config/bo105.yaml (33 states, explicit switches): the sweep to mu 0.36, the power
 # minimum, hover thrust and downloads, the fuselage-interaction findings, the CR-3144 hover trim.
 rotorsim_gtest(analysis_aircraft_trim_validation LABEL validation SOURCES test_aircraft_trim_validation.cpp TIMEOUT 300)
+# The stability-and-control-derivative machinery (analysis/derivatives.hpp) against closed forms: a synthetic linear
+# load model recovered to 1e-6, the rigid-body and Euler Jacobians by hand and by differences, the primed
+# normalisation, the mode names and figures of a system with prescribed eigenvalues, threads, bad input.
+rotorsim_gtest(analysis_derivatives_tests LABEL unit SOURCES test_derivatives.cpp TIMEOUT 60)

@@ -25,13 +25,14 @@
 // perturbed state with its averaged loads); it equals A to round-off, as the kinematic terms are at most
 // bilinear.
 //
-// Modes: the eigenvalues of A8 (Eigen's real Schur), each named by its dominant states (mode_name):
+// Modes: the eigenvalues of A8 (Eigen's EigenSolver), each named by its dominant states (mode_name):
 // states made comparable as angles, u/V, v/V, w/V (V = max(trim speed, 10 m/s)), p/|lambda|, q/|lambda|,
 // r/|lambda|, Phi, Theta; longitudinal (u, w, q, Theta) or lateral (v, p, r, Phi) by the larger share.
-// Oscillatory longitudinal: u dominant -> phugoid, else short period; lateral: Dutch roll, or roll
-// oscillation when p/Phi dominate. Real longitudinal: heave subsidence (w), pitch subsidence (q, Theta),
+// Oscillatory longitudinal: u dominant (over w) -> phugoid, else short period; lateral: Dutch roll when
+// the sideslip takes part (v share >= 0.1), else roll-yaw oscillation (e.g. a phugoid the lateral
+// states have taken over through L_u, N_u). A mode whose larger share is below 0.65 is marked (coupled). Real longitudinal: heave subsidence (w), pitch subsidence (q, Theta),
 // speed mode (u); real lateral: roll subsidence (p, Phi, |lambda| >= 0.5 /s), spiral (Phi or r slow),
-// yaw subsidence (r), sideslip mode (v).
+// yaw subsidence (r), sideslip subsidence (v); "divergence" for Re > 0.
 //
 // Bounded: 20 marches of at most march.max_revolutions revolutions each. InputError for bad options or a
 // perturbed control outside [0, 100] %, DivergenceError as the march's (naming the perturbation). The
@@ -112,7 +113,7 @@ struct FlightDerivatives {
   Matrix8d A8 = Matrix8d::Zero();
   Matrix84d B8 = Matrix84d::Zero();
   Eigen::Matrix<double, 9, 9> A9 = Eigen::Matrix<double, 9, 9>::Zero();  // with heading Psi (last)
-  std::vector<FlightMode> modes;          // by decreasing |Re| ... see modes_of
+  std::vector<FlightMode> modes;          // of A8, ordered as modes_of orders them
   std::array<PerturbationResult, kPerturbationCount> perturbations{};
   std::array<double, 10> steps{};         // the step h of each perturbed quantity
   double max_periodicity_error_rad = 0.0;
