@@ -20,3 +20,9 @@ target_compile_definitions(trim_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:ro
 rotorsim_gtest(fly_cli_tests LABEL unit SOURCES test_fly_cli.cpp TIMEOUT 120)
 add_dependencies(fly_cli_tests rotorsim_cli)
 target_compile_definitions(fly_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
+# `rotorsim derivs` on a fast model (15 states, fuselage off, modes 2,1,1): the JSON's derivatives by name, A, B, A8 against
+# closed forms of its own trim, the control senses, the modes' times, --threads determinism, the CSV, --table1, bad
+# options -> exit 2.
+rotorsim_gtest(derivs_cli_tests LABEL unit SOURCES test_derivs_cli.cpp TIMEOUT 120)
+add_dependencies(derivs_cli_tests rotorsim_cli)
+target_compile_definitions(derivs_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
