@@ -68,12 +68,12 @@ double parse_number(const std::string& option, const std::string& text, const In
 }
 
 struct DerivsCliOptions {
-  std::string config, speed_kt, altitude_m, step_scale, threads, out, table1_file;
+  std::string config, speed_kt, altitude_m, step_scale, threads, out, table1_file, periodicity_rad;
   bool json = false, table1 = false;
 };
 
 // The model at a whole number of frames per revolution (as rotorsim trim: a fractional frame leaves the discrete
-// rotor only quasi-periodic, and the derivatives' 1e-6 rad periodicity needs a periodic one).
+// rotor only quasi-periodic, and the derivatives' 1e-7 rad periodicity needs a periodic one).
 struct Aircraft {
   config::AircraftBuild build;
   std::unique_ptr<aircraft::AircraftModel> model;
@@ -287,7 +287,8 @@ void print_text(const Run& run, const Aircraft& a, double speed_m_s, const Deriv
              c.collective_pct, c.longitudinal_pct, c.lateral_pct, c.pedal_pct, rad_to_deg(run.trim.point.pitch_rad),
              rad_to_deg(run.trim.point.roll_rad), run.trim_s, run.derivs_s, d.frames, d.max_periodicity_error_rad,
              d.all_periodic ? "" : " (NOT all periodic)");
-  fmt::print("  steps: +-{:g} m/s (u v w), +-{:g} rad/s (p q r), +-{:g} % (controls)\n", d.steps[0], d.steps[3], d.steps[6]);
+  fmt::print("  steps: +-{:g} m/s (u v), +-{:g} m/s (w), +-{:g} rad/s (p q r), +-{:g} % (controls)\n", d.steps[0], d.steps[2],
+             d.steps[3], d.steps[6]);
   fmt::print("\n  stability derivatives (X, Y, Z per mass; M per Iyy; L, N primed): rows X Y Z L M N, columns u v w (per m/s) p q r (per rad/s)\n");
   for (int i = 0; i < 6; ++i) {
     fmt::print("  {:>3}", kRows[i]);
@@ -342,9 +343,9 @@ std::string json_run(const Run& run, const Aircraft& a, double speed_m_s, const 
                    json_number(rad_to_deg(run.trim.point.roll_rad)), json_number(run.trim.body.uvw_m_s.x()),
                    json_number(run.trim.body.uvw_m_s.y()), json_number(run.trim.body.uvw_m_s.z()), run.trim.iterations,
                    json_number(run.trim.residual.cwiseAbs().maxCoeff()), json_number(run.trim_s));
-  s += fmt::format("{}  \"steps\": {{\"velocity_m_s\": {}, \"rate_rad_s\": {}, \"control_pct\": {}}}, \"seconds\": {}, \"frames\": {}, "
-                   "\"max_periodicity_error_rad\": {}, \"all_periodic\": {},\n",
-                   indent, json_number(d.steps[0]), json_number(d.steps[3]), json_number(d.steps[6]), json_number(run.derivs_s),
+  s += fmt::format("{}  \"steps\": {{\"velocity_m_s\": {}, \"vertical_velocity_m_s\": {}, \"rate_rad_s\": {}, \"control_pct\": {}}}, "
+                   "\"seconds\": {}, \"frames\": {}, \"max_periodicity_error_rad\": {}, \"all_periodic\": {},\n",
+                   indent, json_number(d.steps[0]), json_number(d.steps[2]), json_number(d.steps[3]), json_number(d.steps[6]), json_number(run.derivs_s),
                    d.frames, json_number(d.max_periodicity_error_rad), d.all_periodic ? "true" : "false");
   const std::vector<Named> v = named(run);
   s += indent + "  \"derivatives\": {";
@@ -408,9 +409,12 @@ void run_derivs(const DerivsCliOptions& o, const AircraftSwitchArgs& sw) {
   if (!o.step_scale.empty()) {
     const double k = parse_number("--step-scale", o.step_scale, {0.05, 5.0}, "(times the default steps)");
     options.velocity_step_m_s *= k;
+    options.vertical_velocity_step_m_s *= k;
     options.rate_step_rad_s *= k;
     options.control_step_pct *= k;
   }
+  if (!o.periodicity_rad.empty())
+    options.march.periodicity_tolerance_rad = parse_number("--periodicity-rad", o.periodicity_rad, {1e-8, 1e-4}, "rad");
   if (!o.threads.empty()) {
     const double n = parse_number("--threads", o.threads, {1.0, 20.0});
     if (std::floor(n) != n) bad_option("--threads", "an integer in [1, 20]", "'" + o.threads + "'");
@@ -481,7 +485,9 @@ const CommandRegistration kDerivs{"derivs", 48, [](CLI::App& app) {
   c->add_option("--speed-kt", o->speed_kt, "Airspeed in kt, [0, 200] (the paper's Table 1: 80 kt)")->required();
   c->add_option("--altitude-m", o->altitude_m, "ISA altitude in m, [-500, 20000] (default environment.altitude_m; Table 1: 914)");
   add_aircraft_switches(c, sw);
-  c->add_option("--step-scale", o->step_scale, "Multiply the perturbation steps (1 m/s, 0.02 rad/s, 0.5 %) by K, [0.05, 5]");
+  c->add_option("--step-scale", o->step_scale, "Multiply the perturbation steps (u, v 1 m/s; w 0.1 m/s; p, q, r 0.02 rad/s; controls 0.5 %) by K, [0.05, 5]");
+  c->add_option("--periodicity-rad", o->periodicity_rad, "1P periodicity of each perturbation march in rad, [1e-8, 1e-4] "
+                                                         "(default 1e-7)");
   c->add_option("--threads", o->threads, "Perturbation marches run at once, integer in [1, 20] (default 1; same results)");
   c->add_flag("--json", o->json, "One JSON document on stdout: derivatives by name, A, B, A8, B8, eigenvalues");
   c->add_option("--out", o->out, "Write a CSV: name,value,unit,unprimed,fuselage (the named derivatives, A8, B, modes)");

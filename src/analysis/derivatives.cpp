@@ -34,6 +34,8 @@ void check_options(const DerivativeOptions& o) {
   check_march_options(o.march);
   need(std::isfinite(o.velocity_step_m_s) && o.velocity_step_m_s > 0.0 && o.velocity_step_m_s <= 10.0,
        "velocity_step_m_s", o.velocity_step_m_s, "a finite step in (0, 10] m/s");
+  need(std::isfinite(o.vertical_velocity_step_m_s) && o.vertical_velocity_step_m_s > 0.0 && o.vertical_velocity_step_m_s <= 10.0,
+       "vertical_velocity_step_m_s", o.vertical_velocity_step_m_s, "a finite step in (0, 10] m/s");
   need(std::isfinite(o.rate_step_rad_s) && o.rate_step_rad_s > 0.0 && o.rate_step_rad_s <= 0.5, "rate_step_rad_s",
        o.rate_step_rad_s, "a finite step in (0, 0.5] rad/s");
   need(std::isfinite(o.control_step_pct) && o.control_step_pct > 0.0 && o.control_step_pct <= 10.0, "control_step_pct",
@@ -161,7 +163,7 @@ FlightDerivatives derivatives_from_loads(const aircraft::RigidBodyModel& body, c
                                          const LoadFunction& loads, DerivativeProgress* progress) {
   check_options(o);
   FlightDerivatives d;
-  for (int k = 0; k < 10; ++k) d.steps[k] = k < 3 ? o.velocity_step_m_s : k < 6 ? o.rate_step_rad_s : o.control_step_pct;
+  for (int k = 0; k < 10; ++k) d.steps[k] = k < 2 ? o.velocity_step_m_s : k < 3 ? o.vertical_velocity_step_m_s : k < 6 ? o.rate_step_rad_s : o.control_step_pct;
   // The perturbed inputs, checked before any march.
   std::array<aircraft::RigidBodyState, kPerturbationCount> bodies;
   std::array<aircraft::PilotControls, kPerturbationCount> controls;

@@ -11,3 +11,7 @@ rotorsim_gtest(analysis_aircraft_trim_validation LABEL validation SOURCES test_a
 # load model recovered to 1e-6, the rigid-body and Euler Jacobians by hand and by differences, the primed
 # normalisation, the mode names and figures of a system with prescribed eigenvalues, threads, bad input.
 rotorsim_gtest(analysis_derivatives_tests LABEL unit SOURCES test_derivatives.cpp TIMEOUT 60)
+# The Bo105's derivatives at Table 1's condition (80 kt, 914 m, 33 states): insensitive to halving the steps (2 %), A
+# against the aircraft's own accelerations, Table 1 beside ours without and with the fuselage interaction (direct,
+# neumann), the issue's interaction bands.
+rotorsim_gtest(analysis_derivatives_validation LABEL validation SOURCES test_derivatives_validation.cpp TIMEOUT 300)

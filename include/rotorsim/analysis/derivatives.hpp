@@ -60,11 +60,18 @@ using Matrix8d = Eigen::Matrix<double, 8, 8>;
 using Matrix84d = Eigen::Matrix<double, 8, 4>;
 
 struct DerivativeOptions {
-  // The trim's march, ten times tighter: a derivative is a difference of two marches, and the 1e-5 rad of the
-  // trim left ~1e-3 rad/s^2 of scatter in the angular accelerations (aircraft_trim.hpp), several % of the
-  // small derivatives at these steps. 120 revolutions bound a march (5.4 s of flight).
-  MarchOptions march{4, 120, 1e-6, 2};
-  double velocity_step_m_s = 1.0;  // u, v, w: +-1 m/s (2.4 % of 80 kt)
+  // The trim's march, a hundred times tighter: a derivative is a difference of two marches, and the 1e-5 rad of the
+  // trim left ~1e-3 rad/s^2 of scatter in the angular accelerations (aircraft_trim.hpp). Measured at 80 kt (33 states,
+  // fuselage off): 1e-6 rad moved X_p by 0.66 % and X_v by 2.4 % between the default steps and half of them, 1e-7
+  // by 0.03 % and 0.09 %, for 4.0 s instead of 3.3 s. 120 revolutions bound a march (5.4 s of flight).
+  MarchOptions march{4, 120, 1e-7, 2};
+  double velocity_step_m_s = 1.0;  // u, v: +-1 m/s (2.4 % of 80 kt)
+  // w: +-0.1 m/s. The w dependence is not smooth at a larger scale: measured at 80 kt (33 states, fuselage off,
+  // periodicity 1e-7) M_w = -0.025, +0.010, +0.156, +0.1480, +0.1480, +0.1480 rad/(m s) at w steps 1, 0.5, 0.25, 0.125,
+  // 0.0625, 0.025 m/s (L_w 0.150, 0.140, 0.141, 0.1038, 0.1037, 0.1039): something in the model switches within
+  // 0.125-0.25 m/s of the trim's w (not the march's periodicity: 1e-6 and 1e-7 agree). 0.1 m/s and its half lie in the
+  // converged range. The u, v columns moved by < 0.7 % between 1 and 0.5 m/s (M_u: at 4 m/s it is off tenfold).
+  double vertical_velocity_step_m_s = 0.1;
   double rate_step_rad_s = 0.02;   // p, q, r: +-1.15 deg/s
   double control_step_pct = 0.5;   // each control: +-0.5 % of travel (collective 0.11 deg, cyclic 0.11 / 0.07 deg)
   int threads = 1;                 // perturbations marched at once, [1, 20]
