@@ -68,9 +68,9 @@ struct DerivativeOptions {
   double velocity_step_m_s = 1.0;  // u, v: +-1 m/s (2.4 % of 80 kt)
   // w: +-0.1 m/s. The w dependence is not smooth at a larger scale: measured at 80 kt (33 states, fuselage off,
   // periodicity 1e-7) M_w = -0.025, +0.010, +0.156, +0.1480, +0.1480, +0.1480 rad/(m s) at w steps 1, 0.5, 0.25, 0.125,
-  // 0.0625, 0.025 m/s (L_w 0.150, 0.140, 0.141, 0.1038, 0.1037, 0.1039): something in the model switches within
-  // 0.125-0.25 m/s of the trim's w (not the march's periodicity: 1e-6 and 1e-7 agree). 0.1 m/s and its half lie in the
-  // converged range. The u, v columns moved by < 0.7 % between 1 and 0.5 m/s (M_u: at 4 m/s it is off tenfold).
+  // 0.0625, 0.025 m/s (L_w 0.150, 0.140, 0.141, 0.1038, 0.1037, 0.1039): the main rotor's moments leave their
+  // line between 0.2 and 0.3 m/s from the trim's w (by ~25 N m), the tailplane's between 0.3 and 0.4 (150 N m);
+  // not the march's periodicity (1e-6 and 1e-7 agree). 0.1 m/s and its half lie in the linear range. The u, v columns moved by < 0.7 % between 1 and 0.5 m/s (M_u: at 4 m/s it is off tenfold).
   double vertical_velocity_step_m_s = 0.1;
   double rate_step_rad_s = 0.02;   // p, q, r: +-1.15 deg/s
   double control_step_pct = 0.5;   // each control: +-0.5 % of travel (collective 0.11 deg, cyclic 0.11 / 0.07 deg)
