@@ -25,6 +25,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotorsimConfig.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotorsim)
 install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rotorsim/config)
 install(DIRECTORY tools/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rotorsim/tools FILES_MATCHING PATTERN "*.py")
+# The paper's Table 1 (rotorsim derivs --table1 reads it through shipped_data).
+install(FILES tests/data/table1_bo105.csv DESTINATION ${CMAKE_INSTALL_DATADIR}/rotorsim/tests/data)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/meshes)
   install(DIRECTORY meshes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rotorsim/meshes)
 endif()
