@@ -435,7 +435,12 @@ void run_derivs(const DerivsCliOptions& o, const AircraftSwitchArgs& sw) {
   config::AircraftConfig cfg = config::load_aircraft_config(o.config);
   if (!o.altitude_m.empty()) cfg.environment.altitude_m = parse_number("--altitude-m", o.altitude_m, {-500.0, 20000.0}, "m");
   fmt::print(stderr, "rotorsim derivs: building the aircraft model ({})...\n", o.config);
+  const auto t_build = std::chrono::steady_clock::now();
   const Aircraft aircraft = make_aircraft(cfg, switches);
+  fmt::print(stderr, "rotorsim derivs: model built in {:.2f} s ({} inflow states, fuselage {}{})\n",
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count(), aircraft.build.inflow_states,
+             aircraft.build.fuselage_method,
+             aircraft.build.fuselage_panels ? fmt::format(", {} panels", aircraft.build.fuselage_panels) : std::string());
   const double speed_m_s = speed_kt * kKnot_m_s;
   const Run run = run_once(aircraft, speed_m_s, options);
 
