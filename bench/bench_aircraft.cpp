@@ -51,6 +51,31 @@ BENCHMARK(BM_AircraftStep)
     ->Args({62, 0, 80})
     ->Unit(benchmark::kMicrosecond);
 
+// The rigid-body stage alone (issue 17's kernel list): one RK4 step of eqs 39-47 with the loads held, the Bo105's
+// mass and inertia, a hover-like state and loads.
+void BM_RigidBodyRk4Step(benchmark::State& state) {
+  const config::AircraftConfig c = config::load_aircraft_config(std::string(ROTORSIM_SOURCE_DIR) + "/config/bo105.yaml");
+  config::AircraftSwitches s;
+  s.fuselage = "off";
+  s.inflow_states = 15;
+  const aircraft::AircraftModel m(config::build_aircraft_options(c, s).options);
+  aircraft::RigidBodyState body = analysis::trim_body_state({}, 0.05, -0.04);
+  const aircraft::RigidBodyState start = body;
+  aircraft::BodyForces loads;
+  loads.force_N = {-100.0, 50.0, -21500.0};
+  loads.moment_N_m = {30.0, -40.0, 10.0};
+  int frame = 0;
+  for (auto _ : state) {
+    aircraft::rigid_body_rk4_step(m.body, loads, 0.002, body);
+    benchmark::DoNotOptimize(body);
+    if (++frame == 500) {
+      frame = 0;
+      body = start;
+    }
+  }
+}
+BENCHMARK(BM_RigidBodyRk4Step)->Unit(benchmark::kNanosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

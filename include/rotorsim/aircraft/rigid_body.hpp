@@ -38,9 +38,10 @@ struct RigidBodyState {
   Eigen::Vector3d position_ned_m = Eigen::Vector3d::Zero();  // earth axes: north, east, down
 };
 
-// d/dt of every state (same layout).
+// d/dt of every state (same layout). Zero by default (a value-initialised Eigen vector is not).
 struct RigidBodyRates {
-  Eigen::Vector3d uvw_dot_m_s2, pqr_dot_rad_s2, euler_dot_rad_s, position_dot_ned_m_s;
+  Eigen::Vector3d uvw_dot_m_s2 = Eigen::Vector3d::Zero(), pqr_dot_rad_s2 = Eigen::Vector3d::Zero(),
+                  euler_dot_rad_s = Eigen::Vector3d::Zero(), position_dot_ned_m_s = Eigen::Vector3d::Zero();
 };
 
 struct BodyForces {
