@@ -31,3 +31,7 @@ target_compile_definitions(bench_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:r
 rotorsim_gtest(derivs_cli_tests LABEL unit SOURCES test_derivs_cli.cpp TIMEOUT 120)
 add_dependencies(derivs_cli_tests rotorsim_cli)
 target_compile_definitions(derivs_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
+# Issue 17's three time-ratio targets through `rotorsim bench` (label timing, serial, short: 2 s in hover each).
+rotorsim_gtest(bench_timing LABEL timing SERIAL SOURCES test_bench_timing.cpp TIMEOUT 300)
+add_dependencies(bench_timing rotorsim_cli)
+target_compile_definitions(bench_timing PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")

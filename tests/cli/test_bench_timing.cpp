@@ -1,0 +1,60 @@
+// Issue 17's time-ratio targets on one core, checked with `rotorsim bench` (label timing, run serially; the short
+// form: 2 s flights from the hover trim): 33 states / 625 panels <= 0.02, 62 / 900 <= 0.04, 96 / 1600 <= 0.08.
+// Asserted with the headroom the issue asks for (twice each target), on the frame thread's CPU-time ratio (the
+// machine's cores are shared; the wall-clock ratio includes preemption and is printed beside it).
+#include "cli_runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+namespace {
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> cells;
+  std::stringstream ss(s);
+  for (std::string x; std::getline(ss, x, ',');) cells.push_back(x);
+  return cells;
+}
+
+std::string fmt_args(int states, int panels, const std::string& out) {
+  return "bench --states " + std::to_string(states) + " --panels " + std::to_string(panels) +
+         " --speeds-kt 0 --seconds 2 --out '" + out + "'";
+}
+
+TEST(BenchTiming, TimeRatiosOfTheIssuesThreeConfigurationsInHover) {
+  struct Case {
+    int states, panels;
+    double target;
+  };
+  const Case cases[] = {{33, 625, 0.02}, {62, 900, 0.04}, {96, 1600, 0.08}};
+  for (const Case& k : cases) {
+    const std::string out = std::string(ROTORSIM_BINARY_DIR) + "/bench_timing_" + std::to_string(::getpid()) + ".csv";
+    const auto r = rotorsim::test::run_cli(fmt_args(k.states, k.panels, out));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::ifstream in(out);
+    std::string header, row;
+    std::getline(in, header);
+    std::getline(in, row);
+    std::remove(out.c_str());
+    const std::vector<std::string> h = split(header), v = split(row);
+    ASSERT_EQ(h.size(), v.size());
+    std::map<std::string, double> m;
+    for (std::size_t i = 0; i < h.size(); ++i)
+      if (h[i] != "status" && h[i] != "fuselage") m[h[i]] = std::stod(v[i]);
+    std::printf("%d states, %d panels asked, hover, 2 s: time ratio CPU %.4f, wall %.4f, frame p50 %.1f us, start-up %.2f s "
+                "(target %.2f; asserted <= %.2f, CPU)%s\n",
+                k.states, k.panels, m["cpu_time_ratio"], m["time_ratio"], m["frame_p50_us"], m["startup_s"], k.target,
+                2.0 * k.target, m["cpu_time_ratio"] <= k.target ? "" : "  (target NOT MET)");
+    EXPECT_LE(m["cpu_time_ratio"], 2.0 * k.target);
+  }
+}
+
+}  // namespace
