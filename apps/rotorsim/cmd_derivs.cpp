@@ -11,6 +11,9 @@
 // these senses in all five of its sources. A and B themselves are per + % of the PilotControls.
 #include "aircraft_cli.hpp"
 #include "command_registry.hpp"
+#include "json_text.hpp"
+#include "option_numbers.hpp"
+#include "whole_frame_aircraft.hpp"
 #include "data_paths.hpp"
 
 #include "rotorsim/analysis/aircraft_trim.hpp"
@@ -44,27 +47,12 @@ constexpr double kKnot_m_s = 0.514444;  // 1 kt = 1852 m / 3600 s
 constexpr double kMaxSpeed_kt = 200.0;
 
 // ---- strict option parsing (as rotorsim trim): finite, in range; the message names option, value and range ----
-struct Interval {
-  double lo, hi;
-  bool lo_open = false, hi_open = false;
-  std::string describe() const { return fmt::format("{}{:g}, {:g}{}", lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]"); }
-  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
-};
-
 [[noreturn]] void bad_option(const std::string& option, const std::string& expected, const std::string& got) {
-  throw InputError(fmt::format("rotorsim derivs: {}: expected {}, got {}", option, expected, got));
+  bad_option_of("derivs", option, expected, got);
 }
 
 double parse_number(const std::string& option, const std::string& text, const Interval& range, const char* unit = "") {
-  const std::string what = fmt::format("a finite number in {}{}{}", range.describe(), *unit ? " " : "", unit);
-  const char* s = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s, &end);
-  if (text.empty() || end == s || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-    bad_option(option, what, "'" + text + "'");
-  if (!range.contains(v)) bad_option(option, what, fmt::format("{:g}", v));
-  return v;
+  return parse_number_of("derivs", option, text, range, unit);
 }
 
 struct DerivsCliOptions {
@@ -72,24 +60,9 @@ struct DerivsCliOptions {
   bool json = false, table1 = false;
 };
 
-// The model at a whole number of frames per revolution (as rotorsim trim: a fractional frame leaves the discrete
-// rotor only quasi-periodic, and the derivatives' 1e-7 rad periodicity needs a periodic one).
-struct Aircraft {
-  config::AircraftBuild build;
-  std::unique_ptr<aircraft::AircraftModel> model;
-  double omega_R_m_s = 0, frames_per_revolution = 0;
-};
-
+using Aircraft = WholeFrameAircraft;
 Aircraft make_aircraft(const config::AircraftConfig& cfg, const config::AircraftSwitches& switches) {
-  Aircraft a;
-  a.build = config::build_aircraft_options(cfg, switches);
-  rotor::RotorOptions& mr = a.build.options.main_rotor;
-  const double n = std::round(2.0 * math::kPi / (mr.omega_rad_s * mr.dt_s));
-  mr.dt_s = 2.0 * math::kPi / (mr.omega_rad_s * n);
-  a.frames_per_revolution = n;
-  a.model = std::make_unique<aircraft::AircraftModel>(a.build.options);
-  a.omega_R_m_s = mr.omega_rad_s * mr.radius_m;
-  return a;
+  return make_whole_frame_aircraft(cfg, switches);
 }
 
 // Progress on stderr: one line per perturbation march (a bar redrawn in place on a terminal).
@@ -254,15 +227,6 @@ void print_table1(std::FILE* f, const std::vector<Table1Row>& t, const Run& nf, 
 }
 
 // ---- outputs ---------------------------------------------------------------------------------------------------
-std::string json_string(const std::string& t) {
-  std::string o = "\"";
-  for (char c : t) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o + "\"";
-}
-std::string json_number(double v) { return std::isfinite(v) ? fmt::format("{:.10g}", v) : "null"; }
 template <typename M>
 std::string json_matrix(const M& m) {
   std::string s = "[";

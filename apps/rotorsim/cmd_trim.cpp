@@ -13,6 +13,7 @@
 #include "command_registry.hpp"
 #include "json_text.hpp"
 #include "option_numbers.hpp"
+#include "whole_frame_aircraft.hpp"
 #include "python_tools.hpp"
 
 #include "rotorsim/analysis/aircraft_trim.hpp"
@@ -91,25 +92,9 @@ struct Row {
 double residual_max(const analysis::AircraftTrimResult& r) { return r.residual.cwiseAbs().maxCoeff(); }
 
 // The model a sweep runs on, and what it was built from.
-struct Aircraft {
-  config::AircraftBuild build;
-  std::unique_ptr<aircraft::AircraftModel> model;
-  double omega_R_m_s = 0, frames_per_revolution = 0;
-};
-
-// The trim marches at a whole number of frames per revolution, the one nearest the configured frame (2 ms: 70.76 ->
-// 71, dt = 1.9931 ms): at a fraction of a frame the discrete rotor is only quasi-periodic and a sweep point may never
-// settle below the trim's 1e-5 rad periodicity (docs/analysis.md, "Frames per revolution").
-Aircraft make_aircraft(const config::AircraftConfig& cfg, config::AircraftSwitches switches) {
-  Aircraft a;
-  a.build = config::build_aircraft_options(cfg, switches);
-  rotor::RotorOptions& mr = a.build.options.main_rotor;
-  const double n = std::round(2.0 * math::kPi / (mr.omega_rad_s * mr.dt_s));
-  mr.dt_s = 2.0 * math::kPi / (mr.omega_rad_s * n);
-  a.frames_per_revolution = n;
-  a.model = std::make_unique<aircraft::AircraftModel>(a.build.options);
-  a.omega_R_m_s = mr.omega_rad_s * mr.radius_m;
-  return a;
+using Aircraft = WholeFrameAircraft;
+Aircraft make_aircraft(const config::AircraftConfig& cfg, const config::AircraftSwitches& switches) {
+  return make_whole_frame_aircraft(cfg, switches);
 }
 
 // Progress on stderr after each point (point k of n, speed, iterations, seconds): a bar redrawn in place on a

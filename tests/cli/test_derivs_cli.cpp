@@ -18,6 +18,7 @@
 
 #include <unistd.h>
 
+using rotorsim::test::json_values;
 using rotorsim::test::run_cli;
 
 namespace {
@@ -28,25 +29,6 @@ constexpr double kG = 9.80665, kPi = 3.14159265358979323846;
 
 std::string tmp(const std::string& name) { return kBin + "/derivs_cli_" + std::to_string(::getpid()) + "_" + name; }
 
-// Runs python3 (the standard library's json) on a JSON document; `expr` prints space-separated values.
-std::vector<double> json_values(const std::string& json, const std::string& expr) {
-  const std::string doc = tmp("doc.json"), script = tmp("read.py");
-  std::ofstream(doc) << json;
-  std::ofstream(script) << "import json, sys\nd = json.load(open(sys.argv[1]))\nprint(" << expr << ")\n";
-  FILE* p = ::popen(("python3 '" + script + "' '" + doc + "'").c_str(), "r");
-  std::string out;
-  char buf[4096];
-  std::size_t n;
-  while (p && (n = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  const int status = p ? ::pclose(p) : -1;
-  EXPECT_EQ(status, 0) << "python3 could not read the JSON:\n" << json.substr(0, 2000);
-  std::remove(doc.c_str());
-  std::remove(script.c_str());
-  std::vector<double> v;
-  std::stringstream ss(out);
-  for (std::string t; ss >> t;) v.push_back(t == "True" ? 1.0 : t == "False" ? 0.0 : t == "None" ? NAN : std::stod(t));
-  return v;
-}
 
 const rotorsim::test::CliResult& fast_json() {
   static const rotorsim::test::CliResult r = run_cli(kFast + "--json");
