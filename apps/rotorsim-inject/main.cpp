@@ -1,5 +1,6 @@
 // rotorsim-inject: publishes a control schedule (step, doublet, 3211, sweep, hold, csv) to a running
 // `rotorsim run` over LCM, in % of travel relative to the trim read from the state channel or absolute.
+#include "../rotorsim/option_validators.hpp"
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/exec/injector.hpp"
 
@@ -29,32 +30,32 @@ int main(int argc, char** argv) {
   app.add_option("--lcm", o.url, "LCM URL of the running simulation (default udpm://239.255.76.67:7667?ttl=0)");
   app.add_option("--channel", o.controls_channel, "Controls channel (default ROTORSIM_CONTROLS)");
   app.add_option("--state-channel", o.state_channel, "State channel the trim is read from (default ROTORSIM_STATE)");
-  app.add_option("--rate-Hz", o.rate_Hz, "Publication rate, Hz (default 50)");
-  app.add_option("--duration-s", o.duration_s, "How long to publish, s (default: the schedule's end + 1 s)");
+  app.add_option("--rate-Hz", o.rate_Hz, "Publication rate, Hz (default 50)")->check(rotorsim::cli::finite_in({0.0, 1000.0, true, false}, "Hz"));
+  app.add_option("--duration-s", o.duration_s, "How long to publish, s (default: the schedule's end + 1 s)")->check(rotorsim::cli::finite_in({0.0, 86400.0, true, false}, "s"));
   app.add_option("--source-id", o.source_id, "Source id put in every message (default 100)");
   app.add_option("--base-pct", base, "Base controls collective,longitudinal,lateral,pedal in % of travel instead of the trim "
-                 "read from the state channel")->expected(4)->delimiter(',');
+                 "read from the state channel")->expected(4)->delimiter(',')->check(rotorsim::cli::finite_in({0.0, 100.0}, "% of travel"));
   app.add_flag("--absolute", absolute, "csv: values are absolute % of travel; other schedules: base 50 % unless --base-pct");
-  app.add_option("--state-timeout-s", o.state_timeout_s, "How long to wait for the first state message, s (default 5)");
+  app.add_option("--state-timeout-s", o.state_timeout_s, "How long to wait for the first state message, s (default 5)")->check(rotorsim::cli::finite_in({0.0, 600.0, true, false}, "s"));
   app.require_subcommand(1);
   auto axis_opt = [&](CLI::App* c) {
     c->add_option("--axis", axis, "Control: collective, longitudinal, lateral or pedal (default lateral)");
-    c->add_option("--amplitude-pct", o.schedule.amplitude_pct, "Amplitude in % of travel")->required();
-    c->add_option("--start-s", o.schedule.start_s, "Start time after the injector starts, s (default 0)");
+    c->add_option("--amplitude-pct", o.schedule.amplitude_pct, "Amplitude in % of travel")->required()->check(rotorsim::cli::finite_in({-100.0, 100.0}, "% of travel"));
+    c->add_option("--start-s", o.schedule.start_s, "Start time after the injector starts, s (default 0)")->check(rotorsim::cli::finite_in({0.0, 86400.0}, "s"));
   };
   auto* step = app.add_subcommand("step", "Step of --amplitude-pct at --start-s");
   axis_opt(step);
   auto* doublet = app.add_subcommand("doublet", "+A for --pulse-s then -A for --pulse-s");
   axis_opt(doublet);
-  doublet->add_option("--pulse-s", o.schedule.pulse_s, "Duration of each half, s (default 0.5)");
+  doublet->add_option("--pulse-s", o.schedule.pulse_s, "Duration of each half, s (default 0.5)")->check(rotorsim::cli::finite_in({0.0, 600.0, true, false}, "s"));
   auto* s3211 = app.add_subcommand("3211", "+A 3T, -A 2T, +A T, -A T with T = --pulse-s");
   axis_opt(s3211);
-  s3211->add_option("--pulse-s", o.schedule.pulse_s, "Unit pulse T, s (default 0.5)");
+  s3211->add_option("--pulse-s", o.schedule.pulse_s, "Unit pulse T, s (default 0.5)")->check(rotorsim::cli::finite_in({0.0, 600.0, true, false}, "s"));
   auto* sweep = app.add_subcommand("sweep", "Linear frequency sweep A sin(2 pi (f0 t + (f1 - f0) t^2 / 2T))");
   axis_opt(sweep);
-  sweep->add_option("--f0-Hz", o.schedule.f0_Hz, "Start frequency, Hz (default 0.1)");
-  sweep->add_option("--f1-Hz", o.schedule.f1_Hz, "End frequency, Hz (default 2)");
-  sweep->add_option("--sweep-s", o.schedule.sweep_s, "Sweep duration T, s (default 20)");
+  sweep->add_option("--f0-Hz", o.schedule.f0_Hz, "Start frequency, Hz (default 0.1)")->check(rotorsim::cli::finite_in({0.0, 100.0, true, false}, "Hz"));
+  sweep->add_option("--f1-Hz", o.schedule.f1_Hz, "End frequency, Hz (default 2)")->check(rotorsim::cli::finite_in({0.0, 100.0, true, false}, "Hz"));
+  sweep->add_option("--sweep-s", o.schedule.sweep_s, "Sweep duration T, s (default 20)")->check(rotorsim::cli::finite_in({0.0, 3600.0, true, false}, "s"));
   auto* hold = app.add_subcommand("hold", "Publish the base (trim) controls unchanged");
   auto* csv = app.add_subcommand("csv", "Piecewise-constant schedule from a CSV file time_s,control,value_pct");
   std::string csv_path;

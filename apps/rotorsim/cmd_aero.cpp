@@ -2,6 +2,7 @@
 // chord (or an alpha step) with the Leishman-Beddoes model (src/aero); CSV out, optional loop plot
 // through tools/plot_aero_loops.py.
 #include "command_registry.hpp"
+#include "option_validators.hpp"
 #include "data_paths.hpp"
 #include "python_tools.hpp"
 
@@ -168,13 +169,13 @@ const CommandRegistration kAero{"aero", 40, [](CLI::App& app) {
   c->add_option("--airfoil-dir", o->airfoil_dir, "Directory of <name>_lb.yaml files (default: config/airfoils of the source tree, else of the install's share/rotorsim)");
   c->add_option("--alpha", o->alpha, "Angle of attack \"MEAN+AMP*sin\" in deg, e.g. \"10+10*sin\" (pitch about the quarter chord)");
   c->add_option("--alpha-step", o->alpha_step, "Instead of --alpha: step FROM:TO in deg at t = 0, then held");
-  c->add_option("--k", o->k, "Reduced frequency omega c / (2 V), non-dimensional (with --alpha)");
-  c->add_option("--mach", o->mach, "Mach number of the section (non-dimensional); speed V = M a")->required();
-  c->add_option("--speed-of-sound-m-s", o->speed_of_sound_m_s, "Speed of sound a in m/s (default 340.294, ISA sea level)");
-  c->add_option("--chord-m", o->chord_m, "Chord in m (default 0.27, Bo105)");
-  c->add_option("--dt", o->dt_s, "Time step in s (default 0.002, the 2 ms frame)");
-  c->add_option("--cycles", o->cycles, "Number of oscillation cycles (default 3)");
-  c->add_option("--semichords", o->semichords, "--alpha-step: distance travelled in semichords (default 100)");
+  c->add_option("--k", o->k, "Reduced frequency omega c / (2 V), non-dimensional (with --alpha)")->check(finite_in({0.0, 2.0, true, false}));
+  c->add_option("--mach", o->mach, "Mach number of the section (non-dimensional); speed V = M a")->required()->check(finite_in({0.0, 0.95}));
+  c->add_option("--speed-of-sound-m-s", o->speed_of_sound_m_s, "Speed of sound a in m/s (default 340.294, ISA sea level)")->check(finite_in({100.0, 500.0}, "m/s"));
+  c->add_option("--chord-m", o->chord_m, "Chord in m (default 0.27, Bo105)")->check(finite_in({0.0, 10.0, true, false}, "m"));
+  c->add_option("--dt", o->dt_s, "Time step in s (default 0.002, the 2 ms frame)")->check(finite_in({0.0, 0.1, true, false}, "s"));
+  c->add_option("--cycles", o->cycles, "Number of oscillation cycles (default 3)")->check(CLI::Range(1, 1000));
+  c->add_option("--semichords", o->semichords, "--alpha-step: distance travelled in semichords (default 100)")->check(finite_in({0.0, 100000.0, true, false}));
   c->add_option("--mode", o->mode, "full | attached_only | quasi_steady (default full)")
       ->check(CLI::IsMember({"full", "attached_only", "quasi_steady"}));
   c->add_flag("--no-shed-wake", o->no_shed_wake, "Drop the shed-wake lags X1, X2 (when a dynamic inflow carries the shed wake)");

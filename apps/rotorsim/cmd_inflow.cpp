@@ -2,6 +2,7 @@
 // after a thrust step (--step); CSV out, optional plot via tools/plot_inflow.py (paper eqs 13–19).
 #include "csv_pairs.hpp"
 #include "command_registry.hpp"
+#include "option_validators.hpp"
 #include "python_tools.hpp"
 
 #include "rotorsim/config/aircraft_config.hpp"
@@ -203,26 +204,26 @@ void run_inflow(const InflowOptions& o) {
 const CommandRegistration kInflow{"inflow", 40, [](CLI::App& app) {
   auto o = std::make_shared<InflowOptions>();
   auto* c = app.add_subcommand("inflow", "Peters–He inflow over the rotor disc for a prescribed loading (steady or thrust step)");
-  c->add_option("--states", o->states, "Preset state count 15, 33, 47, 62 or 96 (default 62, or the --config file's)");
-  c->add_option("--max-harmonic", o->max_harmonic, "Highest harmonic M, 0..12 (with --max-power instead of --states)");
-  c->add_option("--max-power", o->max_power, "Highest radial power P, M..20");
-  c->add_option("--mu", o->mu, "Advance ratio: in-plane free stream over Omega R (non-dimensional)")->required();
-  c->add_option("--lambda", o->lambda_f, "Free-stream inflow ratio through the disc over Omega R, positive down (non-dimensional)")->required();
-  c->add_option("--ct", o->ct, "Thrust coefficient T/(rho pi R^2 (Omega R)^2) (non-dimensional)")->required();
-  c->add_option("--cmc", o->cmc, "Moment coefficient weighted toward psi = 0 (the tail), over rho pi R^3 (Omega R)^2 (default 0)");
-  c->add_option("--cms", o->cms, "Moment coefficient weighted toward psi = 90 deg (advancing side) (default 0)");
+  c->add_option("--states", o->states, "Preset state count 15, 33, 47, 62 or 96 (default 62, or the --config file's)")->check(one_of({15, 33, 47, 62, 96}, "a preset state count, 15, 33, 47, 62 or 96"));
+  c->add_option("--max-harmonic", o->max_harmonic, "Highest harmonic M, 0..12 (with --max-power instead of --states)")->check(CLI::Range(0, 12));
+  c->add_option("--max-power", o->max_power, "Highest radial power P, M..20")->check(CLI::Range(0, 20));
+  c->add_option("--mu", o->mu, "Advance ratio: in-plane free stream over Omega R (non-dimensional)")->required()->check(finite_in({0.0, 1.0}));
+  c->add_option("--lambda", o->lambda_f, "Free-stream inflow ratio through the disc over Omega R, positive down (non-dimensional)")->required()->check(finite_in({-1.0, 1.0}));
+  c->add_option("--ct", o->ct, "Thrust coefficient T/(rho pi R^2 (Omega R)^2) (non-dimensional)")->required()->check(finite_in({0.0, 0.05}));
+  c->add_option("--cmc", o->cmc, "Moment coefficient weighted toward psi = 0 (the tail), over rho pi R^3 (Omega R)^2 (default 0)")->check(finite_in({-0.05, 0.05}));
+  c->add_option("--cms", o->cms, "Moment coefficient weighted toward psi = 90 deg (advancing side) (default 0)")->check(finite_in({-0.05, 0.05}));
   c->add_option("--loading", o->loading, "Radial loading shape: uniform | linear | FILE.csv (columns r_over_R,shape covering 0..1)");
   c->add_option("--config", o->config, "Aircraft YAML: takes its inflow: section (truncation, wake distortion) and rotor radius");
-  c->add_option("--wind-azimuth-deg", o->wind_azimuth_deg, "Shaft azimuth of the downstream in-plane wind direction in deg (default 0)");
-  c->add_option("--pitch-rate-deg-s", o->pitch_rate_deg_s, "Nose-up TPP pitch rate in deg/s (needs wake distortion on via --config)");
-  c->add_option("--roll-rate-deg-s", o->roll_rate_deg_s, "TPP roll rate moving the psi = 90 deg side down, deg/s (needs wake distortion on)");
+  c->add_option("--wind-azimuth-deg", o->wind_azimuth_deg, "Shaft azimuth of the downstream in-plane wind direction in deg (default 0)")->check(finite_in({-360.0, 360.0}, "deg"));
+  c->add_option("--pitch-rate-deg-s", o->pitch_rate_deg_s, "Nose-up TPP pitch rate in deg/s (needs wake distortion on via --config)")->check(finite_in({-360.0, 360.0}, "deg/s"));
+  c->add_option("--roll-rate-deg-s", o->roll_rate_deg_s, "TPP roll rate moving the psi = 90 deg side down, deg/s (needs wake distortion on)")->check(finite_in({-360.0, 360.0}, "deg/s"));
   c->add_option("--radial-points", o->radial_points, "Steady grid: points in r/R from 0 to 1 (default 21)")->check(CLI::Range(2, 1000));
   c->add_option("--azimuth-points", o->azimuth_points, "Steady grid: points in psi from 0 to 360 deg (default 37)")->check(CLI::Range(2, 3600));
   c->add_flag("--step", o->step, "Transient after a thrust step from --ct0 to --ct instead of the steady disc");
-  c->add_option("--ct0", o->ct0, "--step: thrust coefficient before the step (default half of --ct)");
-  c->add_option("--duration-s", o->duration_s, "--step: simulated time in s (default 1)");
-  c->add_option("--dt-s", o->dt_s, "--step: time step in s (default 0.002, the 2 ms frame)");
-  c->add_option("--omega-rad-s", o->omega_rad_s, "--step: rotor speed in rad/s, sets the time scale (default 44.4, Bo105)");
+  c->add_option("--ct0", o->ct0, "--step: thrust coefficient before the step (default half of --ct)")->check(finite_in({0.0, 0.05}));
+  c->add_option("--duration-s", o->duration_s, "--step: simulated time in s (default 1)")->check(finite_in({0.0, 600.0, true, false}, "s"));
+  c->add_option("--dt-s", o->dt_s, "--step: time step in s (default 0.002, the 2 ms frame)")->check(finite_in({0.0, 0.1, true, false}, "s"));
+  c->add_option("--omega-rad-s", o->omega_rad_s, "--step: rotor speed in rad/s, sets the time scale (default 44.4, Bo105)")->check(finite_in({0.0, 1000.0, true, false}, "rad/s"));
   c->add_option("--out", o->out, "Output CSV file")->required();
   c->add_option("--plot", o->plot, "Also write a PNG plot (runs tools/plot_inflow.py)");
   c->callback([o] { run_inflow(*o); });

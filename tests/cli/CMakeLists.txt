@@ -35,3 +35,7 @@ target_compile_definitions(derivs_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:
 rotorsim_gtest(bench_timing LABEL timing SERIAL SOURCES test_bench_timing.cpp TIMEOUT 300)
 add_dependencies(bench_timing rotorsim_cli)
 target_compile_definitions(bench_timing PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
+# Issue 18's numeric-option rule on inflow, aero and rotorsim-inject: nan, inf, empty, trailing text, out of range -> 2.
+rotorsim_gtest(numeric_options_tests LABEL unit SOURCES test_numeric_options.cpp TIMEOUT 120)
+add_dependencies(numeric_options_tests rotorsim_cli rotorsim_inject)
+target_compile_definitions(numeric_options_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
