@@ -35,3 +35,9 @@ target_compile_definitions(derivs_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:
 rotorsim_gtest(bench_timing LABEL timing SERIAL SOURCES test_bench_timing.cpp TIMEOUT 300)
 add_dependencies(bench_timing rotorsim_cli)
 target_compile_definitions(bench_timing PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
+
+# `rotorsim response` on a fast model: three variants with fly's header, the schedule read back, variants differ, bad
+# scenarios exit 2 naming file:line (docs/response_cli.md).
+rotorsim_gtest(response_cli_tests LABEL unit SOURCES test_response_cli.cpp TIMEOUT 120)
+add_dependencies(response_cli_tests rotorsim_cli)
+target_compile_definitions(response_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
