@@ -150,6 +150,28 @@ TEST(ResponseCli, UserVariantsNameTheirFiles) {
   std::remove(scen.c_str());
 }
 
+// fly's tumble (tests/cli/test_fly_cli.cpp: +40 % longitudinal, -25 % collective at 0.1 s, 120 kt; non-finite loads at
+// t ~ 1.7 s): each variant that diverges leaves its rows and fly's dump, the others still run, the command exits 3.
+TEST(ResponseCli, ADivergenceDumpsAndExitsThree) {
+  const std::string scen = write("tumble.yaml", "config: " + kSource + "/config/bo105.yaml\nspeed_kt: 120\nduration_s: 10\n"
+                                 "switches: {states: 15, modes: [2, 1, 1]}\n"
+                                 "controls:\n  longitudinal: [[0.1, 0], [0.1, 40]]\n  collective: [[0.1, 0], [0.1, -25]]\n"
+                                 "variants:\n  a: {fuselage: off}\n  b: {fuselage: off, wake_distortion: false}\n");
+  const std::string dir = tmp("tumble_out");
+  const auto r = run_cli("response --scenario '" + scen + "' --out '" + dir + "'");
+  const auto last = r.err.rfind("rotorsim:");
+  std::printf("exit %d; %s\n", r.exit_code, last == std::string::npos ? r.err.c_str() : r.err.substr(last).c_str());
+  ASSERT_EQ(r.exit_code, 3) << "the manoeuvre no longer diverges: the divergence path is not exercised";
+  const std::string stem = dir + "/" + std::filesystem::path(scen).stem().string();
+  for (const char* v : {"a", "b"}) {
+    EXPECT_TRUE(std::filesystem::exists(stem + "_" + v + ".csv")) << v;
+    EXPECT_GT(read_csv(stem + "_" + v + ".csv").rows, 10u) << v;
+    EXPECT_TRUE(std::filesystem::exists(stem + "_" + v + "_divergence.txt")) << v;
+  }
+  std::filesystem::remove_all(dir);
+  std::remove(scen.c_str());
+}
+
 // Each bad scenario: exit 2, the message names file:line (and what was expected).
 TEST(ResponseCli, BadScenarioKeysAndValuesExitTwoNamingFileAndLine) {
   struct Case {
