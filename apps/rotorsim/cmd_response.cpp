@@ -190,6 +190,10 @@ void run_response(const ResponseOptions& o) {
                "{:g} s p, q, r {:.3f}, {:.3f}, {:.3f} deg/s; {} rows to {}; time ratio {:.3f} (trim {:.2f} s)\n", v.name,
                k.collective_pct, k.longitudinal_pct, k.lateral_pct, k.pedal_pct, r.simulated_s, rad_to_deg(b.pqr_rad_s.x()),
                rad_to_deg(b.pqr_rad_s.y()), rad_to_deg(b.pqr_rad_s.z()), r.rows, csv, r.compute_s / r.simulated_s, r.trim_s);
+    fmt::print("rotorsim response: {}: largest rate before the input {:.4f} deg/s; after it roll peak |p| {:.3f} deg/s at t = "
+               "{:.2f} s, q there {:.3f} deg/s (off-axis q/p {:.3f})\n", v.name, rad_to_deg(r.max_rate_before_input_rad_s),
+               rad_to_deg(r.peak_abs_p_rad_s), r.peak_p_time_s, rad_to_deg(r.q_at_peak_p_rad_s),
+               r.peak_abs_p_rad_s > 0 ? r.q_at_peak_p_rad_s / r.peak_abs_p_rad_s : 0.0);
   }
   if (o.plot && !plot_args.empty()) {
     const std::string png = (std::filesystem::path(o.out) / (sc.name + "_pq.png")).string();

@@ -281,11 +281,24 @@ FlightResult trim_and_fly(const FlightSpec& o, const config::AircraftConfig& cfg
   step_out.rotor.body.moment_about_cg_N_m.setZero();
   fmt::memory_buffer line;
   double step_s = 0.0;  // aircraft_step alone (the real-time budget's part)
+  double first_input_s = 1e300;
+  for (const auto& r : sched.rows)
+    if (!r.empty()) first_input_s = std::min(first_input_s, r.front().time_s);
   const auto t_fly = clock::now();
   for (long n = 0; n <= n_last; ++n) {
     const double t = static_cast<double>(n) * dt;
     const aircraft::PilotControls c = scheduled_controls(sched, k, t);
     history.push({n, t, c, state.body});
+    {
+      const Eigen::Vector3d& w = state.body.pqr_rad_s;
+      if (t + kTimeTolerance_s < first_input_s)
+        result.max_rate_before_input_rad_s = std::max(result.max_rate_before_input_rad_s, w.cwiseAbs().maxCoeff());
+      else if (std::abs(w.x()) > result.peak_abs_p_rad_s) {
+        result.peak_abs_p_rad_s = std::abs(w.x());
+        result.peak_p_time_s = t;
+        result.q_at_peak_p_rad_s = w.y();
+      }
+    }
     std::string diverged;
     try {
       const auto t_step = clock::now();

@@ -63,6 +63,9 @@ struct FlightResult {
   long rows = 0, frames = 0;
   double dt_s = 0, simulated_s = 0, compute_s = 0, step_s = 0, trim_s = 0;
   aircraft::RigidBodyState end{};
+  // Rates over the frames (body state at each frame's start): the largest |p|, |q|, |r| before the schedule's first
+  // point (all frames without a schedule), the on-axis roll peak |p| after it with its time and q there.
+  double max_rate_before_input_rad_s = 0, peak_abs_p_rad_s = 0, peak_p_time_s = 0, q_at_peak_p_rad_s = 0;
   analysis::AircraftTrimResult trim{};
 };
 
