@@ -39,3 +39,9 @@ target_compile_definitions(bench_timing PRIVATE ROTORSIM_CLI="$<TARGET_FILE:roto
 rotorsim_gtest(numeric_options_tests LABEL unit SOURCES test_numeric_options.cpp TIMEOUT 120)
 add_dependencies(numeric_options_tests rotorsim_cli rotorsim_inject)
 target_compile_definitions(numeric_options_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
+
+# `rotorsim response` on a fast model: three variants with fly's header, the schedule read back, variants differ, bad
+# scenarios exit 2 naming file:line (docs/response_cli.md).
+rotorsim_gtest(response_cli_tests LABEL unit SOURCES test_response_cli.cpp TIMEOUT 120)
+add_dependencies(response_cli_tests rotorsim_cli)
+target_compile_definitions(response_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
