@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -60,6 +61,42 @@ inline std::vector<double> json_values(const std::string& json, const std::strin
   std::stringstream ss(out);
   for (std::string t; ss >> t;) v.push_back(t == "True" ? 1.0 : t == "False" ? 0.0 : t == "None" ? NAN : std::stod(t));
   return v;
+}
+
+// A CSV read by columns (header line, then numbers): every row must have the header's width; all_finite is false
+// when any cell is nan or inf.
+struct ColumnCsv {
+  std::vector<std::string> header;
+  std::map<std::string, std::vector<double>> col;
+  std::size_t rows = 0;
+  bool all_finite = true;
+  const std::vector<double>& operator[](const std::string& name) const {
+    static const std::vector<double> none;
+    const auto it = col.find(name);
+    EXPECT_NE(it, col.end()) << "no column " << name;
+    return it == col.end() ? none : it->second;
+  }
+};
+
+inline ColumnCsv read_column_csv(const std::string& path) {
+  ColumnCsv c;
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line)) return c;
+  std::stringstream hs(line);
+  for (std::string f; std::getline(hs, f, ',');) c.header.push_back(f);
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::size_t k = 0;
+    for (std::string f; std::getline(ls, f, ','); ++k) {
+      const double v = std::strtod(f.c_str(), nullptr);
+      if (!std::isfinite(v) || f.find("nan") != std::string::npos || f.find("inf") != std::string::npos) c.all_finite = false;
+      if (k < c.header.size()) c.col[c.header[k]].push_back(v);
+    }
+    EXPECT_EQ(k, c.header.size()) << "row " << c.rows + 1 << " of " << path;
+    ++c.rows;
+  }
+  return c;
 }
 
 }  // namespace rotorsim::test

@@ -41,39 +41,8 @@ std::string write(const std::string& name, const std::string& text) {
   return path;
 }
 
-struct Csv {
-  std::vector<std::string> header;
-  std::map<std::string, std::vector<double>> col;
-  std::size_t rows = 0;
-  bool all_finite = true;
-  const std::vector<double>& operator[](const std::string& name) const {
-    static const std::vector<double> none;
-    const auto it = col.find(name);
-    EXPECT_NE(it, col.end()) << "no column " << name;
-    return it == col.end() ? none : it->second;
-  }
-};
-
-Csv read_csv(const std::string& path) {
-  Csv c;
-  std::ifstream in(path);
-  std::string line;
-  if (!std::getline(in, line)) return c;
-  std::stringstream hs(line);
-  for (std::string f; std::getline(hs, f, ',');) c.header.push_back(f);
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::size_t k = 0;
-    for (std::string f; std::getline(ls, f, ','); ++k) {
-      const double v = std::strtod(f.c_str(), nullptr);
-      if (!std::isfinite(v) || f.find("nan") != std::string::npos || f.find("inf") != std::string::npos) c.all_finite = false;
-      if (k < c.header.size()) c.col[c.header[k]].push_back(v);
-    }
-    EXPECT_EQ(k, c.header.size()) << "row " << c.rows + 1 << " of " << path;
-    ++c.rows;
-  }
-  return c;
-}
+using Csv = rotorsim::test::ColumnCsv;
+Csv read_csv(const std::string& path) { return rotorsim::test::read_column_csv(path); }
 
 std::size_t index_at(const Csv& c, double t_s) {
   const std::vector<double>& t = c["time_s"];

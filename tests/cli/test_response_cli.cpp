@@ -40,28 +40,8 @@ std::string first_line(const std::string& path) {
   return line;
 }
 
-struct Csv {
-  std::vector<std::string> header;
-  std::map<std::string, std::vector<double>> col;
-  std::size_t rows = 0;
-};
-
-Csv read_csv(const std::string& path) {
-  Csv c;
-  std::ifstream in(path);
-  std::string line;
-  if (!std::getline(in, line)) return c;
-  std::stringstream hs(line);
-  for (std::string f; std::getline(hs, f, ',');) c.header.push_back(f);
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::size_t k = 0;
-    for (std::string f; std::getline(ls, f, ','); ++k)
-      if (k < c.header.size()) c.col[c.header[k]].push_back(std::strtod(f.c_str(), nullptr));
-    ++c.rows;
-  }
-  return c;
-}
+using Csv = rotorsim::test::ColumnCsv;
+Csv read_csv(const std::string& path) { return rotorsim::test::read_column_csv(path); }
 
 double at(const Csv& c, const std::string& column, double t_s) {
   const auto& t = c.col.at("time_s");
