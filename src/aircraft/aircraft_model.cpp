@@ -42,6 +42,7 @@ AircraftModel::AircraftModel(const AircraftOptions& o)
       vertical_fin(make_lifting_surface(o.vertical_fin)),
       fuselage(fuselage::make_fuselage_loads_model(o.fuselage)),
       body(make_rigid_body_model(o.mass, o.gravity_m_s2)),
+      rotor_rigid(rotor_rigid_inertia(*rotor)),
       main_disc(main_disc_of(o.main_rotor)) {
   const auto range_ok = [](const rotor::ControlRange& c, const char* name) {
     if (!(std::isfinite(c.at_0_pct_rad) && std::isfinite(c.at_100_pct_rad) && c.at_0_pct_rad != c.at_100_pct_rad))
@@ -91,6 +92,12 @@ AircraftOutputs aircraft_loads_frame(const AircraftModel& m, const PilotControls
   const double skew_before = m.rotor->peters_he ? 2.0 * std::atan(st.rotor.peters_he.distortion.skew_x) : 0.0;
   out.rotor = rotor::rotor_step(*m.rotor, ri, dt_s, st.rotor, ws.rotor);
   out.main_rotor = from_rotor(out.rotor.body);
+  {  // the rigid blades' share, already in the rigid body's mass and inertia (rotor_rigid_inertia.hpp)
+    const BodyForces rigid = rigid_rotor_dalembert_load(m.rotor_rigid, ri.body.uvw_body_m_s, ri.body.uvw_dot_body_m_s2,
+                                                        ri.body.pqr_body_rad_s, ri.body.pqr_dot_body_rad_s2);
+    out.main_rotor.force_N -= rigid.force_N;
+    out.main_rotor.moment_N_m -= rigid.moment_N_m;
+  }
 
   // 3. Tail rotor, empennage, fuselage (at t_n).
   const rotor::RotorOptions& ro = m.rotor->options();

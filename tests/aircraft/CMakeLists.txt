@@ -9,3 +9,6 @@ rotorsim_gtest(aircraft_step_tests LABEL validation SOURCES test_aircraft_step.c
 # test only.
 rotorsim_gtest(aircraft_held_loads_cvode_tests LABEL validation SOURCES test_held_loads_cvode.cpp TIMEOUT 300
                LIBS SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+# The blades as a rigid part of the airframe: mass properties in closed form, and the rotor's D'Alembert loads under a
+# held acceleration before and after the aircraft takes their rigid share out (aircraft/rotor_rigid_inertia.hpp).
+rotorsim_gtest(aircraft_rotor_rigid_inertia_tests LABEL validation SOURCES test_rotor_rigid_inertia.cpp TIMEOUT 120)

@@ -7,7 +7,9 @@
 // aircraft_step's stages, top to bottom, all at the state's instant t_n:
 //  1. controls: % of travel -> theta0, theta1s, theta1c (rotor/rotor_controls.hpp) and the tail collective;
 //  2. main rotor: one rotor_step (docs/rotor.md) with the body's motion at t_n. Its body accelerations are the
-//     rigid-body rates of the previous frame (the rates at t_n need the loads at t_n: a one-frame lag, 2 ms);
+//     rigid-body rates of the previous frame (the rates at t_n need the loads at t_n: a one-frame lag, 2 ms).
+//     The D'Alembert load of the blades riding rigidly with the body is taken out of its loads: the mass
+//     properties are the whole helicopter's, blades included (aircraft/rotor_rigid_inertia.hpp);
 //  3. tail rotor, empennage (with the main-rotor wake of this frame: lambda_m Omega R, skew 2 atan X), fuselage;
 //  4. rigid body: the sum of the loads about the CG, one RK4 step (aircraft/rigid_body.hpp). ALL loads are held
 //     over the four RK4 stages (the rotor is updated by its own discrete scheme once per frame, as issue 14's
@@ -18,6 +20,7 @@
 
 #include "rotorsim/aircraft/empennage.hpp"
 #include "rotorsim/aircraft/rigid_body.hpp"
+#include "rotorsim/aircraft/rotor_rigid_inertia.hpp"
 #include "rotorsim/aircraft/tail_rotor.hpp"
 #include "rotorsim/fuselage/fuselage_loads.hpp"
 #include "rotorsim/rotor/rotor_controls.hpp"
@@ -54,6 +57,7 @@ class AircraftModel {
   LiftingSurfaceModel horizontal_stabiliser, vertical_fin;
   fuselage::FuselageLoadsModel fuselage;
   RigidBodyModel body;
+  RotorRigidInertia rotor_rigid;  // the blades as a rigid part of the airframe (already in `body`)
   panel::RotorDiscGrid main_disc;  // the main rotor's disc for the wake on the empennage
 };
 
