@@ -11,6 +11,7 @@ Usage (from anywhere; needs numpy and matplotlib, e.g. /usr/bin/python3):
   --work-dir DIR   where the raw CLI outputs (JSON, CSV, stdout, stderr) are kept (default DIR/paper_raw is NOT used:
                    a temporary directory, removed at the end, unless given)
   --quick          a fast model (15 inflow states, modes 2,1,1) and fewer trim points: for the test, not for reading
+  --reuse          with --work-dir: reuse the outputs of commands already run there with the same arguments
 
 One function per section (section_*): each runs the commands it needs, keeps the raw outputs, returns its markdown.
 A new section (e.g. the blade loads of `rotorsim loads`) is one more function in SECTIONS. Progress goes to stderr.
@@ -21,6 +22,7 @@ import json
 import math
 import os
 import re
+import resource
 import shlex
 import shutil
 import subprocess
@@ -68,6 +70,7 @@ class Context:
         self.out = Path(a.out_dir).resolve()
         self.work = Path(a.work_dir).resolve() if a.work_dir else Path(tempfile.mkdtemp(prefix="paper_report_"))
         self.keep_work = bool(a.work_dir)
+        self.reuse = a.reuse
         self.out.mkdir(parents=True, exist_ok=True)
         self.work.mkdir(parents=True, exist_ok=True)
         # The report's model: the docs' reference configuration (33 states; the paper: "33 flow-states ... sufficient",
@@ -75,7 +78,8 @@ class Context:
         self.states = 15 if a.quick else 33
         self.modes = "2,1,1" if a.quick else None  # None: the config's (6 per DOF, the paper's)
         self.sweep = "0:0.36:0.18" if a.quick else "0:0.36:0.03"
-        self.commands = []  # (what, command line, wall s)
+        self.commands = []  # (what, command line, wall s, CPU s)
+        self.cpu = {}  # CPU seconds (user + system) of each command by tag
         self.perf = {}
         self.data = {}  # numbers by section, written to WORK/paper_report.json
         self.load_start = os.getloadavg()
@@ -87,29 +91,47 @@ class Context:
         return args
 
     def rel(self, p):
-        p = Path(p)
-        try:
-            return str(p.resolve().relative_to(REPO))
-        except ValueError:
-            return str(p)
+        """A path as the report shows it: WORK/... in the work directory, relative to the repository inside it."""
+        p = Path(p).resolve()
+        for root, shown in ((self.work, "WORK"), (REPO, None)):
+            try:
+                r = p.relative_to(root)
+                return f"{shown}/{r}" if shown else str(r)
+            except ValueError:
+                pass
+        return str(p)
 
     def run(self, tag, argv, expect=(0,)):
         """Runs `rotorsim argv...` in the repository; stdout to WORK/tag.out, stderr to WORK/tag.err; returns
         (stdout text, stderr text, wall seconds)."""
         cmd = [str(self.rotorsim)] + [str(x) for x in argv]
         shown = "rotorsim " + " ".join(shlex.quote(self.rel(x) if isinstance(x, Path) else str(x)) for x in argv)
+        done = self.work / f"{tag}.done"
+        if self.reuse and done.exists():  # --reuse: the kept outputs of an earlier run with the same command
+            rec = json.loads(done.read_text())
+            if rec["argv"] == [str(x) for x in argv]:
+                log(f"{tag}: reused ({shown})")
+                self.commands.append((tag, shown, rec["wall_s"], rec.get("cpu_s")))
+                self.cpu[tag] = rec.get("cpu_s")
+                return (self.work / f"{tag}.out").read_text(), (self.work / f"{tag}.err").read_text(), rec["wall_s"]
+        done.unlink(missing_ok=True)
         log(f"{tag}: {shown}")
         t0 = time.monotonic()
+        r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
         with open(self.work / f"{tag}.out", "w") as so, open(self.work / f"{tag}.err", "w") as se:
             rc = subprocess.call(cmd, cwd=REPO, stdout=so, stderr=se)
         wall = time.monotonic() - t0
+        r1 = resource.getrusage(resource.RUSAGE_CHILDREN)  # the commands run one at a time: the difference is this one's
+        cpu = (r1.ru_utime + r1.ru_stime) - (r0.ru_utime + r0.ru_stime)
+        self.cpu[tag] = cpu
         out = (self.work / f"{tag}.out").read_text()
         err = (self.work / f"{tag}.err").read_text()
         if rc not in expect:
             tail = "\n".join(err.strip().splitlines()[-8:])
             raise SystemExit(f"paper_report: {tag}: exit {rc} ({shown}):\n{tail}")
-        log(f"{tag}: done in {wall:.1f} s")
-        self.commands.append((tag, shown, wall))
+        done.write_text(json.dumps({"argv": [str(x) for x in argv], "wall_s": wall, "cpu_s": cpu}))
+        log(f"{tag}: done in {wall:.1f} s ({cpu:.1f} s CPU)")
+        self.commands.append((tag, shown, wall, cpu))
         return out, err, wall
 
 
@@ -386,14 +408,17 @@ def section_table1(ctx):
     if "table1_other" in neumann:  # the same fuselage-off set computed twice: it must agree bit for bit
         o2 = neumann["table1_other"]["derivatives"]
         determinism = max(abs(o2[k] - off["derivatives"][k]) for k in off["derivatives"])
-    half = None
-    if not ctx.quick:  # the issue: insensitive to halving the perturbation sizes (within 2 %)
-        h = derivs_run(ctx, "derivs_direct_half_steps", "direct", extra=["--step-scale", "0.5", "--threads", "2"], table1=False)
-        ctx.perf["derivs_half_threads2_wall_s"] = h["_wall_s"]
-        ctx.perf["derivs_half_threads2_set_s"] = h["trim"]["seconds"] + h["seconds"]
-        rels = {k: 100 * abs(h["derivatives"][k] - D["direct"][k]) / abs(D["direct"][k]) for k in TABLE1_NAMES}
-        worst = max(rels, key=rels.get)
-        half = (worst, rels[worst])
+    half = {}
+    if not ctx.quick:  # the issue: insensitive to halving the perturbation sizes (within 2 %), per fuselage setting
+        base = {"off": off, "direct": direct, "neumann": neumann}
+        for fus in ("off", "direct", "neumann"):
+            h = derivs_run(ctx, f"derivs_{fus}_half_steps", fus, extra=["--step-scale", "0.5", "--threads", "2"], table1=False)
+            if fus == "direct":
+                ctx.perf["derivs_half_threads2_wall_s"] = h["_wall_s"]
+                ctx.perf["derivs_half_threads2_set_s"] = h["trim"]["seconds"] + h["seconds"]
+            b = base[fus]["derivatives"]
+            rels = {k: 100 * abs(h["derivatives"][k] - b[k]) / abs(b[k]) for k in TABLE1_NAMES}
+            half[fus] = {"rels": rels, "values": {k: h["derivatives"][k] for k in TABLE1_NAMES}}
     ctx.perf["derivs_direct"] = direct
     ctx.perf["derivs_neumann"] = neumann
 
@@ -459,8 +484,25 @@ def section_table1(ctx):
 
     det = ("the fuselage-off set computed twice (with the direct and the neumann run's `--table1`) agrees to "
            f"{determinism:.1e} (bit-identical is 0)" if determinism is not None else "(the off set is computed once in --quick)")
-    halftext = (f"halving every perturbation step (`--step-scale 0.5`, direct) changes no Table 1 derivative by more than "
-                f"{half[1]:.2f} % ({half[0]}; the issue: within 2 %: {'met' if half[1] <= 2.0 else '**NOT MET**'})"
+    def half_line(fus):
+        rels = half[fus]["rels"]
+        worst = max(rels, key=rels.get)
+        others = {k: v for k, v in rels.items() if k != worst}
+        w2 = max(others, key=others.get)
+        ok = rels[worst] <= 2.0
+        txt = (f"{fus}: the largest change {rels[worst]:.2f} % ({worst}: {g4(D[fus][worst])} → {g4(half[fus]['values'][worst])})"
+               + ("" if ok else f", the next {others[w2]:.2f} % ({w2})") + f": {'met' if ok else '**NOT MET**'}")
+        return txt
+
+    halftext = ("halving every perturbation step (`--step-scale 0.5`; the issue: every derivative within 2 %), "
+                + "; ".join(half_line(fus) for fus in ("off", "direct", "neumann"))
+                + (f". The step-dependent derivatives are small differences of large terms (M_u: {g4(D['direct']['Mu'])} direct, "
+                   f"{g4(D['off']['Mu'])} off, rad/(m s)); the dependence says the loads are not smooth in u within ±1 m/s of the trim"
+                   + ("; the fuselage-off set is smooth (the tailplane's on/off wake test is in it too), so the cause is in the "
+                      "interaction: the disc operator's wake-skew table (5° steps, interpolated linearly) is the first candidate, "
+                      "not traced here; which step gives the right M_u is open, so its sign with the interaction is not established"
+                      if max(half['off']['rels'].values()) <= 2.0 else "")
+                   if any(max(half[x]['rels'].values()) > 2.0 for x in half) else "")
                 if half else "the step-halving check is skipped in --quick")
     mu_d = lambda fus: D[fus]["Mu"]
     sign_wrong = {fus: [n for n in TABLE1_NAMES if not (identification_sign_and_range(next(r for r in t1 if r["name"] == n))[0] == 0
@@ -476,10 +518,18 @@ def section_table1(ctx):
         sgn = "" if (maj == 0 or (v > 0) == (maj > 0)) else "**wrong sign**, "
         return f"{n} {sgn}" + (f"inside the identified {g4(lo)} to {g4(hi)}" if lo <= v <= hi else f"outside the identified {g4(lo)} to {g4(hi)}")
 
-    nd = {n: 100 * abs(D['neumann'][n] - D['direct'][n]) / abs(D['direct'][n]) for n in TABLE1_NAMES}
+    nd = {n: 100 * abs(D['neumann'][n] - D['direct'][n]) / abs(D['off'][n]) for n in TABLE1_NAMES}  # of the off value
     nd_max = max(nd.items(), key=lambda kv: kv[1])
     it = {n: 100 * abs(D['direct'][n] - D['off'][n]) / abs(D['off'][n]) for n in TABLE1_NAMES}
     int_max = max(it.items(), key=lambda kv: kv[1])
+
+    half_mu_row = (f"| M_u with halved steps (off: {g4(half['off']['values']['Mu'])}) | {g4(half['direct']['values']['Mu'])} | "
+                   f"{g4(half['neumann']['values']['Mu'])} |\n" if half else "")
+
+    mu_note = ""
+    if half and (D["neumann"]["Mu"] > 0) != (half["neumann"]["values"]["Mu"] > 0):
+        mu_note = ("The count of right signs does not decide it: neumann's M_u sign changes with the perturbation step "
+                   f"({g4(D['neumann']['Mu'])} at the default steps, {g4(half['neumann']['values']['Mu'])} at half of them). ")
 
     def rel(n, fus="direct"):
         return f"{n} {100 * (D[fus][n] - D['off'][n]) / D['off'][n]:+.2f} %"
@@ -519,7 +569,7 @@ Checks of the numbers themselves: {halftext}; {det}.
   (neumann) against the paper's 0.0023 → 0.0072 and DLR 0.029, NAE 0.0078; M_w {g4(D['direct']['Mw'])}, {where('Mw')}, against
   the paper's 0.134–0.149. The paper attributes both to the fuselage pitching moment of its Ref. 24 tables, which we do
   not have (the Helisim polynomial stands in); M_u is a small difference of the rotor's and the fuselage's speed
-  derivatives, so its sign is the first to go. Its growth with the interaction comes from the body's upwash at the
+  derivatives, so its sign and size are the most fragile of Table 1. Its growth with the interaction comes from the body's upwash at the
   disc, which our stand-in body makes smaller than the paper's (Fig. 9's θ1c shows the same shortfall).
 - **L_v, L_w**: {where('Lv')}, {where('Lw')}; the paper notes them unaffected by the fuselage tables (no fuselage rolling
   moment, as ours). The interaction: {rel('Lv')}, {rel('Lw')} (the paper +8.3 %, +13.3 %).
@@ -555,18 +605,18 @@ hub. What the choice does here:
 | --- | --- | --- |
 | Table 1 signs right / inside the identification range | {c['direct'][0]}/19, {c['direct'][1]}/19 | {c['neumann'][0]}/19, {c['neumann'][1]}/19 |
 | M_u (off: {g4(mu_d('off'))}; the paper ×3.1 with interaction) | {g4(mu_d('direct'))} | {g4(mu_d('neumann'))} |
-| L_q, L_v, L_w change with interaction (the paper −9.3, +8.3, +13.3 %) | {rel('Lq')}, {rel('Lv')}, {rel('Lw')} | {rel('Lq', 'neumann')}, {rel('Lv', 'neumann')}, {rel('Lw', 'neumann')} |
+{half_mu_row}| L_q, L_v, L_w change with interaction (the paper −9.3, +8.3, +13.3 %) | {rel('Lq')}, {rel('Lv')}, {rel('Lw')} | {rel('Lq', 'neumann')}, {rel('Lv', 'neumann')}, {rel('Lw', 'neumann')} |
 | Δθ1c at μ = {hi_mu(ctx):.2f} (the paper ≈ +5 % of 10°) | {ctx.data['fig9']['diff_at_max_mu']['direct']['theta1c_pct']:+.2f} % | {ctx.data['fig9']['diff_at_max_mu']['neumann']['theta1c_pct']:+.2f} % |
 | model build (the dense solve of neumann; the per-frame cost is the same: the disc operator is precomputed either way) | {f(build[0], '.2f')} s | {f(build[1], '.2f')} s |
 
-The largest difference neumann − direct over the 19 derivatives is {nd_max[1]:.2f} % ({nd_max[0]}), against an
-interaction effect (with − without) of up to {int_max[1]:.1f} % ({int_max[0]}, direct).
+The largest difference neumann − direct over the 19 derivatives is {nd_max[1]:.2f} % of the fuselage-off value
+({nd_max[0]}), against an interaction effect (direct − off) of up to {int_max[1]:.1f} % ({int_max[0]}).
 
 **Argument.** The default should be `neumann`: it is the method whose flow is right against closed forms, it costs
-only start-up time, and {'on this body it changes the flight-dynamics results little against direct (at most %.2f %%, the table above), so nothing that agrees with the paper is lost by it' % nd_max[1] if nd_max[1] < 5 else 'it changes the results against direct by up to %.1f %% (%s): the table above says which way' % (nd_max[1], nd_max[0])}. `direct` stays selectable (`--fuselage direct`,
+only start-up time, and {'on this body it changes the flight-dynamics results little against direct (at most %.2f %%, the table above), so nothing that agrees with the paper is lost by it' % nd_max[1] if nd_max[1] < 5 else 'it changes the results against direct by up to %.1f %% of the fuselage-off value (%s); the rows above show where that moves towards the paper and where not' % (nd_max[1], nd_max[0])}. `direct` stays selectable (`--fuselage direct`,
 `fuselage_mesh.method`) to reproduce the paper's own formulation, and Table 1 above is reported with both. Neither
 method brings the interaction effects up to the paper's size: that gap lies in the body (the ROBIN-shaped stand-in for
-the Bo105's fuselage) and the missing wake-on-body download, not in the panel method. The config's default (today
+the Bo105's fuselage) and the missing wake-on-body download, not in the panel method. {mu_note}The config's default (today
 `direct`) is the configuration owner's decision; it is not changed here.
 
 """
@@ -694,9 +744,10 @@ def section_response(ctx):
     follows = all(pp["sign_ok"] for v in variants for pp in A[v]["pulses"]) and len(pulses) >= 2
     pre_ok = all(lines.get(v, {}).get("pre", 1e9) <= 0.5 for v in variants)
     pulse_desc = ", ".join(f"{s * abs(o):+g} % from {a:.2f} s" for a, b, s, o in pulses)
+    speed_kt = float(re.search(r"^speed_kt:\s*([0-9.]+)", Path(scen).read_text(), re.M).group(1))
     text = f"""## Figs 16–17: nonlinear control response near hover, μ ≈ 0.04 (§3.5)
 
-`rotorsim response --scenario {ctx.rel(scen)}`: trimmed at {d0['u_m_s'][0] / 0.514444:.1f} kt, then the lateral doublet
+`rotorsim response --scenario {ctx.rel(scen)}`: trimmed at {speed_kt:g} kt, then the lateral doublet
 [E] ({pulse_desc}; the paper's Fig. 16 curve is not in our copy, so its size and timing are an estimate), flown three
 times: with fuselage interaction (`direct`), without, and without wake distortion (the paper's "nwd"). t_in =
 {t_in:.2f} s is the first row where a control moves. Rates in deg/s. Plot: `paper_fig17_response.png`.
@@ -709,7 +760,7 @@ times: with fuselage interaction (`direct`), without, and without wake distortio
 | "the first second ... the respective roll and pitch rates are practically zero" (the issue: ≤ 0.5 °/s before the input) | largest before the input over every frame: {', '.join(f"{lines.get(v, {}).get('pre', float('nan')):.4f}" for v in variants)} °/s | {'met' if pre_ok else '**NOT MET**'}: the trim is a rest state of the free flight |
 | on-axis roll rate: "very good correlation in amplitude and phase" with flight test | p follows the doublet: {'each pulse gives a roll-rate peak of the input’s sign' if follows else '**not every pulse gives a peak of the input’s sign**'} (table) | the shape is there; amplitude and phase cannot be compared (no flight-test curve, the input is [E]) |
 | "the effect of fuselage induced flow on the predicted on-axis response is almost negligible" | largest \\|p(with) − p(without)\\| {dp_f:.3f} °/s against a peak \\|p\\| of {pk:.2f} °/s ({100 * dp_f / pk:.1f} %); q: {dq_f:.3f} °/s | agrees |
-| without wake distortion the off-axis response "correlates poorly"; with it, "a small improvement" on-axis | the initial off-axis ratio q/p at t_in + 0.3 s: **{r_w:+.3f}** with wake distortion, **{r_n:+.3f}** without ({'a change of %.0f %%' % (100 * (r_n - r_w) / abs(r_w)) if r_w else ''}); largest \\|Δq\\| {dq_w:.2f} °/s (peak \\|q\\| {qpk:.2f} °/s), \\|Δp\\| {dp_w:.2f} °/s | wake distortion off changes the off-axis pitch response markedly, as Fig. 17(b) shows; whether ours with it matches the flight test's q cannot be checked here |
+| without wake distortion the off-axis response "correlates poorly"; with it, "a small improvement" on-axis | the initial off-axis ratio q/p at t_in + 0.3 s: **{r_w:+.3f}** with wake distortion, **{r_n:+.3f}** without ({'a change of %.0f %%' % (100 * (r_n - r_w) / abs(r_w)) if r_w else ''}); largest \\|Δq\\| {dq_w:.2f} °/s (peak \\|q\\| {qpk:.2f} °/s), \\|Δp\\| {dp_w:.2f} °/s | wake distortion off changes the off-axis pitch response {'markedly' if dq_w > 0.3 * qpk else 'only slightly'} (\\|Δq\\| up to {100 * dq_w / qpk:.0f} % of the peak \\|q\\|){', as Fig. 17(b) shows' if dq_w > 0.3 * qpk else ', less than Fig. 17(b) shows'}; whether ours with it matches the flight test's q cannot be checked here |
 
 The off-axis ratio depends on the wake-curvature gain K_Re and the time constants [E] (J-GenHel's UH-60 schedule:
 K_Re = 1.5 up to 20 kt, so fully active at 17 kt), and on the blade's flap frequency [E]: both are estimates.
@@ -763,7 +814,14 @@ def section_performance(ctx):
     half = ""
     if "derivs_half_threads2_wall_s" in ctx.perf:
         half = (f"| the same set with halved steps, `--threads 2` | {ctx.perf['derivs_half_threads2_set_s']:.2f} s (trim + marches) | "
-                f"{ctx.perf['derivs_half_threads2_wall_s']:.1f} s | ≤ 30 s | the perturbations run two at a time, the same numbers bit for bit |\n")
+                f"{ctx.perf['derivs_half_threads2_wall_s']:.1f} s | {f(ctx.cpu.get('derivs_direct_half_steps'), '.1f')} s | ≤ 30 s | "
+                f"{'met' if ctx.perf['derivs_half_threads2_set_s'] <= 30 else '**NOT MET**'}; two perturbations at a time (the numbers do not depend on the thread count) |\n")
+    def verdict(own_s, goal_s, cpu_s):
+        if own_s <= goal_s:
+            return "met"
+        return (f"**NOT MET** in wall time at load {load_end[0]:.0f} on 2 cores" +
+                (f"; the process used {cpu_s:.1f} s of CPU, so on an unloaded core it would be met" if cpu_s is not None and cpu_s <= goal_s else ""))
+
     ctx.data["performance"] = {"trim_80kt_s": pt["trim_s"], "trim_80kt_wall_s": wall, "derivs_set_s": set_s,
                                "derivs_wall_s": dd["_wall_s"], "response_wall_s": ctx.perf["response_wall_s"], "ratios": ratios}
     return f"""## Computational time (§3.6 and the issue's performance figures)
@@ -772,21 +830,21 @@ Measured by this script on this machine: {os.cpu_count()} cores ({cpu}), shared 
 {ctx.load_start[0]:.1f} at the start, {load_end[0]:.1f} at the end, so wall times are upper bounds. Release build,
 {ctx.states} inflow states{', modes ' + ctx.modes if ctx.modes else ''}.
 
-| what | the command's own time | wall time of the process | goal | note |
-| --- | --- | --- | --- | --- |
-| one trim at 80 kt, fuselage direct, from cold | {pt['trim_s']:.2f} s ({pt['iterations']} iterations, {pt['frames']} frames) | {wall:.1f} s (model build {build_s:.2f} s) | ≤ 3 s (issue 15) | {'met' if pt['trim_s'] <= 3 else '**NOT MET**'} |
-| the full derivative set at 80 kt, direct (trim + 20 perturbation marches) | {set_s:.2f} s ({dd['frames']} frames) | {dd['_wall_s']:.1f} s for two sets (`--table1`: direct and off) | ≤ 30 s | {'met' if set_s <= 30 else '**NOT MET**'} |
-| the same, neumann | {set_n:.2f} s | {dn['_wall_s']:.1f} s (model build {f(dn['_build_s'], '.2f')} s) | ≤ 30 s | {'met' if set_n <= 30 else '**NOT MET**'} |
-{half}| the Fig. 16 response, 3 variants (trim + 6 s flight each) | time ratio {', '.join(f'{x:.3f}' for x in ratios)} (compute / simulated time of the flight) | {ctx.perf['response_wall_s']:.1f} s | real time: ratio < 1 | the paper: ≈ 1.2 at 33 states and 625 panels on its 2.3 GHz dual core |
-| the blade-load cases (Figs 10–15) | `rotorsim loads`, to be added | | | |
+| what | the command's own time | wall time of the process | CPU time of the process | goal | note |
+| --- | --- | --- | --- | --- | --- |
+| one trim at 80 kt, fuselage direct, from cold | {pt['trim_s']:.2f} s ({pt['iterations']} iterations, {pt['frames']} frames) | {wall:.1f} s (model build {build_s:.2f} s) | {f(ctx.cpu.get('trim_80kt'), '.1f')} s | ≤ 3 s (issue 15) | {verdict(pt['trim_s'], 3, ctx.cpu.get('trim_80kt'))} |
+| the full derivative set at 80 kt, direct (trim + 20 perturbation marches) | {set_s:.2f} s ({dd['frames']} frames) | {dd['_wall_s']:.1f} s for two sets (`--table1`: direct and off) | {f(ctx.cpu.get('derivs_direct'), '.1f')} s for the two | ≤ 30 s | {verdict(set_s, 30, ctx.cpu.get('derivs_direct'))} |
+| the same, neumann | {set_n:.2f} s | {dn['_wall_s']:.1f} s (model build {f(dn['_build_s'], '.2f')} s){' for two sets' if 'table1_other' in dn else ''} | {f(ctx.cpu.get('derivs_neumann'), '.1f')} s | ≤ 30 s | {verdict(set_n, 30, ctx.cpu.get('derivs_neumann'))} |
+{half}| the Fig. 16 response, 3 variants (trim + 6 s flight each) | time ratio {', '.join(f'{x:.3f}' for x in ratios)} (compute / simulated time of the flight) | {ctx.perf['response_wall_s']:.1f} s | {f(ctx.cpu.get('response_fig16'), '.1f')} s | real time: ratio < 1 | {'met' if ratios and max(ratios) < 1 else '**NOT MET**'}; the paper: ≈ 1.2 at 33 states and 625 panels on its 2.3 GHz dual core |
+| the blade-load cases (Figs 10–15) | `rotorsim loads`, to be added | | | | |
 
 """
 
 
 def section_commands(ctx):
-    rows = [[tag, f"`{cmd}`", f"{wall:.1f}"] for tag, cmd, wall in ctx.commands]
-    return "## The commands this report ran\n\n" + md_table(["step", "command", "wall s"], rows) + \
-        f"\nRaw outputs: {'`' + ctx.rel(ctx.work) + '`' if ctx.keep_work else 'a temporary directory (`--work-dir DIR` keeps them)'}.\n"
+    rows = [[tag, f"`{cmd}`", f"{wall:.1f}", f(cpu, ".1f")] for tag, cmd, wall, cpu in ctx.commands]
+    return "## The commands this report ran\n\n" + md_table(["step", "command", "wall s", "CPU s"], rows) + \
+        f"\nWORK is the directory of the raw outputs: {'the one given by `--work-dir`' if ctx.keep_work else 'a temporary directory, removed (`--work-dir DIR` keeps them)'}.\n"
 
 
 # The report's sections in order. Each takes the Context and returns markdown; the blade-load section is a stub until
@@ -802,6 +860,8 @@ def main(argv=None):
     ap.add_argument("--out-dir", default=str(REPO / "docs/validation"), help="where paper.md and the PNGs go")
     ap.add_argument("--work-dir", default=None, help="keep the raw CLI outputs here (default: a temporary directory)")
     ap.add_argument("--quick", action="store_true", help="fast model and fewer points (for the test)")
+    ap.add_argument("--reuse", action="store_true", help="with --work-dir: reuse the outputs of commands already run there "
+                    "with the same arguments (the times reported are then those of the first run)")
     a = ap.parse_args(argv)
     if not Path(a.rotorsim).is_file():
         sys.exit(f"paper_report: --rotorsim: no executable at '{a.rotorsim}' (build the rotorsim target)")

@@ -48,7 +48,9 @@ TEST(PaperReport, QuickReportHoldsTheCliNumbers) {
   EXPECT_NE(md.find("`rotorsim loads`"), std::string::npos);
   for (const char* png : {"/paper_fig9_trim.png", "/paper_fig17_response.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + png)) << png;
-    if (std::filesystem::exists(dir + png)) EXPECT_GT(std::filesystem::file_size(dir + png), 10000u) << png;
+    if (std::filesystem::exists(dir + png)) {
+      EXPECT_GT(std::filesystem::file_size(dir + png), 10000u) << png;
+    }
   }
 
   // Derivatives of both fuselage methods and of the fuselage-off set, from the JSON documents the script ran on.
