@@ -82,7 +82,7 @@ class Context:
         self.cpu = {}  # CPU seconds (user + system) of each command by tag
         self.perf = {}
         self.data = {}  # numbers by section, written to WORK/paper_report.json
-        self.load_start = os.getloadavg()
+        self.loads = []  # the 1-minute load average at the end of each command
 
     def model_args(self):
         args = ["--states", str(self.states)]
@@ -113,6 +113,8 @@ class Context:
                 log(f"{tag}: reused ({shown})")
                 self.commands.append((tag, shown, rec["wall_s"], rec.get("cpu_s")))
                 self.cpu[tag] = rec.get("cpu_s")
+                if rec.get("load_1min") is not None:
+                    self.loads.append(rec["load_1min"])
                 return (self.work / f"{tag}.out").read_text(), (self.work / f"{tag}.err").read_text(), rec["wall_s"]
         done.unlink(missing_ok=True)
         log(f"{tag}: {shown}")
@@ -129,7 +131,9 @@ class Context:
         if rc not in expect:
             tail = "\n".join(err.strip().splitlines()[-8:])
             raise SystemExit(f"paper_report: {tag}: exit {rc} ({shown}):\n{tail}")
-        done.write_text(json.dumps({"argv": [str(x) for x in argv], "wall_s": wall, "cpu_s": cpu}))
+        load = os.getloadavg()[0]
+        self.loads.append(load)
+        done.write_text(json.dumps({"argv": [str(x) for x in argv], "wall_s": wall, "cpu_s": cpu, "load_1min": load}))
         log(f"{tag}: done in {wall:.1f} s ({cpu:.1f} s CPU)")
         self.commands.append((tag, shown, wall, cpu))
         return out, err, wall
@@ -531,6 +535,20 @@ def section_table1(ctx):
         mu_note = ("The count of right signs does not decide it: neumann's M_u sign changes with the perturbation step "
                    f"({g4(D['neumann']['Mu'])} at the default steps, {g4(half['neumann']['values']['Mu'])} at half of them). ")
 
+    mu_ratio_note = (": the issue's ratio test (×2) is not meaningful here, our M_u without the interaction having the other "
+                     "sign" if D["off"]["Mu"] < 0 else "")
+
+    def dmu(fus):
+        return f"{D[fus]['Mu'] - D['off']['Mu']:+.4f}"
+
+    dmu_half = (f" (with halved steps {half['direct']['values']['Mu'] - half['off']['values']['Mu']:+.4f} and "
+                f"{half['neumann']['values']['Mu'] - half['off']['values']['Mu']:+.4f})" if half else "")
+
+    def ratio_id(n, scale=1.0):
+        row = next(r for r in t1 if r["name"] == n)
+        ids = [row[k] for k in ("AFDD", "DLR", "NAE") if row[k] is not None]
+        return D["direct"][n] * scale / (sum(ids) / len(ids))
+
     def rel(n, fus="direct"):
         return f"{n} {100 * (D[fus][n] - D['off'][n]) / D['off'][n]:+.2f} %"
     text = f"""## Table 1: stability and control derivatives at 80 kt, 914 m (§3.3)
@@ -569,8 +587,8 @@ Checks of the numbers themselves: {halftext}; {det}.
   (neumann) against the paper's 0.0023 → 0.0072 and DLR 0.029, NAE 0.0078; M_w {g4(D['direct']['Mw'])}, {where('Mw')}, against
   the paper's 0.134–0.149. The paper attributes both to the fuselage pitching moment of its Ref. 24 tables, which we do
   not have (the Helisim polynomial stands in); M_u is a small difference of the rotor's and the fuselage's speed
-  derivatives, so its sign and size are the most fragile of Table 1. Its growth with the interaction comes from the body's upwash at the
-  disc, which our stand-in body makes smaller than the paper's (Fig. 9's θ1c shows the same shortfall).
+  derivatives, so its sign and size are the most fragile of Table 1. In absolute terms the interaction moves it by
+  {dmu('direct')} (direct) and {dmu('neumann')} (neumann) rad/(m s){dmu_half}, against the paper's +0.0049{mu_ratio_note}.
 - **L_v, L_w**: {where('Lv')}, {where('Lw')}; the paper notes them unaffected by the fuselage tables (no fuselage rolling
   moment, as ours). The interaction: {rel('Lv')}, {rel('Lw')} (the paper +8.3 %, +13.3 %).
 - **Damping M_q, L_p, N_r**: {g4(D['direct']['Mq'])}, {g4(D['direct']['Lp'])}, {g4(D['direct']['Nr'])}: {where('Mq')}, {where('Lp')},
@@ -588,7 +606,10 @@ Checks of the numbers themselves: {halftext}; {det}.
 
 {ctable}
   The rescaling removes a factor {PAPER_RANGE_DEG['theta1s'] / rng['theta1s']:.2f} (θ1s), {PAPER_RANGE_DEG['theta1c'] / rng['theta1c']:.2f} (θ1c),
-  {PAPER_RANGE_DEG['theta0'] / rng['theta0']:.2f} (θ0); what remains of the on-axis excess goes with L_p's (the same flap stiffness). L_θ1s has
+  {PAPER_RANGE_DEG['theta0'] / rng['theta0']:.2f} (θ0). Against the mean of the identified values, the rescaled on-axis derivatives are
+  ×{ratio_id('M_theta1s', PAPER_RANGE_DEG['theta1s'] / rng['theta1s']):.2f} (M_θ1s) and ×{ratio_id('L_theta1c', PAPER_RANGE_DEG['theta1c'] / rng['theta1c']):.2f} (L_θ1c), the damping
+  ×{ratio_id('Mq'):.2f} (M_q) and ×{ratio_id('Lp'):.2f} (L_p): the moments per unit of cyclic and per unit of rate are too large together,
+  as a flap stiffness or Lock number above the Bo105's would make them (the blade is an estimate [E]). L_θ1s has
   the paper model's sign (negative, as NAE) against AFDD's and DLR's positive one; the paper attributes the scatter of
   the off-axis control derivatives to the identification's time delays.
 - **Modes** (A8, the 8-state linear model):
@@ -675,7 +696,8 @@ def analyse_response(d, t_in, pulses):
         k = max(idx, key=lambda i: sgn * p[i])
         qmax = max(abs(q[i]) for i in idx)
         pmax = max(abs(p[i]) for i in idx)
-        res["pulses"].append({"t": t[k], "p": p[k], "q": q[k], "sign_ok": sgn * p[k] > 0, "qmax_over_pmax": qmax / pmax})
+        res["pulses"].append({"t": t[k], "p": p[k], "q": q[k], "sign_ok": sgn * p[k] > 0, "qmax_over_pmax": qmax / pmax,
+                              "qmean_over_pmean": sum(q[i] for i in idx) / sum(p[i] for i in idx)})
     res["t"], res["p"], res["q"] = t, p, q
     return res
 
@@ -734,13 +756,15 @@ def section_response(ctx):
         pulse_txt = "; ".join(f"{pp['p']:+.2f} at {pp['t']:.2f} s ({'right sign' if pp['sign_ok'] else '**wrong sign**'})" for pp in ps)
         rows.append([v.replace("_", " "), f"{l.get('pre', float('nan')):.4f} ({a['pre_max_deg_s']:.4f})", pulse_txt,
                      f"{a['p_03']:+.2f} / {a['q_03']:+.2f} = **{a['ratio_03']:+.3f}**",
-                     f"{ps[0]['qmax_over_pmax']:.3f}" if ps else "-",
+                     f"{ps[0]['qmax_over_pmax']:.3f} / {ps[0]['qmean_over_pmean']:+.3f}" if ps else "-",
                      f"{l.get('peak', float('nan')):.2f} at {l.get('peak_t', float('nan')):.2f} s, q/p {l.get('qp', float('nan')):+.3f}",
                      f"{l.get('ratio', float('nan')):.3f}"])
     table = md_table(["variant", "largest \\|p\\|,\\|q\\|,\\|r\\| before the input, deg/s: every frame (100 Hz rows)",
                       "on-axis p peak in each pulse, deg/s", "initial off-axis: p, q at t_in + 0.3 s, q/p",
-                      "first pulse max\\|q\\| / max\\|p\\|", "CLI: whole-run \\|p\\| peak, q/p there", "time ratio"], rows)
+                      "first pulse: max\\|q\\| / max\\|p\\|, mean q / mean p", "CLI: whole-run \\|p\\| peak, q/p there", "time ratio"], rows)
     r_w, r_n = A["with_fuselage"]["ratio_03"], A["without_wake_distortion"]["ratio_03"]
+    m_w = A["with_fuselage"]["pulses"][0]["qmean_over_pmean"] if A["with_fuselage"]["pulses"] else float("nan")
+    m_n = A["without_wake_distortion"]["pulses"][0]["qmean_over_pmean"] if A["without_wake_distortion"]["pulses"] else float("nan")
     follows = all(pp["sign_ok"] for v in variants for pp in A[v]["pulses"]) and len(pulses) >= 2
     pre_ok = all(lines.get(v, {}).get("pre", 1e9) <= 0.5 for v in variants)
     pulse_desc = ", ".join(f"{s * abs(o):+g} % from {a:.2f} s" for a, b, s, o in pulses)
@@ -760,7 +784,7 @@ times: with fuselage interaction (`direct`), without, and without wake distortio
 | "the first second ... the respective roll and pitch rates are practically zero" (the issue: ≤ 0.5 °/s before the input) | largest before the input over every frame: {', '.join(f"{lines.get(v, {}).get('pre', float('nan')):.4f}" for v in variants)} °/s | {'met' if pre_ok else '**NOT MET**'}: the trim is a rest state of the free flight |
 | on-axis roll rate: "very good correlation in amplitude and phase" with flight test | p follows the doublet: {'each pulse gives a roll-rate peak of the input’s sign' if follows else '**not every pulse gives a peak of the input’s sign**'} (table) | the shape is there; amplitude and phase cannot be compared (no flight-test curve, the input is [E]) |
 | "the effect of fuselage induced flow on the predicted on-axis response is almost negligible" | largest \\|p(with) − p(without)\\| {dp_f:.3f} °/s against a peak \\|p\\| of {pk:.2f} °/s ({100 * dp_f / pk:.1f} %); q: {dq_f:.3f} °/s | agrees |
-| without wake distortion the off-axis response "correlates poorly"; with it, "a small improvement" on-axis | the initial off-axis ratio q/p at t_in + 0.3 s: **{r_w:+.3f}** with wake distortion, **{r_n:+.3f}** without ({'a change of %.0f %%' % (100 * (r_n - r_w) / abs(r_w)) if r_w else ''}); largest \\|Δq\\| {dq_w:.2f} °/s (peak \\|q\\| {qpk:.2f} °/s), \\|Δp\\| {dp_w:.2f} °/s | wake distortion off changes the off-axis pitch response {'markedly' if dq_w > 0.3 * qpk else 'only slightly'} (\\|Δq\\| up to {100 * dq_w / qpk:.0f} % of the peak \\|q\\|){', as Fig. 17(b) shows' if dq_w > 0.3 * qpk else ', less than Fig. 17(b) shows'}; whether ours with it matches the flight test's q cannot be checked here |
+| without wake distortion the off-axis response "correlates poorly"; with it, "a small improvement" on-axis | the initial off-axis ratio q/p at t_in + 0.3 s: **{r_w:+.3f}** with wake distortion, **{r_n:+.3f}** without ({'a change of %.0f %%' % (100 * (r_n - r_w) / abs(r_w)) if r_w else ''}); over the first pulse, mean q / mean p **{m_w:+.3f}** with, **{m_n:+.3f}** without; largest \\|Δq\\| {dq_w:.2f} °/s (peak \\|q\\| {qpk:.2f} °/s), \\|Δp\\| {dp_w:.2f} °/s | wake distortion off changes the off-axis pitch response {'markedly' if dq_w > 0.3 * qpk else 'only slightly'} (\\|Δq\\| up to {100 * dq_w / qpk:.0f} % of the peak \\|q\\|){', as Fig. 17(b) shows' if dq_w > 0.3 * qpk else ', less than Fig. 17(b) shows'}; whether ours with it matches the flight test's q cannot be checked here |
 
 The off-axis ratio depends on the wake-curvature gain K_Re and the time constants [E] (J-GenHel's UH-60 schedule:
 K_Re = 1.5 up to 20 kt, so fully active at 17 kt), and on the blade's flap frequency [E]: both are estimates.
@@ -806,7 +830,8 @@ def section_performance(ctx):
     set_n = dn["trim"]["seconds"] + dn["seconds"]
     lines = ctx.perf["response_variants"]
     ratios = [lines[v]["ratio"] for v in lines if "ratio" in lines[v]]
-    load_end = os.getloadavg()
+    load_txt = f"{min(ctx.loads):.1f} to {max(ctx.loads):.1f}" if ctx.loads else "not recorded (reused outputs)"
+    load_hi = max(ctx.loads) if ctx.loads else float("nan")
     try:
         cpu = next(l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name"))
     except (OSError, StopIteration):
@@ -819,15 +844,16 @@ def section_performance(ctx):
     def verdict(own_s, goal_s, cpu_s):
         if own_s <= goal_s:
             return "met"
-        return (f"**NOT MET** in wall time at load {load_end[0]:.0f} on 2 cores" +
+        return (f"**NOT MET** in wall time at a load up to {load_hi:.0f} on {os.cpu_count()} cores" +
                 (f"; the process used {cpu_s:.1f} s of CPU, so on an unloaded core it would be met" if cpu_s is not None and cpu_s <= goal_s else ""))
 
     ctx.data["performance"] = {"trim_80kt_s": pt["trim_s"], "trim_80kt_wall_s": wall, "derivs_set_s": set_s,
                                "derivs_wall_s": dd["_wall_s"], "response_wall_s": ctx.perf["response_wall_s"], "ratios": ratios}
     return f"""## Computational time (§3.6 and the issue's performance figures)
 
-Measured by this script on this machine: {os.cpu_count()} cores ({cpu}), shared with other jobs: load average
-{ctx.load_start[0]:.1f} at the start, {load_end[0]:.1f} at the end, so wall times are upper bounds. Release build,
+Measured by this script on this machine: {os.cpu_count()} cores ({cpu}), shared with other jobs: the 1-minute load
+average at the end of each command was {load_txt}, so wall times are upper bounds; the CPU time (user + system of the
+process) is the one the load does not inflate. Release build,
 {ctx.states} inflow states{', modes ' + ctx.modes if ctx.modes else ''}.
 
 | what | the command's own time | wall time of the process | CPU time of the process | goal | note |
