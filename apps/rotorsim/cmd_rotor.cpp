@@ -5,6 +5,7 @@
 // Conventions (BRIEF_S3): psi from x_O (aft, downstream) in the direction of rotation; theta(psi) = theta0 +
 // theta1c cos psi + theta1s sin psi at the root; inflow ratios positive down through the disc, over Omega R;
 // shaft angle alpha_s positive nose-up, the tunnel's wind in body (= shaft) axes V (-cos alpha_s, 0, -sin alpha_s).
+#include "blade_loads_csv.hpp"
 #include "csv_pairs.hpp"
 #include "command_registry.hpp"
 #include "json_text.hpp"
@@ -19,15 +20,10 @@
 #include "rotorsim/panel/rotor_plane_operator.hpp"
 #include "rotorsim/rotor/rotor_model.hpp"
 
+#include "rotorsim/analysis/blade_loads.hpp"
 #include "rotorsim/analysis/rotor_march.hpp"
 #include "rotorsim/analysis/rotor_trim.hpp"
 #include "rotorsim/analysis/wind_tunnel.hpp"
-#if __has_include("rotorsim/rotor/blade_moments.hpp")
-#include "rotorsim/rotor/blade_moments.hpp"
-#define ROTORSIM_ROTOR_HAVE_BLADE_MOMENTS 1
-#else
-#define ROTORSIM_ROTOR_HAVE_BLADE_MOMENTS 0
-#endif
 
 #include <fmt/format.h>
 
@@ -51,7 +47,6 @@ namespace {
 using math::deg_to_rad;
 using math::rad_to_deg;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr int kMaxHarmonic = 8;  // the 1P..8P
 
 // ---- strict option parsing: finite, in range; the message names option, value and range (exit 2) ----------
 [[noreturn]] void bad_option(const std::string& option, const std::string& expected, const std::string& got) {
@@ -171,79 +166,13 @@ class PointsObserver {
   std::vector<Frame> frames_;
 };
 
-// ---- --loads-out: blade 0's moments vs azimuth over the last revolution ------------------------------------
-// A plain per-azimuth series per station (flap, lag, torsion), whatever the source: the blade moments at the
-// stations (rotor/blade_moments.hpp, the force-integration form) when that module is in the build, else the
-// root moments of eq 80 (RotorWorkspace::root_A) at the root station.
-struct MomentSample {
-  double psi_rad;                      // blade 0's azimuth, unwrapped
-  std::vector<Eigen::Vector3d> M_A;   // per station: (flap, lag, torsion) internal moments, N m
-};
-
-class LoadsObserver {
- public:
-  LoadsObserver(const rotor::RotorModel& m, std::vector<double> stations_m)
-      : m_(m), stations_m_(std::move(stations_m)) {
-#if ROTORSIM_ROTOR_HAVE_BLADE_MOMENTS
-    bm_ = std::make_unique<rotor::BladeMomentModel>(m, stations_m_);
-    bw_ = std::make_unique<rotor::BladeMomentWorkspace>(*bm_);
-    out_ = std::make_unique<rotor::BladeMoments>(*bm_);
-#endif
-  }
-  static constexpr bool kStations = ROTORSIM_ROTOR_HAVE_BLADE_MOMENTS;
-  void frame(double t_s, const rotor::RotorState& st, const rotor::RotorWorkspace& ws) {
-    MomentSample s;
-    // The workspace and outputs are those of the step, of the instant t_s (rotor_march.hpp); blade 0's azimuth
-    // there (wrapped by the step) is unwrapped from the march's time.
-    s.psi_rad = t_s * m_.options().omega_rad_s;
-#if ROTORSIM_ROTOR_HAVE_BLADE_MOMENTS
-    // blade_moments_from_loads wants the modal state at t_n: the state after the previous frame.
-    if (!have_previous_) {
-      previous_ = st.modal;
-      have_previous_ = true;
-      return;
-    }
-    rotor::blade_moments_from_loads(*bm_, ws, previous_, *bw_, *out_);
-    for (int k = 0; k < bm_->n_stations; ++k) {
-      const Eigen::Vector3d M = out_->integrated_A(0, k);
-      s.M_A.emplace_back(rotor::flap_bending_N_m(M), rotor::lag_bending_N_m(M), rotor::torsion_N_m(M));
-    }
-    previous_ = st.modal;
-#else
-    (void)st;
-    // Eq 80 root loads of blade 0 in A_0 (x_A out, y_A leading edge, z_A up): flap = -M_y (> 0 when the
-    // loads act upward), lag = -M_z (> 0 for loads lagging the blade), torsion = M_x (nose up).
-    const Eigen::Vector3d M = ws.root_A[0].moment_Nm;
-    s.M_A.emplace_back(-M.y(), -M.z(), M.x());
-#endif
-    samples_.push_back(std::move(s));
-  }
-  // The averaging window's samples in time order.
-  const std::vector<MomentSample>& samples() const { return samples_; }
-  std::vector<double> written_stations_m() const {
-    return kStations ? stations_m_ : std::vector<double>{m_.options().root_offset_m};
-  }
-
- private:
-  const rotor::RotorModel& m_;
-  std::vector<double> stations_m_;
-  std::vector<MomentSample> samples_;
-#if ROTORSIM_ROTOR_HAVE_BLADE_MOMENTS
-  std::unique_ptr<rotor::BladeMomentModel> bm_;
-  std::unique_ptr<rotor::BladeMomentWorkspace> bw_;
-  std::unique_ptr<rotor::BladeMoments> out_;
-  rotor::ModalState previous_;
-  bool have_previous_ = false;
-#endif
-};
-
 class Observers final : public analysis::FrameObserver {
  public:
   PointsObserver* points = nullptr;
-  LoadsObserver* loads = nullptr;
-  void frame(double t_s, const rotor::RotorState& st, const rotor::RotorWorkspace& ws, const rotor::RotorOutputs&) override {
+  analysis::BladeLoadRecorder* loads = nullptr;  // --loads-out (analysis/blade_loads.hpp)
+  void frame(double t_s, const rotor::RotorState& st, const rotor::RotorWorkspace& ws, const rotor::RotorOutputs& out) override {
     if (points) points->frame(frame_weight, st, ws);
-    if (loads) loads->frame(t_s, st, ws);
+    if (loads) loads->frame(t_s, st, ws, out);
   }
 };
 
@@ -270,58 +199,6 @@ void write_points(const std::string& path, const PointsObserver& obs) {
   }
   std::fclose(f);
 }
-
-std::string harmonics_path(const std::string& loads_path) {
-  const auto dot = loads_path.rfind(".csv");
-  return (dot != std::string::npos && dot + 4 == loads_path.size() ? loads_path.substr(0, dot) : loads_path) + "_harmonics.csv";
-}
-
-// Azimuth table (one revolution of blade 0) and the harmonic table; returns the peak-to-peak vibratory flap
-// moment per station for the summary.
-void write_loads(const std::string& path, const LoadsObserver& obs, const rotor::RotorModel& m) {
-  const std::vector<MomentSample>& s = obs.samples();
-  if (s.size() < 2 * kMaxHarmonic + 2)
-    throw InputError(fmt::format("rotorsim rotor: --loads-out: expected at least {} frames in the averaging window for 8 "
-                                 "harmonics, got {}", 2 * kMaxHarmonic + 2, s.size()));
-  const std::vector<double> st = obs.written_stations_m();
-  const int nb = m.n_blades();
-  std::vector<double> psi;
-  for (const auto& x : s) psi.push_back(x.psi_rad);
-  std::vector<std::array<math::HarmonicFit, 3>> fits(st.size());
-  for (std::size_t k = 0; k < st.size(); ++k)
-    for (int q = 0; q < 3; ++q) {
-      std::vector<double> v;
-      for (const auto& x : s) v.push_back(x.M_A[k](q));
-      fits[k][static_cast<std::size_t>(q)] = math::fit_harmonics(psi, v, kMaxHarmonic);
-    }
-  const double R = m.options().radius_m;
-  std::FILE* f = open_out(path, "--loads-out");
-  std::fprintf(f, "psi_deg,r_over_R,flap_N_m,lag_N_m,torsion_N_m,flap_vibratory_N_m,lag_vibratory_N_m,torsion_vibratory_N_m\n");
-  // The table: the last revolution of the window (the fit above used the whole window, K revolutions).
-  const double psi_end = s.back().psi_rad;
-  for (std::size_t k = 0; k < st.size(); ++k)
-    for (const auto& x : s) {
-      if (x.psi_rad <= psi_end - math::kTwoPi) continue;
-      const double p = std::fmod(x.psi_rad, math::kTwoPi);
-      std::fprintf(f, "%.4f,%.6g,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e\n", rad_to_deg(p), st[k] / R, x.M_A[k](0), x.M_A[k](1),
-                   x.M_A[k](2), fits[k][0].vibratory(x.psi_rad, nb), fits[k][1].vibratory(x.psi_rad, nb),
-                   fits[k][2].vibratory(x.psi_rad, nb));
-    }
-  std::fclose(f);
-  std::FILE* h = open_out(harmonics_path(path), "--loads-out");
-  std::fprintf(h, "r_over_R,moment,harmonic,amplitude_N_m,phase_deg,vibratory\n");
-  static const char* kQ[3] = {"flap", "lag", "torsion"};
-  for (std::size_t k = 0; k < st.size(); ++k)
-    for (int q = 0; q < 3; ++q) {
-      const math::HarmonicFit& fit = fits[k][static_cast<std::size_t>(q)];
-      std::fprintf(h, "%.6g,%s,0,%.9e,0,0\n", st[k] / R, kQ[q], fit.mean);
-      for (int n = 1; n <= kMaxHarmonic; ++n)
-        std::fprintf(h, "%.6g,%s,%d,%.9e,%.4f,%d\n", st[k] / R, kQ[q], n, fit.amplitude[static_cast<std::size_t>(n - 1)],
-                     rad_to_deg(fit.phase_rad[static_cast<std::size_t>(n - 1)]), n % nb == 0 ? 1 : 0);
-    }
-  std::fclose(h);
-}
-
 
 struct RunSummary {
   std::string config, name, mode, fuselage;
@@ -570,7 +447,7 @@ void run_rotor(const RotorCliOptions& o) {
     if (target_kind == "hub_moments_N_m") {
       // The trim's moment targets are coefficients M / (rho pi R^2 (Omega R)^2 R), roll and pitch in the body's
       // sense (rotor_march.hpp), as --trim-moments.
-      const double q = options.density_kg_m3 * math::kPi * options.radius_m * options.radius_m * WR * WR * options.radius_m;
+      const double q = analysis::hub_moment_reference_N_m(options);
       target.kind = analysis::MomentTarget::HubMoments;
       target.first = target_first / q;
       target.second = target_second / q;
@@ -582,10 +459,8 @@ void run_rotor(const RotorCliOptions& o) {
     analysis::RotorTrimOptions to;
     to.march = march;
     to.max_iterations = max_iterations;
-    // First guess: blade-element hover collective, theta_75 = 6 C_T/(sigma a) + 3/2 sqrt(C_T/2) (Johnson §2.4).
-    const double sigma = options.n_blades * options.chord_m / (math::kPi * options.radius_m);
-    analysis::RotorControls guess;
-    guess.theta0_rad = 6.0 * target_ct / (sigma * cfg.main_rotor.lift_slope_per_rad) + 1.5 * std::sqrt(target_ct / 2.0);
+    // First guess: blade-element hover collective (rotor_trim.hpp).
+    const analysis::RotorControls guess = analysis::hover_collective_guess(options, target_ct, cfg.main_rotor.lift_slope_per_rad);
     fmt::print(stderr, "rotorsim rotor: trimming to C_T = {} ({} {:g}, {:g}), at most {} iterations of up to {} revolutions...\n",
                target_ct, target_kind, target_first, target_second, max_iterations, march.max_revolutions);
     const analysis::RotorTrimResult tr = analysis::trim_rotor(model, condition, target, to, guess, state, ws);
@@ -606,14 +481,14 @@ void run_rotor(const RotorCliOptions& o) {
   sum.controls = controls;
   const rotor::RotorInputs inputs = analysis::wind_tunnel_inputs(condition, controls);
   std::unique_ptr<PointsObserver> pobs;
-  std::unique_ptr<LoadsObserver> lobs;
+  std::unique_ptr<analysis::BladeLoadRecorder> lobs;
   Observers obs;
   if (!points.empty()) {
     pobs = std::make_unique<PointsObserver>(model, points, points_op.get(), sum.lambda_freestream);
     obs.points = pobs.get();
   }
   if (!stations_m.empty()) {
-    lobs = std::make_unique<LoadsObserver>(model, stations_m);
+    lobs = std::make_unique<analysis::BladeLoadRecorder>(model, stations_m);
     obs.loads = lobs.get();
   }
   fmt::print(stderr, "rotorsim rotor: marching to 1P-periodic ({} to {} revolutions, tolerance {:g} deg)...\n", march.min_revolutions,
@@ -629,9 +504,10 @@ void run_rotor(const RotorCliOptions& o) {
     fmt::print(stderr, "rotorsim rotor: wrote {} ({} points, averaged over {} frames)\n", o.inflow_out, points.size(), pobs->frames());
   }
   if (lobs) {
-    write_loads(o.loads_out, *lobs, model);
-    fmt::print(stderr, "rotorsim rotor: wrote {} and {} ({})\n", o.loads_out, harmonics_path(o.loads_out),
-               LoadsObserver::kStations ? "blade moments at the stations" : "ROOT moments (eq 80): blade moments at stations not in this build");
+    write_blade_loads(o.loads_out, "rotorsim rotor: --loads-out", *lobs, fit_blade_loads(*lobs, "rotorsim rotor: --loads-out"),
+                      options.radius_m);
+    fmt::print(stderr, "rotorsim rotor: wrote {} and {} (blade moments at the stations)\n", o.loads_out,
+               harmonics_path(o.loads_out));
   }
   if (!o.plot.empty()) {
     const bool loads = !o.loads_out.empty();
@@ -674,9 +550,8 @@ const CommandRegistration kRotor{"rotor", 45, [](CLI::App& app) {
   c->add_option("--inflow-out", o->inflow_out, "With --points: CSV of the time-averaged normal-flow ratios (over Omega R, down +) "
                                                "lambda_wake, lambda_fuselage, lambda_induced, lambda_freestream, lambda_total and their *_std");
   c->add_option("--loads-out", o->loads_out, std::string("With --stations: CSV of flap, lag and torsion moments (N m) vs azimuth over one "
-                                             "revolution with their vibratory part (k = m N_b), and F_harmonics.csv with 0P..8P amplitude and phase") +
-                                             (LoadsObserver::kStations ? "" : ". THIS BUILD writes the blade ROOT moments (eq 80) only: the moments at stations "
-                                                                              "wait for rotor/blade_moments.hpp; the stations are checked"));
+                                             "revolution with their vibratory part (k = m N_b) and the sum over the blades of the flap moment, and "
+                                             "F_harmonics.csv with 0P..8P amplitude and phase"));
   c->add_option("--stations", o->stations, "Radial stations r1,r2,... in r/R on the blade (root offset to tip)");
   c->add_flag("--json", o->json, "Write the results as one JSON document on stdout (instead of the summary)");
   c->add_option("--plot", o->plot, "Also write a PNG (tools/plot_rotor.py): the loads of --loads-out, else the inflow of --inflow-out");

@@ -199,4 +199,16 @@ RotorTrimResult trim_rotor(const rotor::RotorModel& model, const WindTunnelCondi
   throw InputError(m.str());
 }
 
+RotorControls hover_collective_guess(const rotor::RotorOptions& options, double thrust_coefficient, double lift_slope_per_rad) {
+  const double sigma = options.n_blades * options.chord_m / (math::kPi * options.radius_m);
+  RotorControls guess;
+  guess.theta0_rad = 6.0 * thrust_coefficient / (sigma * lift_slope_per_rad) + 1.5 * std::sqrt(thrust_coefficient / 2.0);
+  return guess;
+}
+
+double hub_moment_reference_N_m(const rotor::RotorOptions& options) {
+  const double WR = options.omega_rad_s * options.radius_m;
+  return options.density_kg_m3 * math::kPi * options.radius_m * options.radius_m * WR * WR * options.radius_m;
+}
+
 }  // namespace rotorsim::analysis

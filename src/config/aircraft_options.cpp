@@ -55,18 +55,34 @@ RotorConfig rotor_config_of(const AircraftConfig& c, const AircraftSwitches& s) 
   return r;
 }
 
+void check_state_count(int states) {
+  if (states == 0) return;
+  try {
+    inflow::preset_for_state_count(states);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("--states: {}", e.what()));
+  }
+}
+
+void check_mesh_file(const std::string& path) {
+  if (!path.empty() && !std::filesystem::is_regular_file(path))
+    throw InputError(fmt::format("--mesh: expected a mesh file (.obj, .stl, ...), got '{}' (no such file)", path));
+}
+
 }  // namespace
+
+RotorConfig wind_tunnel_rotor_config(const AircraftConfig& c, const AircraftSwitches& s) {
+  check_state_count(s.inflow_states);
+  RotorConfig r = rotor_config_of(c, s);
+  check_mesh_file(s.mesh_path);
+  if (!s.mesh_path.empty() && r.fuselage_mesh) r.fuselage_mesh->mesh_path = s.mesh_path;
+  return r;
+}
 
 AircraftBuild build_aircraft_options(const AircraftConfig& c, const AircraftSwitches& s) {
   AircraftBuild b;
   b.fuselage_method = s.fuselage.empty() ? c.fuselage_mesh.method : parse_fuselage_switch(s.fuselage);
-  if (s.inflow_states != 0) {
-    try {
-      inflow::preset_for_state_count(s.inflow_states);
-    } catch (const InputError& e) {
-      throw InputError(fmt::format("--states: {}", e.what()));
-    }
-  }
+  check_state_count(s.inflow_states);
   aircraft::AircraftOptions& o = b.options;
 
   // Main rotor: the wind-tunnel mapping of the same sections (one mapping), then put on the aircraft's hub and
@@ -120,9 +136,7 @@ AircraftBuild build_aircraft_options(const AircraftConfig& c, const AircraftSwit
   if (b.fuselage_method != "off") {
     FuselageMeshConfig fm = c.fuselage_mesh;
     if (!s.mesh_path.empty()) {
-      if (!std::filesystem::is_regular_file(s.mesh_path))
-        throw InputError(fmt::format("--mesh: expected a mesh file (.obj, .stl, ...), got '{}' (no such file)",
-                                     s.mesh_path));
+      check_mesh_file(s.mesh_path);
       fm.mesh_path = s.mesh_path;
     }
     panel::SurfaceMesh mesh = load_mesh(fm.mesh_path, mesh_transform(fm));

@@ -45,3 +45,14 @@ target_compile_definitions(numeric_options_tests PRIVATE ROTORSIM_CLI="$<TARGET_
 rotorsim_gtest(response_cli_tests LABEL unit SOURCES test_response_cli.cpp TIMEOUT 120)
 add_dependencies(response_cli_tests rotorsim_cli)
 target_compile_definitions(response_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
+
+# `rotorsim loads` on a fast model (15 states, modes 2,1,1, 10 elements, targets from the weight): the JSON's cases, runs and
+# five loads, the CSV files' shapes, the weight's C_T by hand, every bad option -> exit 2 naming it (docs/loads_cli.md).
+rotorsim_gtest(loads_cli_tests LABEL unit SOURCES test_loads_cli.cpp TIMEOUT 120)
+add_dependencies(loads_cli_tests rotorsim_cli)
+target_compile_definitions(loads_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
+# `rotorsim loads` validation: the 4/rev filter and the blade-sum closed form on hand-built signals, the Bo105's blade sum
+# against blade 0's k = 4m harmonics, and the paper's §3.4 claims printed MET / NOT MET (issue 16, "Blade loads").
+rotorsim_gtest(loads_validation LABEL validation SOURCES test_loads_validation.cpp TIMEOUT 1200)
+add_dependencies(loads_validation rotorsim_cli)
+target_compile_definitions(loads_validation PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")

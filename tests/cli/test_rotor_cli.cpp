@@ -139,7 +139,7 @@ TEST(RotorCli, PointsAndLoadsFiles) {
   const auto lr = csv_rows(loads);
   ASSERT_GT(lr.size(), 10u);
   EXPECT_EQ(lr[0][0], "psi_deg");
-  EXPECT_EQ(lr[0].size(), 8u);
+  EXPECT_EQ(lr[0].size(), 9u);  // ... and flap_blade_sum_N_m
   const auto hr = csv_rows(tmp("loads_harmonics.csv"));
   ASSERT_FALSE(hr.empty());
   EXPECT_EQ(hr[0], (std::vector<std::string>{"r_over_R", "moment", "harmonic", "amplitude_N_m", "phase_deg", "vibratory"}));

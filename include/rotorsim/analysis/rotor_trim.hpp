@@ -69,6 +69,13 @@ RotorTrimResult trim_rotor(const rotor::RotorModel& model, const WindTunnelCondi
                            const RotorTrimTarget& target, const RotorTrimOptions& options,
                            const RotorControls& initial_guess, rotor::RotorState& state, rotor::RotorWorkspace& ws);
 
+// The first guess of a trim to C_T: the blade-element hover collective theta_75 = 6 C_T / (sigma a) + (3/2)
+// sqrt(C_T / 2) (Johnson, Helicopter Theory §2.4; sigma = N_b c / (pi R), a the section lift slope), no cyclic.
+RotorControls hover_collective_guess(const rotor::RotorOptions& options, double thrust_coefficient, double lift_slope_per_rad);
+
+// rho pi R^2 (Omega R)^2 R of the options (N m): a hub moment over it is the trim's moment coefficient.
+double hub_moment_reference_N_m(const rotor::RotorOptions& options);
+
 // The scaled residual of averages against a target (as above): the one the trim drives to zero, for a
 // second evaluation by the caller.
 Eigen::Vector3d trim_residual(const RevolutionAverages& averages, const RotorTrimTarget& target,

@@ -10,6 +10,7 @@
 
 #include "rotorsim/aircraft/aircraft_model.hpp"
 #include "rotorsim/config/aircraft_config.hpp"
+#include "rotorsim/config/rotor_config.hpp"
 #include "rotorsim/panel/mesh.hpp"
 
 #include <array>
@@ -40,6 +41,13 @@ struct AircraftBuild {
   panel::MeshReport mesh_report;
   int inflow_states = 0;        // Peters-He states of the rotor
 };
+
+// The aircraft file's main rotor as the isolated rotor of a wind tunnel (rotor_config.hpp: feed it to
+// wind_tunnel_rotor_options with switches.inflow_states and to build_wind_tunnel_fuselage), with the switches
+// applied as build_aircraft_options applies them: elements, modes, wake distortion, the mesh file. The same
+// refusals (InputError naming the switch), --states and --mesh checked here too; the fuselage method is not
+// read (the caller picks it).
+RotorConfig wind_tunnel_rotor_config(const AircraftConfig& config, const AircraftSwitches& switches = {});
 
 // Throws InputError (naming the switch or the file's section) for a bad switch, a mesh that cuts the disc or a
 // mesh file that cannot be read.
