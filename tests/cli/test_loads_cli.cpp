@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -16,7 +17,8 @@
 namespace rotorsim::test {
 namespace {
 
-const std::string kFast = "loads --config config/bo105.yaml --states 15 --modes 2,1,1 --elements 10 --targets weight ";
+const std::string kBase = "loads --config config/bo105.yaml --states 15 ";
+const std::string kFast = kBase + "--modes 2,1,1 --elements 10 --targets weight ";
 
 // One case, without and with the fuselage (direct): two runs, each trimmed to the weight's C_T with zero hub moments.
 TEST(LoadsCli, JsonAndFiles) {
@@ -79,6 +81,8 @@ struct BadRun {
   std::string message;
 };
 
+void PrintTo(const BadRun& b, std::ostream* os) { *os << b.name; }
+
 class LoadsCliBad : public ::testing::TestWithParam<BadRun> {};
 
 TEST_P(LoadsCliBad, ExitTwoNamingTheOption) {
@@ -91,17 +95,17 @@ TEST_P(LoadsCliBad, ExitTwoNamingTheOption) {
 INSTANTIATE_TEST_SUITE_P(
     Options, LoadsCliBad,
     ::testing::Values(BadRun{"case", kFast + "--case mu02", "--case: expected mu0197, mu0306 or all, got 'mu02'"},
-                      BadRun{"targets", kFast + "--targets thrust", "--targets: expected aircraft or weight, got 'thrust'"},
+                      BadRun{"targets", kBase + "--modes 2,1,1 --targets thrust", "--targets: expected aircraft or weight, got 'thrust'"},
                       BadRun{"plot_alone", kFast + "--plot", "--plot: expected with --out"},
                       BadRun{"fuselage", kFast + "--fuselage panel", "--fuselage: expected off, direct or neumann, got 'panel'"},
                       BadRun{"states", "loads --config config/bo105.yaml --states 16 --targets weight", "--states:"},
-                      BadRun{"modes", kFast + "--modes 11,1,1", "--modes: expected 0 to 10 modes"},
-                      BadRun{"elements", kFast + "--elements 2", "--elements: expected 4 to 100"},
+                      BadRun{"modes", kBase + "--targets weight --modes 11,1,1", "--modes: expected 0 to 10 modes"},
+                      BadRun{"elements", kBase + "--targets weight --elements 2", "--elements: expected 4 to 100"},
                       BadRun{"mesh", kFast + "--mesh no_such_mesh.obj", "--mesh: expected a mesh file"},
                       BadRun{"out_is_a_file", kFast + "--out README.md", "--out: expected a directory"},
                       BadRun{"config", "loads --config no_such.yaml", "no_such.yaml"},
                       BadRun{"config_missing", "loads --case all", "--config"}),
-    [](const auto& info) { return std::string(info.param.name); });
+    [](const auto& p) { return std::string(p.param.name); });
 
 }  // namespace
 }  // namespace rotorsim::test

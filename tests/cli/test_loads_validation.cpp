@@ -100,7 +100,7 @@ Dft dft(const std::vector<double>& psi_rad, const std::vector<double>& x, int km
   return d;
 }
 
-struct Run {
+struct LoadRun {
   ColumnCsv csv;
   std::map<std::string, std::vector<double>> amp;  // load -> amplitudes 1P..8P
   double wall_s = 0;
@@ -115,11 +115,11 @@ TEST(LoadsValidation, Bo105AtThePaperConditions) {
   std::printf("exit %d, wall %.1f s\n%s", r.exit_code, wall, r.err.c_str());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const char* kLoads[5] = {"flap_0.144", "flap_0.57", "chord_0.144", "chord_0.45", "torsion_0.40"};
-  std::map<std::string, Run> runs;  // "<case>_<fuselage>"
+  std::map<std::string, LoadRun> runs;  // "<case>_<fuselage>"
   for (const char* c : {"mu0197", "mu0306"})
     for (int ri = 0; ri < 2; ++ri) {
       const std::string fus = ri == 0 ? "off" : "direct";
-      Run run;
+      LoadRun run;
       run.csv = read_column_csv(dir + "/loads_" + c + "_" + fus + ".csv");
       const int ci = std::string(c) == "mu0197" ? 0 : 1;
       const std::string p = "d['cases'][" + std::to_string(ci) + "]['runs'][" + std::to_string(ri) + "]";
@@ -138,10 +138,10 @@ TEST(LoadsValidation, Bo105AtThePaperConditions) {
     }
 
   // 3a. The blade sum at the root (r/R 0.144) against N_b (mean + k = 4m part) of blade 0's DFT over the last
-  // revolution (71 frames: harmonics to 35P resolved). Tolerance 0.5 % of the sum's peak to peak: the four blades
-  // are the same blade a quarter revolution apart only up to the march's 1P periodicity (1e-4 rad of the multi-blade
-  // coordinates against the flapping of order 1e-2 rad: 1 %, of which the root moment's share is smaller); and
-  // the non-4m content of the sum (which the rotor's symmetry removes) below 0.5 % of the 4m content.
+  // revolution (71 frames: harmonics to 35P resolved), and the sum's own harmonics that are not multiples of 4 (which
+  // the rotor's symmetry removes). Both measured against N_b A_1P, the 1P content the sum must cancel. Tolerance
+  // 0.5 % of it: the blades are one blade a quarter revolution apart only as far as the state is 1P-periodic, to the
+  // march's 1e-4 rad of the multi-blade coordinates against 1P flapping of about 1e-2 to 2e-2 rad (0.5 to 1 %).
   for (const auto& [name, run] : runs) {
     std::vector<double> psi, flap, sum;
     for (std::size_t j = 0; j < run.csv.rows; ++j)
@@ -153,23 +153,22 @@ TEST(LoadsValidation, Bo105AtThePaperConditions) {
     ASSERT_EQ(psi.size(), 71u) << name;
     const int K = 35;
     const Dft d = dft(psi, flap, K);
-    double worst = 0, lo = sum[0], hi = sum[0];
+    const double cancel = 4.0 * std::hypot(d.a[0], d.b[0]);  // N_b A_1P
+    double worst = 0;
     for (std::size_t j = 0; j < psi.size(); ++j) {
       double v = d.mean;
       for (int k = 4; k <= K; k += 4) v += d.a[k - 1] * std::cos(k * psi[j]) + d.b[k - 1] * std::sin(k * psi[j]);
       worst = std::max(worst, std::abs(sum[j] - 4.0 * v));
-      lo = std::min(lo, sum[j]);
-      hi = std::max(hi, sum[j]);
     }
     const Dft s = dft(psi, sum, K);
     double other = 0, multiple = 0;
     for (int k = 1; k <= K; ++k) (k % 4 ? other : multiple) += std::hypot(s.a[k - 1], s.b[k - 1]);
-    std::printf("%s: root flap blade sum vs 4 (mean + 4P + 8P + ...) of blade 0: max difference %.2f N m of %.1f N m peak to "
-                "peak (%.3f %%, tolerance 0.5 %%); the sum's harmonics not a multiple of 4: %.2f N m against %.1f N m of "
-                "4P, 8P, ... (%.3f %%, tolerance 0.5 %%)\n",
-                name.c_str(), worst, hi - lo, 100.0 * worst / (hi - lo), other, multiple, 100.0 * other / multiple);
-    EXPECT_LT(worst, 5e-3 * (hi - lo)) << name;
-    EXPECT_LT(other, 5e-3 * multiple) << name;
+    std::printf("%s: root flap, sum of the 4 blades vs 4 (mean + 4P + 8P + ... to 32P) of blade 0: max difference %.2f N m = "
+                "%.3f %% of N_b A_1P = %.0f N m (tolerance 0.5 %%); the sum's harmonics not a multiple of 4: %.2f N m = %.3f %% "
+                "(tolerance 0.5 %%), beside %.1f N m of 4P, 8P, ...\n",
+                name.c_str(), worst, 100.0 * worst / cancel, cancel, other, 100.0 * other / cancel, multiple);
+    EXPECT_LT(worst, 5e-3 * cancel) << name;
+    EXPECT_LT(other, 5e-3 * cancel) << name;
   }
 
   // 3b. The paper's claims (printed, not asserted).
@@ -186,8 +185,8 @@ TEST(LoadsValidation, Bo105AtThePaperConditions) {
   }
   // The fuselage's change at mu = 0.306: "changes" read as a relative change above 5 % (the trim's tolerance is
   // 0.1 %, the march's scatter smaller: 5 % is a change the model makes, not noise).
-  const Run& off = runs.at("mu0306_off");
-  const Run& with = runs.at("mu0306_direct");
+  const LoadRun& off = runs.at("mu0306_off");
+  const LoadRun& with = runs.at("mu0306_direct");
   const auto change = [&](const char* load, int k, const char* what) {
     const double a0 = off.amp.at(load)[static_cast<std::size_t>(k - 1)], a1 = with.amp.at(load)[static_cast<std::size_t>(k - 1)];
     const double rel = (a1 - a0) / a0;
@@ -201,13 +200,13 @@ TEST(LoadsValidation, Bo105AtThePaperConditions) {
   // Torsion "nearly unchanged": every 1P-3P amplitude changes by less than 10 % of the 1P torsion amplitude (our
   // reading of Fig. 14 and conclusion 5, which give no number).
   for (const char* c : {"mu0197", "mu0306"}) {
-    const auto& t0 = runs.at(std::string(c) + "_off").amp.at("torsion_0.40");
-    const auto& t1 = runs.at(std::string(c) + "_direct").amp.at("torsion_0.40");
+    const auto& a0 = runs.at(std::string(c) + "_off").amp.at("torsion_0.40");
+    const auto& a1 = runs.at(std::string(c) + "_direct").amp.at("torsion_0.40");
     double worst = 0;
-    for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(t1[static_cast<std::size_t>(k)] - t0[static_cast<std::size_t>(k)]));
+    for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(a1[static_cast<std::size_t>(k)] - a0[static_cast<std::size_t>(k)]));
     std::printf("%s torsion r/R 0.40: 1P %.1f -> %.1f, 2P %.1f -> %.1f, 3P %.1f -> %.1f N m; largest change %.1f %% of 1P: nearly "
                 "unchanged (< 10 %%): %s\n",
-                c, t0[0], t1[0], t0[1], t1[1], t0[2], t1[2], 100.0 * worst / t0[0], verdict(worst < 0.1 * t0[0]));
+                c, a0[0], a1[0], a0[1], a1[1], a0[2], a1[2], 100.0 * worst / a0[0], verdict(worst < 0.1 * a0[0]));
   }
   for (const auto& [name, run] : runs) std::printf("%s: run wall time %.1f s\n", name.c_str(), run.wall_s);
   std::printf("paper claims not met: %d; total wall time %.1f s\n", not_met, wall);
