@@ -123,8 +123,13 @@ TEST(LoadsValidation, Bo105AtThePaperConditions) {
       run.csv = read_column_csv(dir + "/loads_" + c + "_" + fus + ".csv");
       const int ci = std::string(c) == "mu0197" ? 0 : 1;
       const std::string p = "d['cases'][" + std::to_string(ci) + "]['runs'][" + std::to_string(ri) + "]";
-      for (const char* l : kLoads) run.amp[l] = json_values(r.out, "' '.join(str(a) for a in " + p + "['loads']['" + l + "']['amplitude_N_m'])");
-      run.wall_s = json_values(r.out, p + "['wall_s']").at(0);
+      // One python call per run: the five loads' 8 amplitudes in kLoads order, then the run's wall time.
+      const auto v = json_values(r.out, "' '.join(str(a) for l in " + std::string("['flap_0.144', 'flap_0.57', 'chord_0.144', "
+                                        "'chord_0.45', 'torsion_0.40']") + " for a in " + p + "['loads'][l]['amplitude_N_m']), " +
+                                        p + "['wall_s']");
+      ASSERT_EQ(v.size(), 41u);
+      for (int l = 0; l < 5; ++l) run.amp[kLoads[l]] = std::vector<double>(v.begin() + 8 * l, v.begin() + 8 * l + 8);
+      run.wall_s = v[40];
       const auto t = json_values(r.out, "d['cases'][" + std::to_string(ci) + "]['targets']['thrust_coefficient'], d['cases'][" +
                                             std::to_string(ci) + "]['targets']['roll_moment_N_m'], d['cases'][" +
                                             std::to_string(ci) + "]['targets']['pitch_moment_N_m'], d['cases'][" +
