@@ -27,12 +27,14 @@ int main(int argc, char** argv) {
   std::string axis = "lateral";
   std::vector<double> base;
   bool absolute = false;
+  bool allow_long = false;
   app.add_option("--lcm", o.url, "LCM URL of the running simulation (default udpm://239.255.76.67:7667?ttl=0)");
   app.add_option("--channel", o.controls_channel, "Controls channel (default ROTORSIM_CONTROLS)");
   app.add_option("--state-channel", o.state_channel, "State channel the trim is read from (default ROTORSIM_STATE)");
   app.add_option("--rate-Hz", o.rate_Hz, "Publication rate, Hz (default 50)")->check(rotorsim::cli::finite_in({0.0, 1000.0, true, false}, "Hz"));
   app.add_option("--duration-s", o.duration_s, "How long to publish, s (default: the schedule's end + 1 s)")->check(rotorsim::cli::finite_in({0.0, 86400.0, true, false}, "s"));
-  app.add_option("--source-id", o.source_id, "Source id put in every message (default 100)");
+  app.add_option("--source-id", o.source_id, "Source id put in every message, 0..2147483647 (default 100)")
+      ->check(rotorsim::cli::whole_in(0, 2147483647));
   app.add_option("--base-pct", base, "Base controls collective,longitudinal,lateral,pedal in % of travel instead of the trim "
                  "read from the state channel")->expected(4)->delimiter(',')->check(rotorsim::cli::finite_in({0.0, 100.0}, "% of travel"));
   app.add_flag("--absolute", absolute, "csv: values are absolute % of travel; other schedules: base 50 % unless --base-pct");
@@ -56,6 +58,7 @@ int main(int argc, char** argv) {
   sweep->add_option("--f0-Hz", o.schedule.f0_Hz, "Start frequency, Hz (default 0.1)")->check(rotorsim::cli::finite_in({0.0, 100.0, true, false}, "Hz"));
   sweep->add_option("--f1-Hz", o.schedule.f1_Hz, "End frequency, Hz (default 2)")->check(rotorsim::cli::finite_in({0.0, 100.0, true, false}, "Hz"));
   sweep->add_option("--sweep-s", o.schedule.sweep_s, "Sweep duration T, s (default 20)")->check(rotorsim::cli::finite_in({0.0, 3600.0, true, false}, "s"));
+  app.add_flag("--allow-long", allow_long, "Accept a csv schedule whose last event is later than 86400 s (24 h)");
   auto* hold = app.add_subcommand("hold", "Publish the base (trim) controls unchanged");
   auto* csv = app.add_subcommand("csv", "Piecewise-constant schedule from a CSV file time_s,control,value_pct");
   std::string csv_path;
@@ -76,6 +79,12 @@ int main(int argc, char** argv) {
     else {
       o.schedule.kind = ScheduleKind::Csv;
       o.schedule.csv = read_schedule_csv(csv_path);
+      // Each event is one more wait of the injector: an event at 1e12 s would keep it publishing for ever.
+      constexpr double kMaxEventTimeS = 86400.0;
+      if (!allow_long && !o.schedule.csv.empty() && o.schedule.csv.back().time_s > kMaxEventTimeS)
+        throw rotorsim::InputError(fmt::format("{}: time_s: expected event times in [0, {:g}] s (24 h; --allow-long for "
+                                               "more), got {:g} s", csv_path, kMaxEventTimeS,
+                                               o.schedule.csv.back().time_s));
     }
     if (o.schedule.kind != ScheduleKind::Csv && o.schedule.kind != ScheduleKind::Hold)
       o.schedule.axis = parse_axis(axis, "--axis");

@@ -4,7 +4,10 @@
 // (config/aircraft_options.hpp: AircraftSwitches). Parsed strictly; a refusal names the option (exit 2).
 #pragma once
 
+#include "option_validators.hpp"
+
 #include "rotorsim/config/aircraft_options.hpp"
+#include "rotorsim/config/build_limits.hpp"
 #include "rotorsim/core/errors.hpp"
 
 #include <CLI/CLI.hpp>
@@ -22,6 +25,7 @@ struct AircraftSwitchArgs {
   std::string fuselage, wake_distortion, mesh;
   int states = 0, elements = 0;
   std::vector<int> modes;
+  bool allow_large = false;
 
   config::AircraftSwitches switches() const {
     config::AircraftSwitches s;
@@ -39,6 +43,7 @@ struct AircraftSwitchArgs {
       s.modes_per_dof = std::array<int, 3>{modes[0], modes[1], modes[2]};
     }
     s.mesh_path = mesh;
+    if (allow_large) config::set_allow_large_builds(true);
     return s;
   }
 };
@@ -58,11 +63,15 @@ inline void add_aircraft_switches(CLI::App* command, const std::shared_ptr<Aircr
   command->add_option("--wake-distortion", args->wake_distortion,
                       "Peters-He wake distortion (paper eqs 16-19): on | off; default inflow.wake_distortion");
   if (set.states)
-    command->add_option("--states", args->states, "Peters-He inflow states: preset 15, 33, 47, 62 or 96; default the config's");
-  command->add_option("--elements", args->elements, "Blade elements per blade, 4 to 100 (default 20)");
+    command->add_option("--states", args->states, "Peters-He inflow states: preset 15, 33, 47, 62 or 96; default the config's")
+        ->check(one_of({15, 33, 47, 62, 96}, "a preset state count, 15, 33, 47, 62 or 96"));
+  command->add_option("--elements", args->elements, "Blade elements per blade, 4 to 100 (default 20)")->check(whole_in(4, 100));
   command->add_option("--modes", args->modes, "Blade modes per DOF F,L,T (flap, lag, torsion), each 0 to 10 (default 6,6,6)")
       ->delimiter(',')
-      ->expected(3);
+      ->expected(3)
+      ->check(whole_in(0, 10));
+  command->add_flag("--allow-large", args->allow_large,
+                    "Build a fuselage panel model estimated above 2 GB (refused otherwise; docs/errors.md)");
   if (set.mesh) command->add_option("--mesh", args->mesh, "Fuselage mesh file replacing fuselage_mesh.mesh (same transform)");
 }
 

@@ -3,7 +3,12 @@
 #include "command_registry.hpp"
 
 #include "rotorsim/config/aircraft_config.hpp"
+#include "rotorsim/config/fuselage_flow_build.hpp"
+#include "rotorsim/config/mesh_file.hpp"
 #include "rotorsim/config/rotor_config.hpp"
+#include "rotorsim/panel/mesh.hpp"
+
+#include "rotorsim/core/errors.hpp"
 
 #include <fmt/format.h>
 
@@ -33,6 +38,26 @@ std::string unit_of(const std::string& key_path) {
     key = key.substr(0, dot);
   }
   return "";
+}
+
+// The fuselage mesh is read and its panels checked here (not only its existence): a garbage file is refused now, not
+// when a trim or a run builds the model. Reading is quick (the panel build, the slow part, is not done).
+void check_mesh(const config::FuselageMeshConfig& fm, const std::string& file) {
+  panel::SurfaceMesh mesh;
+  try {
+    mesh = config::load_mesh(fm.mesh_path, config::mesh_transform(fm));
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: fuselage_mesh.mesh: {}", file, e.what()));
+  }
+  panel::MeshReport report;
+  panel::MeshCheckOptions opt;
+  opt.warp_split_threshold = fm.warp_split_threshold;
+  const std::size_t n = panel::build_panels(mesh, &report, opt).size();
+  if (n == 0)
+    throw InputError(fmt::format("{}: fuselage_mesh.mesh: {}: expected a mesh with usable panels, got none after the "
+                                 "checks", file, fm.mesh_path));
+  fmt::print("  fuselage mesh {}: {} vertices, {} faces, {} panels\n", fm.mesh_path, mesh.vertices.size(),
+             mesh.faces.size(), n);
 }
 
 void print_resolved(const std::vector<config::ConfigNode::Resolved>& values) {
@@ -70,12 +95,14 @@ const CommandRegistration kConfig{"config", 10, [](CLI::App& app) {
     std::vector<config::ConfigNode::Resolved> resolved;
     if (*rotor) {
       const config::RotorConfig r = config::load_rotor_config(*file, &resolved);
+      if (r.fuselage_mesh) check_mesh(*r.fuselage_mesh, *file);
       fmt::print("{}: valid rotor configuration '{}' ({} values)\n", *file, r.name, resolved.size());
       print_resolved(resolved);
       set_exit_code(kExitOk);
       return;
     }
     const config::AircraftConfig a = config::load_aircraft_config(*file, &resolved);
+    if (!a.fuselage_mesh.mesh_path.empty()) check_mesh(a.fuselage_mesh, *file);
     fmt::print("{}: valid aircraft configuration '{}' ({} values)\n", *file, a.name, resolved.size());
     print_resolved(resolved);
     set_exit_code(kExitOk);

@@ -20,6 +20,7 @@
 #include "rotorsim/analysis/derivatives.hpp"
 #include "rotorsim/config/aircraft_config.hpp"
 #include "rotorsim/config/aircraft_options.hpp"
+#include "rotorsim/config/text_file.hpp"
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/units.hpp"
 
@@ -169,8 +170,7 @@ struct Table1Row {
 };
 
 std::vector<Table1Row> read_table1(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("rotorsim derivs: --table1-file: expected a readable CSV, got an error opening '{}'", path));
+  std::istringstream in(config::read_text_file(path, "rotorsim derivs: --table1-file"));
   std::vector<Table1Row> rows;
   std::string line;
   bool header = true;

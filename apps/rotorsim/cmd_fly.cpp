@@ -14,6 +14,7 @@
 #include "rotorsim/analysis/aircraft_trim.hpp"
 #include "rotorsim/config/aircraft_config.hpp"
 #include "rotorsim/config/aircraft_options.hpp"
+#include "rotorsim/config/text_file.hpp"
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/units.hpp"
 
@@ -29,6 +30,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -61,9 +63,10 @@ std::string trim_blanks(const std::string& s) {
 // trimmed value in [-100, 100] % of travel; '#' lines and blank lines skipped. Per control the times are
 // non-decreasing; two rows at one time make a step (the second holds from that instant), a third is refused.
 Schedule read_schedule(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) bad_option("--inputs", fmt::format("a readable CSV file with the header '{}'", kScheduleHeader),
-                      fmt::format("'{}' (cannot open it)", path));
+  if (const std::string p = config::input_file_problem(path); !p.empty())
+    bad_option("--inputs", fmt::format("a readable CSV file with the header '{}'", kScheduleHeader),
+               fmt::format("'{}' ({})", path, p));
+  std::istringstream in(config::read_text_file(path, "--inputs schedule"));
   Schedule s;
   s.path = path;
   std::string line;

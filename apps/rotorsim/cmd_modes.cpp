@@ -1,6 +1,7 @@
 // `rotorsim modes`: natural frequencies of the rotating blade (flap, lag, torsion; paper §2.1) over a range
 // of rotor speeds, as a CSV table and an optional fan plot (tools/plot_fan.py).
 #include "command_registry.hpp"
+#include "option_validators.hpp"
 #include "python_tools.hpp"
 
 #include "rotorsim/blade/blade_integrals.hpp"
@@ -34,33 +35,27 @@ struct ModesOptions {
 // "START:STOP:STEP" or a single ratio; rotor speed as a fraction of the nominal speed.
 std::vector<double> parse_ratios(const std::string& text) {
   const auto bad = [&](const std::string& why) {
-    throw InputError(fmt::format("--omega-ratio: expected START:STOP:STEP (0 <= START <= STOP, STEP > 0, at most "
-                                 "1000 speeds) or one ratio >= 0, got '{}' ({})", text, why));
+    throw InputError(fmt::format("--omega-ratio: expected START:STOP:STEP (0 <= START <= STOP <= 10, STEP > 0, at most "
+                                 "1000 speeds) or one ratio in [0, 10], got '{}' ({})", text, why));
   };
   std::vector<double> parts;
   std::size_t begin = 0;
   while (true) {
     const std::size_t colon = text.find(':', begin);
     const std::string piece = text.substr(begin, colon == std::string::npos ? std::string::npos : colon - begin);
-    std::size_t used = 0;
     double v = 0.0;
-    try {
-      v = std::stod(piece, &used);
-    } catch (const std::exception&) {
-      bad("'" + piece + "' is not a number");
-    }
-    if (used != piece.size() || !std::isfinite(v)) bad("'" + piece + "' is not a finite number");
+    if (!parse_double(piece, v)) bad("'" + piece + "' is not a finite number");
     parts.push_back(v);
     if (colon == std::string::npos) break;
     begin = colon + 1;
   }
   if (parts.size() == 1) {
-    if (parts[0] < 0.0) bad("negative ratio");
+    if (parts[0] < 0.0 || parts[0] > 10.0) bad("one ratio in [0, 10]");
     return parts;
   }
   if (parts.size() != 3) bad("need 1 or 3 fields");
   const double start = parts[0], stop = parts[1], step = parts[2];
-  if (start < 0.0 || stop < start || !(step > 0.0)) bad("need 0 <= START <= STOP and STEP > 0");
+  if (start < 0.0 || stop < start || stop > 10.0 || !(step > 0.0)) bad("need 0 <= START <= STOP <= 10 and STEP > 0");
   const double count = std::floor((stop - start) / step + 1e-9) + 1.0;
   if (count > 1000.0) bad(fmt::format("{:.0f} speeds", count));
   std::vector<double> ratios;
@@ -127,10 +122,11 @@ const CommandRegistration kModes{"modes", 40, [](CLI::App& app) {
   c->add_option("--omega-ratio", o->omega_ratio,
                 "Rotor speeds as fractions of the nominal omega_rad_s (dimensionless): START:STOP:STEP or one value "
                 "(default 0:1.2:0.05)");
-  c->add_option("--modes", o->modes, "Modes per degree of freedom, 1..8 (default 6)")->check(CLI::Range(1, 8));
+  c->add_option("--modes", o->modes, "Modes per degree of freedom, 1..8 (default 6)")->check(whole_in(1, 8));
   c->add_option("--functions", o->functions,
                 fmt::format("Assumed functions per degree of freedom, 1..{} (default 20); must be >= --modes",
-                            blade::kMaxAssumedFunctions));
+                            blade::kMaxAssumedFunctions))
+      ->check(whole_in(1, blade::kMaxAssumedFunctions));
   c->add_option("--out", o->out,
                 "CSV: omega_ratio, omega_rad_s (rad/s), dof, mode, frequency_rad_s (rad/s), frequency_per_rev "
                 "(frequency over the NOMINAL rotor speed, the fan-plot convention)");

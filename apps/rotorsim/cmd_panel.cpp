@@ -1,12 +1,15 @@
 // `rotorsim panel`: the fuselage source-panel model (paper §2.3) on any mesh, the paper's §3.1 ROBIN
 // rotor-plane case (eqs 51-53), and the ROBIN mesh generator (`rotorsim panel robin-mesh`).
 #include "command_registry.hpp"
+#include "option_validators.hpp"
 #include "python_tools.hpp"
 
 #include "rotorsim/config/aircraft_config.hpp"
+#include "rotorsim/config/build_limits.hpp"
 #include "rotorsim/config/fuselage_flow_build.hpp"
 #include "rotorsim/config/fuselage_mesh_config.hpp"
 #include "rotorsim/config/mesh_file.hpp"
+#include "rotorsim/config/text_file.hpp"
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/panel/mesh.hpp"
 #include "rotorsim/panel/robin.hpp"
@@ -36,24 +39,27 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-Vector3d parse_triplet(const std::string& text, const std::string& option) {
+// Three comma-separated finite numbers, each of magnitude at most `limit` (in `unit`).
+Vector3d parse_triplet(const std::string& text, const std::string& option, double limit, const char* unit) {
+  const std::string what = fmt::format("three finite numbers X,Y,Z in [{:g}, {:g}] {}", -limit, limit, unit);
   std::stringstream ss(text);
   std::string cell;
   std::vector<double> v;
   while (std::getline(ss, cell, ',')) {
-    char* end = nullptr;
-    const double d = std::strtod(cell.c_str(), &end);
-    if (cell.empty() || *end != '\0' || !std::isfinite(d))
-      throw InputError(fmt::format("{}: expected three numbers U,V,W, got '{}'", option, text));
+    double d = 0.0;
+    if (!parse_double(cell, d)) throw InputError(fmt::format("{}: expected {}, got '{}'", option, what, text));
+    if (std::abs(d) > limit) throw InputError(fmt::format("{}: expected {}, got {:g}", option, what, d));
     v.push_back(d);
   }
-  if (v.size() != 3) throw InputError(fmt::format("{}: expected three numbers U,V,W, got '{}'", option, text));
+  if (v.size() != 3 || text.back() == ',') throw InputError(fmt::format("{}: expected {}, got '{}'", option, what, text));
   return {v[0], v[1], v[2]};
 }
 
+// Field points and mesh positions: within 1e6 m of the body (a point at 1e300 m would only give NaN velocities).
+constexpr double kMaxPointM = 1e6;
+
 std::vector<Vector3d> read_points(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot open the points file", path));
+  std::istringstream in(config::read_text_file(path, "--points file"));
   std::string line;
   if (!std::getline(in, line) || line.find("x,y,z") != 0)
     throw InputError(fmt::format("{}:1: expected the header 'x,y,z', got '{}'", path, line));
@@ -61,9 +67,9 @@ std::vector<Vector3d> read_points(const std::string& path) {
   for (int ln = 2; std::getline(in, line); ++ln) {
     if (line.empty()) continue;
     try {
-      pts.push_back(parse_triplet(line, ""));
+      pts.push_back(parse_triplet(line, "", kMaxPointM, "m"));
     } catch (const InputError&) {
-      throw InputError(fmt::format("{}:{}: expected x,y,z in metres, got '{}'", path, ln, line));
+      throw InputError(fmt::format("{}:{}: expected x,y,z in metres, each in [-1e6, 1e6], got '{}'", path, ln, line));
     }
   }
   return pts;
@@ -99,13 +105,19 @@ void run_mesh(const MeshOptions& o) {
   if (!o.points.empty() && o.out.empty()) throw InputError("--out: required with --points");
   if (o.points.empty() && !o.out.empty()) throw InputError("--points: required with --out");
   const panel::SourceMethod method = o.method == "neumann" ? panel::SourceMethod::Neumann : panel::SourceMethod::Direct;
-  const Vector3d V = parse_triplet(o.vinf, "--vinf"), W = parse_triplet(o.omega, "--omega");
+  const Vector3d V = parse_triplet(o.vinf, "--vinf", 1000.0, "m/s"), W = parse_triplet(o.omega, "--omega", 100.0, "rad/s");
+  if (!(V.norm() > 0.0) && !o.surface.empty())
+    throw InputError("--vinf: expected a non-zero free stream with --surface (Cp is referred to it), got 0,0,0");
   const std::vector<Vector3d> pts = o.points.empty() ? std::vector<Vector3d>{} : read_points(o.points);
   panel::MeshTransform T;
   T.scale = o.scale;
   const auto panels = load_panels(o.mesh, T, 0.02);
   const auto t0 = Clock::now();
-  const panel::SourceBody body(panels, method);
+  std::unique_ptr<panel::SourceBody> built;
+  config::guarded_panel_build("rotorsim panel --mesh " + o.mesh,
+                              config::estimate_panel_build(panels.size(), method == panel::SourceMethod::Neumann, 0, 0),
+                              [&] { built = std::make_unique<panel::SourceBody>(panels, method); });
+  const panel::SourceBody& body = *built;
   const Eigen::VectorXd sigma = body.strengths(body.onset_normal(V, W));
   fmt::print("panels: {}, method {}, precompute {:.3f} s, memory {:.2f} MB\n", body.size(), panel::to_string(method),
              seconds_since(t0), body.memory_bytes() / 1e6);
@@ -163,10 +175,25 @@ void run_case(const std::string& case_file, const std::string& out_dir, bool plo
   for (const auto& mname : rc.methods) {
     const panel::SourceMethod method = panel::parse_source_method(mname);
     const auto t0 = Clock::now();
-    const panel::SourceBody body(panels, method);
-    const double t_body = seconds_since(t0);
+    std::unique_ptr<panel::SourceBody> built;
+    std::unique_ptr<panel::RotorPlaneOperator> built_op;
+    double t_body = 0.0;
+    config::guarded_panel_build(
+        case_file + ": " + mname,
+        config::estimate_panel_build(panels.size(), method == panel::SourceMethod::Neumann,
+                                     grid.radial_stations_m.size() * static_cast<std::size_t>(grid.n_azimuth), grid.n_skew),
+        [&] {
+          built = std::make_unique<panel::SourceBody>(panels, method);
+          t_body = seconds_since(t0);
+        });
+    const panel::SourceBody& body = *built;
     const auto t1 = Clock::now();
-    const panel::RotorPlaneOperator op(body, grid);
+    config::guarded_panel_build(case_file + ": " + mname + " rotor-plane operator",
+                                config::estimate_panel_build(panels.size(), false,
+                                                             grid.radial_stations_m.size() * static_cast<std::size_t>(grid.n_azimuth),
+                                                             grid.n_skew),
+                                [&] { built_op = std::make_unique<panel::RotorPlaneOperator>(body, grid); });
+    const panel::RotorPlaneOperator& op = *built_op;
     const double t_op = seconds_since(t1);
     fmt::print("{}: {} panels; body set-up {:.3f} s ({:.2f} MB), rotor-plane operator {} x {} points {:.3f} s "
                "({:.2f} MB kept)\n", mname, body.size(), t_body, body.memory_bytes() / 1e6, op.n_radial(),
@@ -240,8 +267,6 @@ void run_aircraft(const std::string& file) {
 }
 
 void run_robin_mesh(int n_panels, double scale, const std::string& hub_at, const std::string& out) {
-  if (n_panels < 100 || n_panels > 2500) throw InputError(fmt::format("--panels: expected 100..2500, got {}", n_panels));
-  if (!(scale > 0.0)) throw InputError(fmt::format("--scale: expected a positive number, got {}", scale));
   panel::RobinMeshInfo info;
   panel::SurfaceMesh m = panel::make_robin_mesh(n_panels, scale, &info);
   std::vector<std::string> comments = {
@@ -253,7 +278,7 @@ void run_robin_mesh(int n_panels, double scale, const std::string& hub_at, const
   if (hub_at.empty()) {
     comments.push_back(fmt::format("ROBIN axes: x aft from the nose, y starboard, z up; {} m per unit R (length 2R)", scale));
   } else {
-    const Vector3d hub = parse_triplet(hub_at, "--hub-at");
+    const Vector3d hub = parse_triplet(hub_at, "--hub-at", 1000.0, "m");
     m = panel::robin_mesh_in_body_axes(m, scale, hub);
     comments.push_back(fmt::format("body axes: x forward, y starboard, z down (m); the ROBIN hub estimate "
                                    "(0.696, 0, 0.322) R placed at ({}, {}, {}) m", hub.x(), hub.y(), hub.z()));
@@ -270,9 +295,9 @@ const CommandRegistration kPanel{"panel", 40, [](CLI::App& app) {
   auto out_dir = std::make_shared<std::string>("panel_case");
   auto plot = std::make_shared<bool>(false);
   cmd->add_option("--mesh", mo->mesh, "Fuselage mesh file (any format assimp reads: OBJ, STL, PLY, ...)");
-  cmd->add_option("--scale", mo->scale, "Metres per mesh unit (default 1)");
-  cmd->add_option("--vinf", mo->vinf, "Free stream U,V,W relative to the body (m/s, mesh axes)");
-  cmd->add_option("--omega", mo->omega, "Body angular velocity P,Q,R (rad/s, mesh axes; default 0,0,0)");
+  cmd->add_option("--scale", mo->scale, "Metres per mesh unit, [1e-6, 1e6] (default 1)")->check(finite_in({1e-6, 1e6}, "m"));
+  cmd->add_option("--vinf", mo->vinf, "Free stream U,V,W relative to the body (m/s, mesh axes), each in [-1000, 1000]");
+  cmd->add_option("--omega", mo->omega, "Body angular velocity P,Q,R (rad/s, mesh axes; default 0,0,0), each in [-100, 100]");
   cmd->add_option("--method", mo->method, "Source strengths: direct (paper eq. 8) | neumann (full solve)")
       ->check(CLI::IsMember({"direct", "neumann"}));
   cmd->add_option("--points", mo->points, "CSV of field points, header x,y,z (metres, mesh axes after scale)");
@@ -284,16 +309,19 @@ const CommandRegistration kPanel{"panel", 40, [](CLI::App& app) {
                                          "print the checks, precompute time and memory");
   cmd->add_option("--case", *case_file, "Rotor-plane case file, e.g. config/cases/robin.yaml (paper §3.1)");
   cmd->add_option("--out-dir", *out_dir, "Directory for the case's CSV and PNG files (default ./panel_case)");
+  auto allow_large = std::make_shared<bool>(false);
+  cmd->add_flag("--allow-large", *allow_large, "Build a panel model estimated above 2 GB (refused otherwise; docs/errors.md)");
   cmd->add_flag("--plot", *plot, "With --case: draw the contour and line plots (tools/plot_panel.py)");
   auto* robin = cmd->add_subcommand("robin-mesh", "Write a closed ROBIN fuselage+pylon quad mesh as OBJ");
   auto n_panels = std::make_shared<int>(900);
   auto rscale = std::make_shared<double>(1.0);
   auto hub_at = std::make_shared<std::string>();
   auto rout = std::make_shared<std::string>();
-  robin->add_option("--panels", *n_panels, "Approximate panel count, 100..2500 (default 900)");
-  robin->add_option("--scale", *rscale, "Metres per ROBIN unit (the unit is R; body length 2 units; default 1)");
+  robin->add_option("--panels", *n_panels, "Approximate panel count, 100..2500 (default 900)")->check(whole_in(100, 2500));
+  robin->add_option("--scale", *rscale, "Metres per ROBIN unit (the unit is R; body length 2 units; default 1), [1e-3, 1e3]")
+      ->check(finite_in({1e-3, 1e3}, "m"));
   robin->add_option("--hub-at", *hub_at,
-                    "Write in body axes (x fwd, y stbd, z down) with the ROBIN hub estimate at X,Y,Z (m)");
+                    "Write in body axes (x fwd, y stbd, z down) with the ROBIN hub estimate at X,Y,Z (m), each in [-1000, 1000]");
   robin->add_option("--out", *rout, "OBJ file to write")->required();
   robin->callback([=] {
     run_robin_mesh(*n_panels, *rscale, *hub_at, *rout);
@@ -302,6 +330,7 @@ const CommandRegistration kPanel{"panel", 40, [](CLI::App& app) {
   cmd->callback([=] {
     if (robin->parsed()) return;
     set_exit_code(kExitOk);
+    if (*allow_large) config::set_allow_large_builds(true);
     const int n_modes = !case_file->empty() + !mo->mesh.empty() + !aircraft->empty();
     if (n_modes > 1) throw InputError("rotorsim panel: give one of --mesh, --case, --config");
     if (!aircraft->empty()) {

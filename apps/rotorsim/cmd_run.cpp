@@ -3,10 +3,14 @@
 // fast mode, with LCM state out / controls in, scenario files, input recording and exact replay.
 #include "aircraft_cli.hpp"
 #include "command_registry.hpp"
+#include "option_validators.hpp"
 
 #include "rotorsim/config/executive_config.hpp"
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/exec/run_session.hpp"
+#include "rotorsim/config/config_node.hpp"
+#include "rotorsim/config/lcm_url.hpp"
+#include "rotorsim/config/text_file.hpp"
 #include "rotorsim/flight/configured_aircraft.hpp"
 
 #include <fmt/format.h>
@@ -46,7 +50,34 @@ struct RunArgs {
   bool lock_memory = false;
   double speed_kt = 0.0;
   std::string divergence_dump;
+  bool allow_long = false;
 };
+
+// Longest simulated run accepted without --allow-long (24 h; the 600 s limit of fly is for offline studies, a lab
+// session runs for hours), and with it (about 3 years; the frame count stays far inside int64).
+constexpr double kMaxRunS = 86400.0, kMaxLongRunS = 1e8;
+
+// The scenario's length (duration_s, else its last event) is checked before the model is built and trimmed; the
+// rest of the file is checked by exec::load_scenario, which reads it again once the trim is known.
+void check_scenario_length(const std::string& path, bool allow_long) {
+  const config::ConfigNode root = config::ConfigNode::load_file(path);
+  const auto s = root.optional_child("scenario");
+  if (!s || !s->is_map()) return;  // load_scenario says what is wrong
+  const double limit = allow_long ? kMaxLongRunS : kMaxRunS;
+  const std::string what = fmt::format("at most {:g} s{}", limit, allow_long ? "" : " (24 h; --allow-long for up to 1e8 s)");
+  if (s->has("duration_s") && s->child("duration_s").is_scalar()) {
+    const double d = s->number("duration_s", config::Range::positive());
+    if (d > limit) s->fail_at("duration_s", what, fmt::format("{:g} s", d));
+  }
+  const auto events = s->optional_child("events");
+  if (!events || !events->is_sequence()) return;
+  for (std::size_t i = 0; i < events->size(); ++i) {
+    const config::ConfigNode e = events->at(i);
+    if (!e.is_map() || !e.has("time_s")) continue;
+    const double t = e.number("time_s", config::Range::non_negative());
+    if (t > limit) e.fail_at("time_s", what, fmt::format("{:g} s", t));
+  }
+}
 
 const CommandRegistration kRun{"run", 40, [](CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
@@ -62,23 +93,34 @@ const CommandRegistration kRun{"run", 40, [](CLI::App& app) {
       "A diverged model (non-finite state) stops the run with exit code 3 and a dump of its state and last inputs.");
   run->add_option("--config", a->config, "Aircraft YAML file (its executive: section sets frame, rates, LCM)")->required();
   auto* dur = run->add_option("--duration", a->duration_s,
-                              "Simulated time to run, s (default: the replay's or scenario's length, else until Ctrl-C)");
+                              "Simulated time to run, s, (0, 86400] (24 h; --allow-long: up to 1e8) (default: the replay's "
+                              "or scenario's length, else until Ctrl-C)")
+      ->check(finite_in({0.0, kMaxLongRunS, true, false}, "s"));
+  run->add_flag("--allow-long", a->allow_long, "Accept a --duration or a scenario longer than 86400 s (24 h simulated)");
   run->add_option("--mode", a->mode, "Pacing: realtime (wall clock), scaled (--rate x real time) or fast (no pacing)")
       ->check(CLI::IsMember({"realtime", "scaled", "fast"}));
-  auto* rate = run->add_option("--rate", a->rate, "Scaled mode: simulated seconds per wall-clock second (dimensionless)");
+  auto* rate = run->add_option("--rate", a->rate, "Scaled mode: simulated seconds per wall-clock second (dimensionless), (0, 1000]")
+      ->check(finite_in({0.0, 1000.0, true, false}));
   auto* lcm = run->add_option("--lcm", a->lcm,
-                              "LCM URL (e.g. udpm://239.255.76.67:7667?ttl=0, memq://) or 'none'; default: executive.lcm_url");
+                              "LCM URL (e.g. udpm://239.255.76.67:7667?ttl=0, memq://) or 'none'; default: executive.lcm_url")
+      ->check(CLI::Validator(
+          [](std::string& url) -> std::string {
+            const std::string p = url == "none" ? std::string() : config::lcm_url_problem(url);
+            return p.empty() ? p : fmt::format("expected {} (in '{}')", p, url);
+          },
+          "URL"));
   run->add_option("--scenario", a->scenario, "Scenario YAML of timed control events (times in s, controls in %)");
   run->add_option("--record", a->record, "Write the applied-input log (frame-stamped, exact) to this file");
   run->add_option("--replay", a->replay,
                   "Replay an applied-input log (--record file or lcm-logger file); live LCM controls are ignored");
   run->add_option("--out", a->out, "Write the trajectory CSV (SI units, rad, % of travel) at executive.trajectory_rate_Hz");
   run->add_option("--rt-priority", a->rt_priority, "SCHED_FIFO priority 1..99 of the frame thread (warns if not permitted)")
-      ->check(CLI::Range(1, 99));
+      ->check(whole_in(1, 99));
   run->add_flag("--lock-memory", a->lock_memory, "mlockall the process memory (warns if not permitted)");
   auto* speed = run->add_option("--speed-kt", a->speed_kt,
                                 fmt::format("executive.model bo105: trim airspeed, kt (level flight, still air), 0 (hover, "
-                                            "the default) to {:g}", flight::kMaxRunSpeedKt));
+                                            "the default) to {:g}", flight::kMaxRunSpeedKt))
+      ->check(finite_in({0.0, flight::kMaxRunSpeedKt}, "kt"));
   run->add_option("--divergence-dump", a->divergence_dump,
                   "Where a divergence writes the state and the last inputs (default: <--out>.divergence.txt, else "
                   "rotorsim-divergence.txt in the working directory)");
@@ -86,7 +128,17 @@ const CommandRegistration kRun{"run", 40, [](CLI::App& app) {
   run->callback([a, sw, dur, rate, lcm, speed] {
     exec::RunOptions o;
     o.config_path = a->config;
-    if (dur->count()) o.duration_s = a->duration_s;
+    if (dur->count()) {
+      if (a->duration_s > kMaxRunS && !a->allow_long)
+        throw InputError(fmt::format("rotorsim run: --duration: expected at most {:g} s (24 h simulated; --allow-long for "
+                                     "up to {:g} s), got {:g}", kMaxRunS, kMaxLongRunS, a->duration_s));
+      o.duration_s = a->duration_s;
+    }
+    if (!a->scenario.empty() && a->replay.empty()) check_scenario_length(a->scenario, a->allow_long);
+    // Input files are checked before the model is built and trimmed (a directory, a missing file).
+    if (!a->replay.empty())
+      if (const std::string p = config::input_file_problem(a->replay); !p.empty())
+        throw InputError(fmt::format("rotorsim run: --replay: {}: {}", a->replay, p));
     o.mode = a->mode == "fast" ? exec::PacingMode::Fast
              : a->mode == "scaled" ? exec::PacingMode::Scaled : exec::PacingMode::Realtime;
     if (rate->count() && o.mode != exec::PacingMode::Scaled)

@@ -4,6 +4,7 @@
 // add their own range checks with the row's line number.
 #pragma once
 
+#include "rotorsim/config/text_file.hpp"
 #include "rotorsim/core/errors.hpp"
 
 #include <fmt/format.h>
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,8 +29,7 @@ struct CsvPairs {
 };
 
 inline CsvPairs read_csv_pairs(const std::string& path, const std::string& header) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": expected a readable CSV file with columns " + header + ", got no such file");
+  std::istringstream in(config::read_text_file(path, "CSV file with columns " + header));
   CsvPairs out;
   std::string line;
   bool seen_header = false;

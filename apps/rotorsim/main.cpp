@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 namespace rotorsim::cli {
 std::vector<Command>& command_list() {
@@ -32,6 +33,23 @@ int main(int argc, char** argv) {
   std::sort(commands.begin(), commands.end(),
             [](const Command& a, const Command& b) { return a.order < b.order; });
   for (auto& c : commands) c.setup(app);
+  // CLI11 answers an unknown first word (`rotorsim --bogus`, `rotorsim bogus`) with "A subcommand is required":
+  // name the word and list the commands instead.
+  if (argc > 1) {
+    const std::string first = argv[1];
+    const bool known_flag = first == "-h" || first == "--help" || first == "--version";
+    bool known_command = false;
+    std::string names;
+    for (const auto& c : commands) {
+      known_command = known_command || c.name == first;
+      names += (names.empty() ? "" : ", ") + c.name;
+    }
+    if (!known_flag && !known_command) {
+      std::fprintf(stderr, "rotorsim: error: unknown %s '%s'; expected one of the commands: %s (rotorsim --help)\n",
+                   first.rfind('-', 0) == 0 ? "option" : "command", first.c_str(), names.c_str());
+      return kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

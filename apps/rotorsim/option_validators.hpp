@@ -29,6 +29,20 @@ inline CLI::Validator finite_in(const Interval& range, const std::string& unit =
       what);
 }
 
+// A whole number in [lo, hi] (counts, priorities): "", "1.5", "1e400", "nan" and trailing text are refused, where
+// CLI11 alone reads "" as 0.
+inline CLI::Validator whole_in(int lo, int hi, const std::string& unit = "") {
+  const std::string what = fmt::format("a whole number in [{}, {}]{}{}", lo, hi, unit.empty() ? "" : " ", unit);
+  return CLI::Validator(
+      [lo, hi, what](std::string& text) -> std::string {
+        double v = 0.0;
+        if (!parse_double(text, v) || v != std::floor(v)) return fmt::format("expected {}, got '{}'", what, text);
+        if (v < lo || v > hi) return fmt::format("expected {}, got {:g}", what, v);
+        return {};
+      },
+      what);
+}
+
 // A whole number, one of `allowed` (e.g. the Peters-He state presets); `what` names them in the message.
 inline CLI::Validator one_of(const std::vector<int>& allowed, const std::string& what) {
   return CLI::Validator(

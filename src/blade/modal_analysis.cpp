@@ -4,12 +4,14 @@
 // are smooth.
 #include "rotorsim/blade/modal_analysis.hpp"
 
+#include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/gauss_legendre.hpp"
 
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -133,6 +135,35 @@ ModalAnalysis::DofMatrices assemble(Dof dof, const BladeDescription& b, int n, c
 
 }  // namespace
 
+namespace {
+
+// The message of a failed eigen solve names the blade property behind the singular or non-finite matrix, with the
+// range of its station values: the mass matrix comes from the inertia, the stiffness from EI or GJ (and the tension).
+std::string solver_failure(Dof dof, const BladeDescription& b, const Eigen::MatrixXd& mass, const Eigen::MatrixXd& K) {
+  const BladeStations& s = b.stations;
+  const bool torsion = dof == Dof::Torsion;
+  const char* inertia_key = torsion ? "polar_inertia_kg_m" : "mass_kg_per_m";
+  const std::vector<double>& inertia = torsion ? s.polar_inertia_kg_m : s.mass_kg_per_m;
+  const char* stiffness_key = dof == Dof::Flap ? "flap_EI_N_m2" : dof == Dof::Lag ? "lag_EI_N_m2" : "torsion_GJ_N_m2";
+  const std::vector<double>& stiffness = dof == Dof::Flap ? s.flap_EI_N_m2 : dof == Dof::Lag ? s.lag_EI_N_m2 : s.torsion_GJ_N_m2;
+  const auto range = [](const std::vector<double>& v) {
+    if (v.empty()) return std::string("no values");
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "values from %g to %g", *lo, *hi);
+    return std::string(buf);
+  };
+  const bool mass_bad = !mass.allFinite() || mass.llt().info() != Eigen::Success;
+  const char* key = mass_bad ? inertia_key : stiffness_key;
+  const std::string values = range(mass_bad ? inertia : stiffness);
+  return std::string("modal analysis: the ") + to_string(dof) + " eigen problem is singular or not finite: blade property " +
+         "stations." + key + " (" + values + ") gives a " + (mass_bad ? "mass" : "stiffness") + " matrix that is " +
+         (mass_bad ? "not positive definite" : !K.allFinite() ? "not finite (overflow)" : "ill-conditioned") +
+         "; expected physical section properties (kg/m, N m^2)";
+}
+
+}  // namespace
+
 ModalAnalysis::ModalAnalysis(const BladeDescription& blade, int n_functions)
     : blade_(blade), n_functions_(n_functions) {
   validate(blade_);
@@ -167,7 +198,7 @@ ModeSet ModalAnalysis::solve(Dof dof, double omega_rad_s, int n_modes, double re
   const DofMatrices& d = matrices(dof);
   const Eigen::MatrixXd K = d.stiffness0 + (omega_rad_s * omega_rad_s) * d.stiffness2;
   const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, d.mass);
-  if (es.info() != Eigen::Success) throw std::runtime_error("modal analysis: eigen solver failed");
+  if (es.info() != Eigen::Success) throw InputError(solver_failure(dof, blade_, d.mass, K));
   const Eigen::VectorXd& lambda = es.eigenvalues();  // ascending; eigenvectors are M-orthonormal
   const double round_off = 1e-10 * lambda.cwiseAbs().maxCoeff();
 

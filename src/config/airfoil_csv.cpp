@@ -1,6 +1,7 @@
 // Aerofoil table CSV reader with located errors (non-monotonic alpha or Mach, missing columns,
 // NaN, fewer than two Mach rows, alpha grid not -180..180 deg or differing between Mach rows).
 #include "rotorsim/config/airfoil_csv.hpp"
+#include "rotorsim/config/text_file.hpp"
 
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/units.hpp"
@@ -155,11 +156,7 @@ AirfoilTable parse_airfoil_table(const std::string& text, const std::string& fil
 }
 
 AirfoilTable load_airfoil_table(const std::string& path, const std::string& name) {
-  std::ifstream f(path);
-  if (!f) throw InputError(fmt::format("{}:1:1: aerofoil table: expected a readable file, got none", path));
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return parse_airfoil_table(ss.str(), path, name);
+  return parse_airfoil_table(read_text_file(path, "aerofoil table"), path, name);
 }
 
 }  // namespace rotorsim::config

@@ -1,6 +1,7 @@
 // Strict, located YAML reading on top of yaml-cpp (see include/rotorsim/config/config_node.hpp).
 #include "rotorsim/config/config_node.hpp"
 
+#include "rotorsim/config/text_file.hpp"
 #include "rotorsim/core/errors.hpp"
 
 #include <fmt/format.h>
@@ -45,6 +46,40 @@ bool parse_double(const YAML::Node& n, double& out) {
   }
 }
 
+// yaml-cpp keeps every key of a map and its lookup returns the first: a key written twice would silently lose the
+// second value, so a repeated key is refused where it repeats (file:line:col of the second).
+void refuse_duplicate_keys(const YAML::Node& n, const std::string& file, const std::string& path) {
+  if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) refuse_duplicate_keys(n[i], file, fmt::format("{}[{}]", path, i));
+    return;
+  }
+  if (!n.IsMap()) return;
+  std::vector<std::pair<std::string, YAML::Mark>> seen;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string k = it->first.IsScalar() ? it->first.Scalar() : std::string("<non-scalar key>");
+    const std::string kp = path.empty() ? k : path + "." + k;
+    for (const auto& [other, first] : seen)
+      if (other == k) {
+        const YAML::Mark m = it->first.Mark();
+        throw InputError(fmt::format("{}:{}:{}: {}: duplicate key (first given at line {}; each key once)", file,
+                                     m.line + 1, m.column + 1, kp, first.line + 1));
+      }
+    seen.emplace_back(k, it->first.Mark());
+    refuse_duplicate_keys(it->second, file, kp);
+  }
+}
+
+// The line (1-based) of the last document-start marker "---" in `text` (1 when absent).
+int last_document_marker_line(const std::string& text) {
+  int line = 1, found = 1;
+  for (std::size_t i = 0; i < text.size(); ++line) {
+    const std::size_t end = std::min(text.find('\n', i), text.size());
+    if (text.compare(i, 3, "---") == 0 && (i + 3 == end || text[i + 3] == ' ' || text[i + 3] == '\r')) found = line;
+    i = end + 1;
+  }
+  return found;
+}
+
 }  // namespace
 
 // --- Range ----------------------------------------------------------------------------------------
@@ -86,12 +121,22 @@ ConfigNode ConfigNode::load_string(const std::string& text, const std::string& n
   auto impl = std::make_unique<Impl>();
   impl->file = std::make_shared<const std::string>(name);
   impl->resolved = std::make_shared<std::vector<ConfigNode::Resolved>>();
+  std::vector<YAML::Node> documents;
   try {
-    impl->node = YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", name, e.mark.line + 1,
                                  e.mark.column + 1, e.msg));
   }
+  if (documents.size() > 1) {
+    // yaml-cpp's YAML::Load would read the first document and drop the rest without a word.
+    const YAML::Mark m = documents[1].Mark();
+    const int line = m.is_null() ? last_document_marker_line(text) : m.line + 1;  // an empty second document
+    throw InputError(fmt::format("{}:{}:{}: expected one YAML document, got a second one (a '---' line); put every "
+                                 "section in one map", name, line, m.is_null() ? 1 : m.column + 1));
+  }
+  if (!documents.empty()) impl->node = documents[0];
+  refuse_duplicate_keys(impl->node, name, "");
   if (!impl->node.IsMap())
     throw InputError(fmt::format("{}:1:1: expected a YAML map of sections at the top level, got {}",
                                  name, scalar_text(impl->node)));
@@ -100,11 +145,7 @@ ConfigNode ConfigNode::load_string(const std::string& text, const std::string& n
 }
 
 ConfigNode ConfigNode::load_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot open the file (does it exist and is it readable?)", path));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return load_string(ss.str(), path);
+  return load_string(read_text_file(path, "YAML file"), path);
 }
 
 // --- structure ------------------------------------------------------------------------------------------

@@ -1,8 +1,11 @@
 // Fuselage flow model assembly from configuration (see fuselage_flow_build.hpp).
 #include "rotorsim/config/fuselage_flow_build.hpp"
 
+#include "rotorsim/config/build_limits.hpp"
 #include "rotorsim/config/mesh_file.hpp"
 #include "rotorsim/core/errors.hpp"
+
+#include <fmt/format.h>
 
 namespace rotorsim::config {
 
@@ -47,9 +50,15 @@ FuselageFlowModel build_fuselage_flow(const FuselageMeshConfig& c, const MainRot
   g.hub_position_m = rotor.hub_position_m;
   g.shaft_tilt_forward_rad = rotor.shaft_tilt_forward_rad;
   g.counterclockwise_from_above = rotor.rotation == RotationDirection::CounterClockwiseFromAbove;
-  const SourceBody body(std::move(panels), parse_source_method(c.method));
-  m.setup_bytes = body.memory_bytes();
-  m.op = RotorPlaneOperator(body, g);
+  const SourceMethod method = parse_source_method(c.method);
+  guarded_panel_build(fmt::format("fuselage_mesh '{}'", c.mesh_path),
+                      estimate_panel_build(panels.size(), method == SourceMethod::Neumann,
+                                           g.radial_stations_m.size() * static_cast<std::size_t>(g.n_azimuth), g.n_skew),
+                      [&] {
+                        const SourceBody body(std::move(panels), method);
+                        m.setup_bytes = body.memory_bytes();
+                        m.op = RotorPlaneOperator(body, g);
+                      });
   return m;
 }
 

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 
@@ -43,6 +44,18 @@ std::string lcm_url_problem(const std::string& url) {
     if (key != "ttl" && key != "recv_buf_size" && key != "transmit_only")
       return fmt::format("udpm options ttl, recv_buf_size or transmit_only, got '{}'", opt);
     if (eq == std::string::npos || eq + 1 == opt.size()) return fmt::format("an option value in '{}'", opt);
+    // LCM reads these values with atoi (ttl=abc becomes 0 with a warning): check them here, strictly.
+    const std::string value = opt.substr(eq + 1);
+    char* end = nullptr;
+    errno = 0;
+    const long long v = std::strtoll(value.c_str(), &end, 10);
+    const bool whole = end != value.c_str() && *end == '\0' && errno == 0 && value[0] != '+' && value[0] != ' ';
+    if (key == "ttl" && (!whole || v < 0 || v > 255))
+      return fmt::format("ttl a whole number of hops in [0, 255] (0: this host only), got '{}'", value);
+    if (key == "recv_buf_size" && (!whole || v < 1 || v > (1LL << 30)))
+      return fmt::format("recv_buf_size a whole number of bytes in [1, 1073741824], got '{}'", value);
+    if (key == "transmit_only" && value != "true" && value != "false")
+      return fmt::format("transmit_only true or false, got '{}'", value);
     if (amp == std::string::npos) break;
     pos = amp + 1;
   }

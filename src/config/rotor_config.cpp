@@ -1,6 +1,7 @@
 // Rotor-only configuration, its mapping onto rotor::RotorOptions and the wind-tunnel fuselage operator
 // (see rotor_config.hpp).
 #include "rotorsim/config/rotor_config.hpp"
+#include "rotorsim/config/build_limits.hpp"
 
 #include "rotorsim/config/mesh_file.hpp"
 #include "rotorsim/core/errors.hpp"
@@ -254,12 +255,16 @@ RotorFuselageFlow build_rotor_fuselage(panel::SurfaceMesh mesh, const FuselageMe
   g.hub_position_m = o.hub.hub_position_body_m;
   g.shaft_tilt_forward_rad = o.hub.shaft_tilt_forward_rad;
   g.counterclockwise_from_above = o.hub.rotation == rotor::Rotation::CounterClockwiseFromAbove;
-  const panel::SourceBody body(std::move(panels), sm);
-  out.op = std::make_shared<const panel::RotorPlaneOperator>(body, g);
-  if (!extra_radii_m.empty()) {
-    g.radial_stations_m = extra_radii_m;
-    out.points_op = std::make_shared<const panel::RotorPlaneOperator>(body, g);
-  }
+  const std::size_t nodes = (g.radial_stations_m.size() + extra_radii_m.size()) * static_cast<std::size_t>(g.n_azimuth);
+  guarded_panel_build(where, estimate_panel_build(panels.size(), sm == panel::SourceMethod::Neumann, nodes, g.n_skew),
+                      [&] {
+                        const panel::SourceBody body(std::move(panels), sm);
+                        out.op = std::make_shared<const panel::RotorPlaneOperator>(body, g);
+                        if (!extra_radii_m.empty()) {
+                          g.radial_stations_m = extra_radii_m;
+                          out.points_op = std::make_shared<const panel::RotorPlaneOperator>(body, g);
+                        }
+                      });
   return out;
 }
 

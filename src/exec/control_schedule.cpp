@@ -1,6 +1,7 @@
 // Injector control schedules (see control_schedule.hpp).
 #include "rotorsim/exec/control_schedule.hpp"
 
+#include "rotorsim/config/text_file.hpp"
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/units.hpp"
 
@@ -85,6 +86,8 @@ double schedule_end_s(const ScheduleSpec& s) {
 }
 
 std::vector<CsvPoint> read_schedule_csv(const std::string& path) {
+  if (const std::string p = config::input_file_problem(path); !p.empty())
+    throw InputError(fmt::format("{}: the schedule: {}", path, p));
   std::ifstream in(path);
   if (!in) throw InputError(fmt::format("{}: cannot open the schedule: {}", path, std::strerror(errno)));
   std::vector<CsvPoint> pts;

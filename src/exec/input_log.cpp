@@ -1,6 +1,7 @@
 // Recording and reading of applied-input logs (text with hex floats; lcm-logger files), see input_log.hpp.
 #include "rotorsim/exec/input_log.hpp"
 
+#include "rotorsim/config/text_file.hpp"
 #include "rotorsim/core/errors.hpp"
 
 #include <rotorsim_lcm/rotorsim_controls_t.hpp>
@@ -58,6 +59,8 @@ void InputLogWriter::finish(std::int64_t end_frame, const std::string& reason) {
 void InputLogWriter::flush() { std::fflush(f_); }
 
 InputLog read_input_log(const std::string& path) {
+  if (const std::string p = config::input_file_problem(path); !p.empty())
+    throw InputError(fmt::format("{}: the replay file: {}", path, p));
   std::ifstream in(path);
   if (!in) throw InputError(fmt::format("{}: cannot open the replay file: {}", path, std::strerror(errno)));
   InputLog log;

@@ -45,3 +45,7 @@ target_compile_definitions(numeric_options_tests PRIVATE ROTORSIM_CLI="$<TARGET_
 rotorsim_gtest(response_cli_tests LABEL unit SOURCES test_response_cli.cpp TIMEOUT 120)
 add_dependencies(response_cli_tests rotorsim_cli)
 target_compile_definitions(response_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
+# Issue 18 items 1-2: every case row of docs/errors.md (command line, exit code, message) run as written; the doc's
+# table is the test's table, so the two cannot drift.
+rotorsim_gtest(errors_doc_tests LABEL unit SOURCES test_errors_doc.cpp TIMEOUT 300)
+add_dependencies(errors_doc_tests rotorsim_cli rotorsim_inject)
