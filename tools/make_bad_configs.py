@@ -33,7 +33,7 @@ CASES = {
     # issue 18: silently accepted files
     "duplicate_key": ("  mass_kg: 2200.0\n", "  mass_kg: 2200.0\n  mass_kg: 2300.0\n"),
     "second_document": "append:---\nname: another_aircraft\n",
-    "lcm_ttl_text": ('  lcm_url: "udpm://239.255.76.67:7667?ttl=0"', '  lcm_url: "udpm://239.255.76.67:7667?ttl=abc"'),
+    "lcm_ttl_text": [('  lcm_url: "udpm://239.255.76.67:7667?ttl=0"', '  lcm_url: "udpm://239.255.76.67:7667?ttl=abc"')],
     "garbage_mesh": [("  mesh: ../meshes/bo105_fuselage.obj ", "  mesh: garbage_mesh.obj             ")],
     # a valid file whose rotor-plane operator (200 x 3600 nodes x 181 skews) needs about 3.2 GB: over the 2 GB limit
     "huge_fuselage_grid": [("    n_radial: 20 ", "    n_radial: 200"), ("    n_azimuth: 72 ", "    n_azimuth: 3600"),

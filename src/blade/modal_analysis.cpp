@@ -10,8 +10,8 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -138,8 +138,10 @@ ModalAnalysis::DofMatrices assemble(Dof dof, const BladeDescription& b, int n, c
 namespace {
 
 // The message of a failed eigen solve names the blade property behind the singular or non-finite matrix, with the
-// range of its station values: the mass matrix comes from the inertia, the stiffness from EI or GJ (and the tension).
-std::string solver_failure(Dof dof, const BladeDescription& b, const Eigen::MatrixXd& mass, const Eigen::MatrixXd& K) {
+// range of its station values. K = K0 + Omega^2 K2: K0 from EI (GJ for torsion), K2 from the centrifugal tension
+// (the mass); the mass matrix from the mass (the polar inertia for torsion).
+std::string solver_failure(Dof dof, const BladeDescription& b, const Eigen::MatrixXd& mass, const Eigen::MatrixXd& k0,
+                           const Eigen::MatrixXd& k2, double omega_rad_s) {
   const BladeStations& s = b.stations;
   const bool torsion = dof == Dof::Torsion;
   const char* inertia_key = torsion ? "polar_inertia_kg_m" : "mass_kg_per_m";
@@ -149,16 +151,39 @@ std::string solver_failure(Dof dof, const BladeDescription& b, const Eigen::Matr
   const auto range = [](const std::vector<double>& v) {
     if (v.empty()) return std::string("no values");
     const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "values from %g to %g", *lo, *hi);
-    return std::string(buf);
+    const auto g = [](double x) {
+      char buf[32];
+      const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 6);
+      return std::string(buf, r.ptr);
+    };
+    return "values from " + g(*lo) + " to " + g(*hi);
   };
-  const bool mass_bad = !mass.allFinite() || mass.llt().info() != Eigen::Success;
-  const char* key = mass_bad ? inertia_key : stiffness_key;
-  const std::string values = range(mass_bad ? inertia : stiffness);
+  // A property whose span integral overflows is the cause whatever the (scaled) matrices show.
+  const auto integral = [&](const std::vector<double>& v) {
+    double sum = 0.0;
+    for (std::size_t i = 1; i < v.size() && i < s.r_m.size(); ++i) sum += 0.5 * (v[i] + v[i - 1]) * (s.r_m[i] - s.r_m[i - 1]);
+    return sum;
+  };
+  const Eigen::MatrixXd k2w = (omega_rad_s * omega_rad_s) * k2;
+  std::string key, matrix, why;
+  if (!std::isfinite(integral(inertia))) {
+    key = inertia_key, matrix = "mass and centrifugal stiffness", why = "not finite (overflow)";
+  } else if (!std::isfinite(integral(stiffness))) {
+    key = stiffness_key, matrix = "stiffness", why = "not finite (overflow)";
+  } else if (!mass.allFinite() || mass.llt().info() != Eigen::Success) {
+    key = inertia_key, matrix = "mass", why = mass.allFinite() ? "not positive definite" : "not finite (overflow)";
+  } else if (!k0.allFinite()) {
+    key = stiffness_key, matrix = "stiffness", why = "not finite (overflow)";
+  } else if (!k2w.allFinite()) {
+    key = "mass_kg_per_m", matrix = "centrifugal stiffness", why = "not finite (overflow)";
+  } else {  // all finite: the dominant term is the likely cause
+    const bool elastic = k0.norm() >= k2w.norm();
+    key = elastic ? stiffness_key : "mass_kg_per_m", matrix = elastic ? "stiffness" : "centrifugal stiffness",
+    why = "ill-conditioned";
+  }
+  const std::vector<double>& values = key == stiffness_key ? stiffness : key == inertia_key ? inertia : s.mass_kg_per_m;
   return std::string("modal analysis: the ") + to_string(dof) + " eigen problem is singular or not finite: blade property " +
-         "stations." + key + " (" + values + ") gives a " + (mass_bad ? "mass" : "stiffness") + " matrix that is " +
-         (mass_bad ? "not positive definite" : !K.allFinite() ? "not finite (overflow)" : "ill-conditioned") +
+         "stations." + key + " (" + range(values) + ") gives a " + matrix + " matrix that is " + why +
          "; expected physical section properties (kg/m, N m^2)";
 }
 
@@ -198,7 +223,7 @@ ModeSet ModalAnalysis::solve(Dof dof, double omega_rad_s, int n_modes, double re
   const DofMatrices& d = matrices(dof);
   const Eigen::MatrixXd K = d.stiffness0 + (omega_rad_s * omega_rad_s) * d.stiffness2;
   const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, d.mass);
-  if (es.info() != Eigen::Success) throw InputError(solver_failure(dof, blade_, d.mass, K));
+  if (es.info() != Eigen::Success) throw InputError(solver_failure(dof, blade_, d.mass, d.stiffness0, d.stiffness2, omega_rad_s));
   const Eigen::VectorXd& lambda = es.eigenvalues();  // ascending; eigenvectors are M-orthonormal
   const double round_off = 1e-10 * lambda.cwiseAbs().maxCoeff();
 

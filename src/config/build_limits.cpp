@@ -51,21 +51,23 @@ void guarded_panel_build(const std::string& what, const PanelBuildSize& size, co
   if (size.bytes > kMaxPanelBuildBytes && !allow_large_builds())
     throw InputError(fmt::format(
         "{}: expected a panel build of at most {:g} GB (about 11 000 neumann panels; --allow-large or "
-        "ROTORSIM_ALLOW_LARGE=1 to go on), got {} needing about {:.2f} GB; use a coarser mesh or method direct",
+        "ROTORSIM_ALLOW_LARGE=1 to go on), got {} needing about {:.2f} GB; use a coarser mesh or evaluation grid, or method direct",
         what, kMaxPanelBuildBytes / 1e9, describe(size), size.bytes / 1e9));
   const bool report = size.bytes > kReportPanelBuildBytes;
-  // The 19 800-panel neumann build of issue 18 took 8 min: its 5.2e12 LU flops ran at about 1e10 flop/s.
+  // The counts that set the time: N^2 kernel evaluations and the LU's flops (the 19 800-panel neumann build of
+  // issue 18, 3.9e8 evaluations and 5.2e12 flop, took 8 min), and a kernel evaluation per node and panel.
   if (report)
-    fmt::print(stderr, "{}: building {}: about {:.2f} GB{}...\n", what, describe(size), size.bytes / 1e9,
-               size.neumann ? fmt::format(", LU {:.2g} flop (about {:.0f} s at 1e10 flop/s)", size.lu_flop,
-                                          size.lu_flop / 1e10)
-                            : std::string());
+    fmt::print(stderr, "{}: building {}: about {:.2f} GB, {:.2g} kernel evaluations{}...\n", what, describe(size),
+               size.bytes / 1e9,
+               (size.neumann ? static_cast<double>(size.n_panels) : 0.0) * static_cast<double>(size.n_panels) +
+                   static_cast<double>(size.n_nodes) * static_cast<double>(size.n_panels),
+               size.neumann ? fmt::format(", LU {:.2g} flop", size.lu_flop) : std::string());
   const auto t0 = std::chrono::steady_clock::now();
   try {
     build();
   } catch (const std::bad_alloc&) {
     throw InputError(fmt::format("{}: out of memory while building {} (estimated {:.2f} GB); use a coarser mesh or "
-                                 "method direct", what, describe(size), size.bytes / 1e9));
+                                 "evaluation grid, or method direct", what, describe(size), size.bytes / 1e9));
   }
   if (report)
     fmt::print(stderr, "{}: built in {:.1f} s\n", what,

@@ -131,9 +131,11 @@ ConfigNode ConfigNode::load_string(const std::string& text, const std::string& n
   if (documents.size() > 1) {
     // yaml-cpp's YAML::Load would read the first document and drop the rest without a word.
     const YAML::Mark m = documents[1].Mark();
-    const int line = m.is_null() ? last_document_marker_line(text) : m.line + 1;  // an empty second document
+    // An empty second document (a trailing '---') has its mark after the marker: point at the marker instead.
+    const bool empty = m.is_null() || documents[1].IsNull();
+    const int line = empty ? last_document_marker_line(text) : m.line + 1;
     throw InputError(fmt::format("{}:{}:{}: expected one YAML document, got a second one (a '---' line); put every "
-                                 "section in one map", name, line, m.is_null() ? 1 : m.column + 1));
+                                 "section in one map", name, line, empty ? 1 : m.column + 1));
   }
   if (!documents.empty()) impl->node = documents[0];
   refuse_duplicate_keys(impl->node, name, "");

@@ -26,7 +26,7 @@ TEST(ConfigCheck, MissingFileIsExitCode2) {
   const auto r = run_cli("config check config/does_not_exist.yaml");
   std::printf("exit %d: %s", r.exit_code, r.err.c_str());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "rotorsim: error: config/does_not_exist.yaml: cannot open the file (does it exist and is it readable?)\n");
+  EXPECT_EQ(r.err, "rotorsim: error: config/does_not_exist.yaml: YAML file: not found (does it exist?)\n");
 }
 
 struct BadCase {

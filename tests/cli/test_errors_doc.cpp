@@ -53,7 +53,7 @@ std::vector<Row> read_cases(const std::string& path) {
   std::vector<Row> rows;
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {
-    if (line.rfind("| `rotorsim", 0) != 0 && line.rfind("| `(", 0) != 0) continue;
+    if (line.rfind("| `rotorsim", 0) != 0 && line.rfind("| `(", 0) != 0 && line.rfind("| `ROTORSIM_", 0) != 0) continue;
     const auto c = cells(line);
     if (c.size() < 5) {
       ADD_FAILURE() << path << ":" << n << ": a case row needs 5 cells, got " << c.size();

@@ -264,7 +264,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadRun{"station_beyond_tip", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --loads-out x.csv --stations 1.01", "--stations: expected stations on the blade, r/R in [0.0753544, 1] (root offset 0.06485 m to the tip 0.8606 m), got 1.01"},
         BadRun{"stations_alone", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --stations 0.5", "--stations: expected together with --loads-out"},
         BadRun{"points_alone", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --points p.csv", "--points: expected together with --inflow-out"},
-        BadRun{"points_missing_file", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --points no_such.csv --inflow-out o.csv", "no_such.csv: expected a readable CSV file"},
+        BadRun{"points_missing_file", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --points no_such.csv --inflow-out o.csv", "no_such.csv: CSV file with columns r_over_R,psi_deg: not found"},
         BadRun{"plot_without_output", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --plot p.png", "--plot: expected with --loads-out or --inflow-out"},
         BadRun{"revolutions_not_integer", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --max-revolutions 2.5", "--max-revolutions: expected an integer, got '2.5'"},
         BadRun{"min_revolutions_one", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --min-revolutions 1", "--min-revolutions: expected a finite number in [2, 1000], got 1"},

@@ -104,3 +104,34 @@ TEST(AircraftConfig, Bo105LoadsWithTheDocumentedValues) {
   std::printf("bo105: R = %.2f m, Omega R = %.1f m/s, mass %.0f kg\n", a.main_rotor.radius_m,
               a.main_rotor.radius_m * a.main_rotor.omega_rad_s, a.mass.mass_kg);
 }
+
+// Issue 18, silently accepted files: yaml-cpp keeps the first of two equal keys and YAML::Load reads the first
+// document only; both are refused where the second one starts.
+TEST(ConfigNode, RefusesADuplicateKeyAtItsSecondOccurrence) {
+  EXPECT_EQ(error_of([] { ConfigNode::load_string("a:\n  x: 1\n  y: 2\n  x: 3\n", "d.yaml"); }),
+            "d.yaml:4:3: a.x: duplicate key (first given at line 2; each key once)");
+  // Inside a list element, and at the top level.
+  EXPECT_EQ(error_of([] { ConfigNode::load_string("l:\n  - {t: 1, t: 2}\n", "d.yaml"); }),
+            "d.yaml:2:12: l[0].t: duplicate key (first given at line 2; each key once)");
+  EXPECT_EQ(error_of([] { ConfigNode::load_string("a: 1\nb: 2\na: 3\n", "d.yaml"); }),
+            "d.yaml:3:1: a: duplicate key (first given at line 1; each key once)");
+  // Equal keys in different maps are fine.
+  EXPECT_EQ(error_of([] { ConfigNode::load_string("a: {x: 1}\nb: {x: 2}\n", "d.yaml"); }), "(no error)");
+}
+
+TEST(ConfigNode, RefusesASecondDocument) {
+  EXPECT_EQ(error_of([] { ConfigNode::load_string("a: 1\n---\nb: 2\n", "d.yaml"); }),
+            "d.yaml:3:1: expected one YAML document, got a second one (a '---' line); put every section in one map");
+  // An empty second document (a trailing '---') is located at its marker.
+  EXPECT_EQ(error_of([] { ConfigNode::load_string("---\na: 1\n---\n", "d.yaml"); }),
+            "d.yaml:3:1: expected one YAML document, got a second one (a '---' line); put every section in one map");
+  // One document with its start and end markers is fine.
+  EXPECT_EQ(error_of([] { ConfigNode::load_string("---\na: 1\n...\n", "d.yaml"); }), "(no error)");
+}
+
+TEST(ConfigNode, LoadFileSaysADirectoryIsADirectoryAndStopsOnEndlessFiles) {
+  EXPECT_EQ(error_of([] { ConfigNode::load_file(ROTORSIM_SOURCE_DIR "/config"); }),
+            ROTORSIM_SOURCE_DIR "/config: YAML file: is a directory, expected a file");
+  EXPECT_EQ(error_of([] { ConfigNode::load_file("/dev/zero"); }),
+            "/dev/zero: YAML file: expected a file of at most 16 MiB, got more (a device, a pipe or not one of our files?)");
+}

@@ -165,7 +165,7 @@ inflow:                            # Peters–He dynamic wake + Zhao–Prasad wa
   mass_flow_floor: 1.0e-6          # floor of V_T and V, as AeroDyn v14 (counted when hit)
 
 fuselage_mesh:                     # source-panel fuselage model (src/panel, paper §2.3 eqs 8-12)
-  mesh: ../meshes/bo105_fuselage.obj   # relative to this file; [E] the ROBIN shape scaled to a Bo105 (see meshes/README.md)
+  mesh: ../../../meshes/bo105_fuselage.obj   # relative to this file; [E] the ROBIN shape scaled to a Bo105 (see meshes/README.md)
   scale: 1.0                       # the mesh is already in metres
   rotation_deg: {x: 0.0, y: 0.0, z: 0.0}      # the mesh is already in body axes (x fwd, y stbd, z down)
   translation_m: {x: 0.0, y: 0.0, z: 0.0}     # origin at the CG, hub at main_rotor.hub_position_m
@@ -177,6 +177,6 @@ fuselage_mesh:                     # source-panel fuselage model (src/panel, pap
     n_skew: 19                     # wake-skew table 0..90 deg in 5 deg steps
 
 aero:                              # blade section aerodynamics (src/aero, Leishman-Beddoes; paper section 2.4.3)
-  blade_airfoil_file: airfoils/naca23012_lb.yaml  # NACA 23012 = the Bo105 blade section [C]; table and L-B set are ESTIMATES (tools/make_airfoil_table.py)
+  blade_airfoil_file: ../../../config/airfoils/naca23012_lb.yaml  # NACA 23012 = the Bo105 blade section [C]; table and L-B set are ESTIMATES (tools/make_airfoil_table.py)
   lb_mode: full                    # full | attached_only | quasi_steady
   shed_wake_lag: false             # rotorsim choice: Peters-He carries the shed wake, so the L-B shed-wake lags stay off (counted once; docs/rotor.md "Decisions")

@@ -1,4 +1,4 @@
-# Copy of config/blades/bo105.yaml with a blade mass of 1e300 kg/m (docs/errors.md: the modal analysis names the property).
+# Copy of config/blades/bo105.yaml with a blade mass of 1e308 kg/m (docs/errors.md: the modal analysis names the property).
 # Bo105-like hingeless blade, stand-alone: the same data as the `blade:` section of ../bo105.yaml.
 # ESTIMATE: no public full-scale Bo105 mass/stiffness tables were found; docs/validation/blade.md documents
 # every choice. Built from the geometry [C][H] and shaped so the rotating frequencies at 44.4 rad/s meet the
@@ -18,7 +18,7 @@ stations:
   # rows: hub flange | end of the root fittings ("neck", soft in lag) at 0.144 R, the paper's "effective
   # blade root" | end of the root transition | start of the tip balance mass | tip
   r_m:                [0.37,   0.707,  1.0,    4.5,    4.91]
-  mass_kg_per_m: [1.0e300, 1.0e300, 1.0e300, 1.0e300, 1.0e300]     # [E] root fittings; uniform blade; tip weight: I_beta 231.8 [H]
+  mass_kg_per_m: [1.0e308, 1.0e308, 1.0e308, 1.0e308, 1.0e308]     # [E] root fittings; uniform blade; tip weight: I_beta 231.8 [H]
   flap_EI_N_m2:       [1.5e4,  1.5e4,  8.0e3,  8.0e3,  8.0e3]   # [E] root sets 1.12/rev, blade sets the 4th flap ~8/rev
   lag_EI_N_m2:        [5.5e4,  5.5e4,  3.0e5,  3.0e5,  3.0e5]   # [E] soft-in-plane neck: 0.70/rev
   torsion_GJ_N_m2:    [1.2e4,  1.2e4,  6.0e3,  6.0e3,  6.0e3]   # [E] with the control spring: 3.6/rev
