@@ -174,7 +174,7 @@ const CommandRegistration kAero{"aero", 40, [](CLI::App& app) {
   c->add_option("--speed-of-sound-m-s", o->speed_of_sound_m_s, "Speed of sound a in m/s (default 340.294, ISA sea level)")->check(finite_in({100.0, 500.0}, "m/s"));
   c->add_option("--chord-m", o->chord_m, "Chord in m (default 0.27, Bo105)")->check(finite_in({0.0, 10.0, true, false}, "m"));
   c->add_option("--dt", o->dt_s, "Time step in s (default 0.002, the 2 ms frame)")->check(finite_in({0.0, 0.1, true, false}, "s"));
-  c->add_option("--cycles", o->cycles, "Number of oscillation cycles (default 3)")->check(CLI::Range(1, 1000));
+  c->add_option("--cycles", o->cycles, "Number of oscillation cycles (default 3)")->check(whole_in(1, 1000));
   c->add_option("--semichords", o->semichords, "--alpha-step: distance travelled in semichords (default 100)")->check(finite_in({0.0, 100000.0, true, false}));
   c->add_option("--mode", o->mode, "full | attached_only | quasi_steady (default full)")
       ->check(CLI::IsMember({"full", "attached_only", "quasi_steady"}));

@@ -205,8 +205,8 @@ const CommandRegistration kInflow{"inflow", 40, [](CLI::App& app) {
   auto o = std::make_shared<InflowOptions>();
   auto* c = app.add_subcommand("inflow", "Peters–He inflow over the rotor disc for a prescribed loading (steady or thrust step)");
   c->add_option("--states", o->states, "Preset state count 15, 33, 47, 62 or 96 (default 62, or the --config file's)")->check(one_of({15, 33, 47, 62, 96}, "a preset state count, 15, 33, 47, 62 or 96"));
-  c->add_option("--max-harmonic", o->max_harmonic, "Highest harmonic M, 0..12 (with --max-power instead of --states)")->check(CLI::Range(0, 12));
-  c->add_option("--max-power", o->max_power, "Highest radial power P, M..20")->check(CLI::Range(0, 20));
+  c->add_option("--max-harmonic", o->max_harmonic, "Highest harmonic M, 0..12 (with --max-power instead of --states)")->check(whole_in(0, 12));
+  c->add_option("--max-power", o->max_power, "Highest radial power P, M..20")->check(whole_in(0, 20));
   c->add_option("--mu", o->mu, "Advance ratio: in-plane free stream over Omega R (non-dimensional)")->required()->check(finite_in({0.0, 1.0}));
   c->add_option("--lambda", o->lambda_f, "Free-stream inflow ratio through the disc over Omega R, positive down (non-dimensional)")->required()->check(finite_in({-1.0, 1.0}));
   c->add_option("--ct", o->ct, "Thrust coefficient T/(rho pi R^2 (Omega R)^2) (non-dimensional)")->required()->check(finite_in({0.0, 0.05}));
@@ -217,8 +217,8 @@ const CommandRegistration kInflow{"inflow", 40, [](CLI::App& app) {
   c->add_option("--wind-azimuth-deg", o->wind_azimuth_deg, "Shaft azimuth of the downstream in-plane wind direction in deg (default 0)")->check(finite_in({-360.0, 360.0}, "deg"));
   c->add_option("--pitch-rate-deg-s", o->pitch_rate_deg_s, "Nose-up TPP pitch rate in deg/s (needs wake distortion on via --config)")->check(finite_in({-360.0, 360.0}, "deg/s"));
   c->add_option("--roll-rate-deg-s", o->roll_rate_deg_s, "TPP roll rate moving the psi = 90 deg side down, deg/s (needs wake distortion on)")->check(finite_in({-360.0, 360.0}, "deg/s"));
-  c->add_option("--radial-points", o->radial_points, "Steady grid: points in r/R from 0 to 1 (default 21)")->check(CLI::Range(2, 1000));
-  c->add_option("--azimuth-points", o->azimuth_points, "Steady grid: points in psi from 0 to 360 deg (default 37)")->check(CLI::Range(2, 3600));
+  c->add_option("--radial-points", o->radial_points, "Steady grid: points in r/R from 0 to 1 (default 21)")->check(whole_in(2, 1000));
+  c->add_option("--azimuth-points", o->azimuth_points, "Steady grid: points in psi from 0 to 360 deg (default 37)")->check(whole_in(2, 3600));
   c->add_flag("--step", o->step, "Transient after a thrust step from --ct0 to --ct instead of the steady disc");
   c->add_option("--ct0", o->ct0, "--step: thrust coefficient before the step (default half of --ct)")->check(finite_in({0.0, 0.05}));
   c->add_option("--duration-s", o->duration_s, "--step: simulated time in s (default 1)")->check(finite_in({0.0, 600.0, true, false}, "s"));

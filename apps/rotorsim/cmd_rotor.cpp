@@ -9,6 +9,7 @@
 #include "command_registry.hpp"
 #include "json_text.hpp"
 #include "option_numbers.hpp"
+#include "option_validators.hpp"
 #include "python_tools.hpp"
 
 #include "rotorsim/config/rotor_config.hpp"
@@ -669,7 +670,8 @@ const CommandRegistration kRotor{"rotor", 45, [](CLI::App& app) {
   c->add_option("--trim-flapping", o->trim_flapping, "With --trim-ct: first-harmonic flapping B1C,B1S in deg (default 0,0)");
   c->add_option("--controls-deg", o->controls_deg, "Prescribed root pitch T0,T1S,T1C in deg (instead of --trim-ct), each in [-40, 40]");
   c->add_option("--fuselage", o->fuselage, "none | direct | neumann: the config's fuselage_mesh under the rotor (default none)");
-  c->add_option("--states", o->states, "Peters-He preset 15, 33, 47, 62 or 96 (default the config's)");
+  c->add_option("--states", o->states, "Peters-He preset 15, 33, 47, 62 or 96 (default the config's)")
+      ->check(one_of({15, 33, 47, 62, 96}, "a Peters-He preset 15, 33, 47, 62 or 96"));
   c->add_option("--points", o->points, "CSV of disc points, header r_over_R,psi_deg (0 <= r/R <= 1.2; psi from downstream, with rotation)");
   c->add_option("--inflow-out", o->inflow_out, "With --points: CSV of the time-averaged normal-flow ratios (over Omega R, down +) "
                                                "lambda_wake, lambda_fuselage, lambda_induced, lambda_freestream, lambda_total and their *_std");

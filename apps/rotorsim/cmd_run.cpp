@@ -5,12 +5,12 @@
 #include "command_registry.hpp"
 #include "option_validators.hpp"
 
-#include "rotorsim/config/executive_config.hpp"
-#include "rotorsim/core/errors.hpp"
-#include "rotorsim/exec/run_session.hpp"
 #include "rotorsim/config/config_node.hpp"
+#include "rotorsim/config/executive_config.hpp"
 #include "rotorsim/config/lcm_url.hpp"
 #include "rotorsim/config/text_file.hpp"
+#include "rotorsim/core/errors.hpp"
+#include "rotorsim/exec/run_session.hpp"
 #include "rotorsim/flight/configured_aircraft.hpp"
 
 #include <fmt/format.h>

@@ -113,4 +113,70 @@ TEST(ErrorsDoc, EveryDocumentedCaseGivesItsExitCodeAndMessage) {
   }
 }
 
+// The options of `<command> --help` that CLI11 converts to a number (shown as FLOAT, INT, UINT), with whether a
+// validator is attached (CLI11 prints "FLOAT:<validator description>").
+struct NumericOption {
+  std::string name;
+  bool checked = false;
+};
+
+std::vector<NumericOption> numeric_options(const std::string& help) {
+  std::vector<NumericOption> out;
+  const std::regex option(R"(^  (?:-\w,)?(--[\w-]+) (FLOAT|INT|UINT)(:?))");
+  std::size_t b = 0;
+  while (b < help.size()) {
+    const std::size_t e = std::min(help.find('\n', b), help.size());
+    const std::string line = help.substr(b, e - b);
+    std::smatch m;
+    if (std::regex_search(line, m, option)) out.push_back({m[1], m[3] == ":"});
+    b = e + 1;
+  }
+  return out;
+}
+
+std::vector<std::string> subcommands(const std::string& help) {
+  std::vector<std::string> out;
+  const std::size_t at = help.find("Subcommands:\n");
+  if (at == std::string::npos) return out;
+  const std::regex sub(R"(^  ([\w-]+) )");
+  for (std::size_t b = at + 13; b < help.size();) {
+    const std::size_t e = std::min(help.find('\n', b), help.size());
+    const std::string line = help.substr(b, e - b);
+    std::smatch m;
+    if (std::regex_search(line, m, sub)) out.push_back(m[1]);
+    b = e + 1;
+  }
+  return out;
+}
+
+// Issue 18's rule on every command without a list kept by hand: each numeric option of every command and subcommand
+// (from its --help) has a validator, and "nan" and "" are refused with exit 2 naming the option and what it expects.
+TEST(OptionAudit, EveryNumericOptionOfEveryCommandIsCheckedAndRefusesNanAndEmpty) {
+  std::vector<std::string> paths;
+  for (const std::string top : {"rotorsim", "rotorsim-inject"}) {
+    paths.push_back(top);
+    for (const auto& c : subcommands(run(top + " --help").output)) {
+      paths.push_back(top + " " + c);
+      for (const auto& c2 : subcommands(run(top + " " + c + " --help").output)) paths.push_back(top + " " + c + " " + c2);
+    }
+  }
+  EXPECT_GE(paths.size(), 20u) << "expected the rotorsim commands and the injector's schedules";
+  int n_options = 0;
+  for (const auto& path : paths) {
+    for (const auto& o : numeric_options(run(path + " --help").output)) {
+      ++n_options;
+      EXPECT_TRUE(o.checked) << path << " " << o.name << ": a numeric option without a range check (option_validators.hpp)";
+      for (const std::string value : {"nan", ""}) {
+        const Result r = run(path + " " + o.name + " '" + value + "'");
+        const std::string first = r.output.substr(0, r.output.find('\n'));
+        std::printf("%s %s '%s' -> exit %d: %s\n", path.c_str(), o.name.c_str(), value.c_str(), r.exit_code, first.c_str());
+        EXPECT_EQ(r.exit_code, 2) << path << " " << o.name << " '" << value << "'\n" << r.output;
+        EXPECT_NE(r.output.find(o.name + ": expected a"), std::string::npos) << path << " " << o.name << "\n" << r.output;
+      }
+    }
+  }
+  std::printf("%zu command paths, %d numeric options checked\n", paths.size(), n_options);
+  EXPECT_GE(n_options, 30);
+}
+
 }  // namespace

@@ -259,7 +259,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadRun{"flapping_without_trim", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --trim-flapping 0,0", "--trim-flapping: expected only with --trim-ct"},
         BadRun{"flapping_count", "--shaft-alpha-deg 0 --trim-ct 0.005 --trim-flapping 1", "--trim-flapping: expected B1C,B1S"},
         BadRun{"fuselage_choice", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --fuselage panels", "--fuselage: expected one of none | direct | neumann, got 'panels'"},
-        BadRun{"states_preset", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --states 20", "--states: expected a Peters-He preset 15, 33, 47, 62 or 96, got 20"},
+        BadRun{"states_preset", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --states 20", "--states: expected a Peters-He preset 15, 33, 47, 62 or 96, got '20'"},
         BadRun{"station_inside_hub", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --loads-out x.csv --stations 0.5,0.05", "--stations: expected stations on the blade, r/R in [0.0753544, 1]"},
         BadRun{"station_beyond_tip", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --loads-out x.csv --stations 1.01", "--stations: expected stations on the blade, r/R in [0.0753544, 1] (root offset 0.06485 m to the tip 0.8606 m), got 1.01"},
         BadRun{"stations_alone", "--shaft-alpha-deg 0 --controls-deg 6,0,0 --stations 0.5", "--stations: expected together with --loads-out"},

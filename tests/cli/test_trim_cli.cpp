@@ -220,8 +220,8 @@ TEST(TrimCli, BadOptionsExitTwoNamingTheOption) {
       {"--speed-kt 0 --fuselage panel", {"--fuselage", "off, direct or neumann", "'panel'"}},
       {"--speed-kt 0 --wake-distortion maybe", {"--wake-distortion", "on or off"}},
       {"--speed-kt 0 --states 20", {"--states"}},
-      {"--speed-kt 0 --elements 2", {"--elements", "4 to 100"}},
-      {"--speed-kt 0 --modes 11,1,1", {"--modes", "0 to 10"}},
+      {"--speed-kt 0 --elements 2", {"--elements", "a whole number in [4, 100]", "2"}},
+      {"--speed-kt 0 --modes 11,1,1", {"--modes", "a whole number in [0, 10]", "11"}},
       {"--speed-kt 0 --mesh /no/such.obj", {"--mesh", "no such file"}},
       {"--speed-kt 0 --out /no/such/dir/trim.csv", {"--out", "writable", "/no/such/dir/trim.csv"}},
   };
