@@ -1,6 +1,7 @@
 // rotorsim-inject: publishes a control schedule (step, doublet, 3211, sweep, hold, csv) to a running
 // `rotorsim run` over LCM, in % of travel relative to the trim read from the state channel or absolute.
 #include "../rotorsim/option_validators.hpp"
+#include "../rotorsim/unknown_words.hpp"
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/exec/injector.hpp"
 
@@ -63,9 +64,18 @@ int main(int argc, char** argv) {
   auto* csv = app.add_subcommand("csv", "Piecewise-constant schedule from a CSV file time_s,control,value_pct");
   std::string csv_path;
   csv->add_option("FILE", csv_path, "CSV file: time in s, control name, value in % of travel")->required();
+  if (const std::string m = rotorsim::cli::unknown_command_message(app, argc, argv, "rotorsim-inject"); !m.empty()) {
+    std::fprintf(stderr, "%s\n", m.c_str());
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (dynamic_cast<const CLI::RequiredError*>(&e) && std::string(e.what()).find("subcommand") != std::string::npos)
+      if (const std::string m = rotorsim::cli::unknown_command_message(app, argc, argv, "rotorsim-inject", true); !m.empty()) {
+        std::fprintf(stderr, "%s\n", m.c_str());
+        return 2;
+      }
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }

@@ -1,5 +1,6 @@
 // rotorsim CLI entry point: builds the subcommands registered by cmd_*.cpp and maps errors to exit codes.
 #include "command_registry.hpp"
+#include "unknown_words.hpp"
 
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/version.hpp"
@@ -35,24 +36,18 @@ int main(int argc, char** argv) {
   for (auto& c : commands) c.setup(app);
   // CLI11 answers an unknown first word (`rotorsim --bogus`, `rotorsim bogus`) with "A subcommand is required":
   // name the word and list the commands instead.
-  if (argc > 1) {
-    const std::string first = argv[1];
-    const bool known_flag = first == "-h" || first == "--help" || first == "--version";
-    bool known_command = false;
-    std::string names;
-    for (const auto& c : commands) {
-      known_command = known_command || c.name == first;
-      names += (names.empty() ? "" : ", ") + c.name;
-    }
-    if (!known_flag && !known_command) {
-      std::fprintf(stderr, "rotorsim: error: unknown %s '%s'; expected one of the commands: %s (rotorsim --help)\n",
-                   first.rfind('-', 0) == 0 ? "option" : "command", first.c_str(), names.c_str());
-      return kExitBadInput;
-    }
+  if (const std::string m = unknown_command_message(app, argc, argv, "rotorsim"); !m.empty()) {
+    std::fprintf(stderr, "%s\n", m.c_str());
+    return kExitBadInput;
   }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (dynamic_cast<const CLI::RequiredError*>(&e) && std::string(e.what()).find("subcommand") != std::string::npos)
+      if (const std::string m = unknown_command_message(app, argc, argv, "rotorsim", true); !m.empty()) {
+        std::fprintf(stderr, "%s\n", m.c_str());
+        return kExitBadInput;
+      }
     const int rc = app.exit(e);
     return rc == 0 ? 0 : kExitBadInput;
   } catch (const rotorsim::InputError& e) {
