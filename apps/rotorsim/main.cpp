@@ -1,5 +1,6 @@
 // rotorsim CLI entry point: builds the subcommands registered by cmd_*.cpp and maps errors to exit codes.
 #include "command_registry.hpp"
+#include "unknown_words.hpp"
 
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/version.hpp"
@@ -7,6 +8,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 namespace rotorsim::cli {
 std::vector<Command>& command_list() {
@@ -32,9 +34,20 @@ int main(int argc, char** argv) {
   std::sort(commands.begin(), commands.end(),
             [](const Command& a, const Command& b) { return a.order < b.order; });
   for (auto& c : commands) c.setup(app);
+  // CLI11 answers an unknown first word (`rotorsim --bogus`, `rotorsim bogus`) with "A subcommand is required":
+  // name the word and list the commands instead.
+  if (const std::string m = unknown_command_message(app, argc, argv, "rotorsim"); !m.empty()) {
+    std::fprintf(stderr, "%s\n", m.c_str());
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (dynamic_cast<const CLI::RequiredError*>(&e) && std::string(e.what()).find("subcommand") != std::string::npos)
+      if (const std::string m = unknown_command_message(app, argc, argv, "rotorsim", true); !m.empty()) {
+        std::fprintf(stderr, "%s\n", m.c_str());
+        return kExitBadInput;
+      }
     const int rc = app.exit(e);
     return rc == 0 ? 0 : kExitBadInput;
   } catch (const rotorsim::InputError& e) {

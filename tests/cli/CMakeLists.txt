@@ -61,3 +61,7 @@ target_compile_definitions(loads_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:r
 rotorsim_gtest(loads_validation LABEL validation SOURCES test_loads_validation.cpp TIMEOUT 1200)
 add_dependencies(loads_validation rotorsim_cli)
 target_compile_definitions(loads_validation PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
+# Issue 18 items 1-2: every case row of docs/errors.md (command line, exit code, message) run as written; the doc's
+# table is the test's table, so the two cannot drift.
+rotorsim_gtest(errors_doc_tests LABEL unit SOURCES test_errors_doc.cpp TIMEOUT 300)
+add_dependencies(errors_doc_tests rotorsim_cli rotorsim_inject)
