@@ -23,6 +23,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -36,7 +37,16 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-Vector3d parse_triplet(const std::string& text, const std::string& option) {
+// Bounds of what the command takes (refused outside, exit 2). The source-panel flow is linear in the onset, but
+// its squares (Cp) and the 1/r^2 field of each panel overflow long before the double range ends: 1e300 m/s gave
+// Cp = -nan. The bounds are far beyond any use (1000 m/s is about Mach 3 for an incompressible model; 100 rad/s is
+// 16 rev/s of the body; 1e6 m is 1000 km from a fuselage) and far inside the range where r^2 and |V|^2 are exact.
+constexpr double kMaxOnsetSpeed_m_s = 1000.0;
+constexpr double kMaxBodyRate_rad_s = 100.0;
+constexpr double kMaxPointDistance_m = 1e6;
+
+// `limit` bounds each component's magnitude (a refusal names the option, the value and the range).
+Vector3d parse_triplet(const std::string& text, const std::string& option, double limit, const char* unit) {
   std::stringstream ss(text);
   std::string cell;
   std::vector<double> v;
@@ -45,6 +55,8 @@ Vector3d parse_triplet(const std::string& text, const std::string& option) {
     const double d = std::strtod(cell.c_str(), &end);
     if (cell.empty() || *end != '\0' || !std::isfinite(d))
       throw InputError(fmt::format("{}: expected three numbers U,V,W, got '{}'", option, text));
+    if (std::abs(d) > limit)
+      throw InputError(fmt::format("{}: expected each component in [-{:g}, {:g}] {}, got {}", option, limit, limit, unit, cell));
     v.push_back(d);
   }
   if (v.size() != 3) throw InputError(fmt::format("{}: expected three numbers U,V,W, got '{}'", option, text));
@@ -61,12 +73,24 @@ std::vector<Vector3d> read_points(const std::string& path) {
   for (int ln = 2; std::getline(in, line); ++ln) {
     if (line.empty()) continue;
     try {
-      pts.push_back(parse_triplet(line, ""));
+      pts.push_back(parse_triplet(line, "", std::numeric_limits<double>::max(), "m"));
     } catch (const InputError&) {
       throw InputError(fmt::format("{}:{}: expected x,y,z in metres, got '{}'", path, ln, line));
     }
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(pts.back()(k)) > kMaxPointDistance_m)
+        throw InputError(fmt::format("{}:{}: {}: expected a coordinate in [-{:g}, {:g}] m, got {:g}", path, ln, "xyz"[k],
+                                     kMaxPointDistance_m, kMaxPointDistance_m, pts.back()(k)));
   }
   return pts;
+}
+
+// The last guard before a file is written: a non-finite result (which the bounds above should make impossible)
+// fails the command with exit 3 naming what and where, and the file is not written.
+void require_finite(const double* v, int n, const std::string& file, const std::string& what) {
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(v[i]))
+      throw DivergenceError(fmt::format("{}: not written: {} is {} (not finite)", file, what, v[i]));
 }
 
 std::FILE* open_out(const std::string& path) {
@@ -99,7 +123,10 @@ void run_mesh(const MeshOptions& o) {
   if (!o.points.empty() && o.out.empty()) throw InputError("--out: required with --points");
   if (o.points.empty() && !o.out.empty()) throw InputError("--points: required with --out");
   const panel::SourceMethod method = o.method == "neumann" ? panel::SourceMethod::Neumann : panel::SourceMethod::Direct;
-  const Vector3d V = parse_triplet(o.vinf, "--vinf"), W = parse_triplet(o.omega, "--omega");
+  const Vector3d V = parse_triplet(o.vinf, "--vinf", kMaxOnsetSpeed_m_s, "m/s"),
+                 W = parse_triplet(o.omega, "--omega", kMaxBodyRate_rad_s, "rad/s");
+  if (!o.surface.empty() && V.norm() == 0.0 && W.norm() == 0.0)
+    throw InputError("--vinf, --omega: expected a nonzero onset with --surface (Cp is relative to it), got 0,0,0 and 0,0,0");
   const std::vector<Vector3d> pts = o.points.empty() ? std::vector<Vector3d>{} : read_points(o.points);
   panel::MeshTransform T;
   T.scale = o.scale;
@@ -110,10 +137,17 @@ void run_mesh(const MeshOptions& o) {
   fmt::print("panels: {}, method {}, precompute {:.3f} s, memory {:.2f} MB\n", body.size(), panel::to_string(method),
              seconds_since(t0), body.memory_bytes() / 1e6);
   if (!o.points.empty()) {
+    std::vector<Vector3d> vel(pts.size());
+    for (std::size_t n = 0; n < pts.size(); ++n) {
+      vel[n] = body.induced_velocity(pts[n], sigma);
+      require_finite(vel[n].data(), 3, o.out, fmt::format("the induced velocity at point {} ({:g}, {:g}, {:g}) m", n + 1,
+                                                         pts[n].x(), pts[n].y(), pts[n].z()));
+    }
     std::FILE* f = open_out(o.out);
     std::fprintf(f, "x,y,z,u,v,w\n");
-    for (const auto& P : pts) {
-      const Vector3d v = body.induced_velocity(P, sigma);
+    for (std::size_t n = 0; n < pts.size(); ++n) {
+      const Vector3d& P = pts[n];
+      const Vector3d& v = vel[n];
       std::fprintf(f, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", P.x(), P.y(), P.z(), v.x(), v.y(), v.z());
     }
     std::fclose(f);
@@ -121,17 +155,27 @@ void run_mesh(const MeshOptions& o) {
   }
   if (!o.surface.empty()) {
     const auto vs = body.surface_induced_velocity(sigma);
-    std::FILE* f = open_out(o.surface);
-    std::fprintf(f, "cx,cy,cz,nx,ny,nz,area,sigma,u,v,w,cp\n");
-    double cp_min = 1e9;
+    std::vector<Vector3d> vt(body.size());
+    std::vector<double> cp(body.size());
+    double cp_min = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < body.size(); ++i) {
       const auto& p = body.panels()[i];
-      const Vector3d onset = V - W.cross(p.centroid), vt = onset + vs[i];
-      const double cp = 1.0 - vt.squaredNorm() / onset.squaredNorm();
-      cp_min = std::min(cp_min, cp);
+      const Vector3d onset = V - W.cross(p.centroid);
+      vt[i] = onset + vs[i];
+      cp[i] = 1.0 - vt[i].squaredNorm() / onset.squaredNorm();
+      const double row[5] = {sigma(static_cast<Eigen::Index>(i)), vt[i].x(), vt[i].y(), vt[i].z(), cp[i]};
+      require_finite(row, 5, o.surface, fmt::format("the source strength, surface velocity or Cp of panel {} (centroid {:g}, {:g}, {:g} m; "
+                                                   "local onset {:g} m/s)", i + 1, p.centroid.x(), p.centroid.y(),
+                                                   p.centroid.z(), onset.norm()));
+      cp_min = std::min(cp_min, cp[i]);
+    }
+    std::FILE* f = open_out(o.surface);
+    std::fprintf(f, "cx,cy,cz,nx,ny,nz,area,sigma,u,v,w,cp\n");
+    for (std::size_t i = 0; i < body.size(); ++i) {
+      const auto& p = body.panels()[i];
       std::fprintf(f, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", p.centroid.x(), p.centroid.y(),
                    p.centroid.z(), p.normal.x(), p.normal.y(), p.normal.z(), p.area, sigma(static_cast<Eigen::Index>(i)),
-                   vt.x(), vt.y(), vt.z(), cp);
+                   vt[i].x(), vt[i].y(), vt[i].z(), cp[i]);
     }
     std::fclose(f);
     fmt::print("{}: {} panels, Cp_min {:.4f}\n", o.surface, body.size(), cp_min);
@@ -253,7 +297,7 @@ void run_robin_mesh(int n_panels, double scale, const std::string& hub_at, const
   if (hub_at.empty()) {
     comments.push_back(fmt::format("ROBIN axes: x aft from the nose, y starboard, z up; {} m per unit R (length 2R)", scale));
   } else {
-    const Vector3d hub = parse_triplet(hub_at, "--hub-at");
+    const Vector3d hub = parse_triplet(hub_at, "--hub-at", kMaxPointDistance_m, "m");
     m = panel::robin_mesh_in_body_axes(m, scale, hub);
     comments.push_back(fmt::format("body axes: x forward, y starboard, z down (m); the ROBIN hub estimate "
                                    "(0.696, 0, 0.322) R placed at ({}, {}, {}) m", hub.x(), hub.y(), hub.z()));
@@ -271,11 +315,11 @@ const CommandRegistration kPanel{"panel", 40, [](CLI::App& app) {
   auto plot = std::make_shared<bool>(false);
   cmd->add_option("--mesh", mo->mesh, "Fuselage mesh file (any format assimp reads: OBJ, STL, PLY, ...)");
   cmd->add_option("--scale", mo->scale, "Metres per mesh unit (default 1)");
-  cmd->add_option("--vinf", mo->vinf, "Free stream U,V,W relative to the body (m/s, mesh axes)");
-  cmd->add_option("--omega", mo->omega, "Body angular velocity P,Q,R (rad/s, mesh axes; default 0,0,0)");
+  cmd->add_option("--vinf", mo->vinf, "Free stream U,V,W relative to the body (m/s, mesh axes; each component within +-1000)");
+  cmd->add_option("--omega", mo->omega, "Body angular velocity P,Q,R (rad/s, mesh axes, each within +-100; default 0,0,0)");
   cmd->add_option("--method", mo->method, "Source strengths: direct (paper eq. 8) | neumann (full solve)")
       ->check(CLI::IsMember({"direct", "neumann"}));
-  cmd->add_option("--points", mo->points, "CSV of field points, header x,y,z (metres, mesh axes after scale)");
+  cmd->add_option("--points", mo->points, "CSV of field points, header x,y,z (metres, mesh axes after scale; each within +-1e6)");
   cmd->add_option("--out", mo->out, "CSV written with x,y,z,u,v,w: induced perturbation velocity (m/s)");
   cmd->add_option("--surface", mo->surface,
                   "CSV written per panel: centroid (m), normal, area (m^2), sigma (m/s), surface velocity (m/s), Cp");

@@ -201,4 +201,11 @@ void check_log_matches(const InputLog& log, const std::string& path, std::uint64
     throw InputError(fmt::format("{}: expected frame_period_ns {}, got {}", path, period_ns, log.header.frame_period_ns));
 }
 
+void check_log_model(const InputLog& log, const std::string& path, const std::string& model,
+                     const std::string& config_path) {
+  if (log.header.model.empty() || log.header.model == model) return;
+  throw InputError(fmt::format("{}: expected a log recorded with model '{}' (what {} flies), got one recorded with "
+                               "model '{}'", path, model, config_path, log.header.model));
+}
+
 }  // namespace rotorsim::exec

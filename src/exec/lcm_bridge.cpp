@@ -11,6 +11,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -24,25 +26,17 @@ struct LcmBridge::Handler {
   }
 };
 
+namespace {
+std::int64_t steady_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
 LcmBridge::LcmBridge(const LcmBridgeSettings& s, Executive& exec, InputLatch& latch)
     : s_(s), exec_(exec), latch_(latch) {
   if (const std::string p = config::lcm_url_problem(s.url); !p.empty())
     throw InputError(fmt::format("LCM URL '{}': expected {}", s.url, p));
-  lcm_ = std::make_unique<lcm::LCM>(s.url);
-  if (!lcm_->good()) {
-    lcm_.reset();
-    const bool udpm = s.url.rfind("udpm", 0) == 0;
-    throw LcmUnavailable(fmt::format(
-        "LCM URL '{}': expected LCM to start, got a failure{}", s.url,
-        udpm ? fmt::format(" (most often no multicast route; enable loopback multicast with: {})", kMulticastRouteFix)
-             : ""));
-  }
   handler_ = std::make_unique<Handler>(Handler{this});
-  if (s.subscribe_controls) {
-    lcm::Subscription* sub = lcm_->subscribe(s.channels.controls, &Handler::handle, handler_.get());
-    // LCM 1.3 keeps 30 undelivered messages per subscription by default and drops the rest silently.
-    sub->setQueueCapacity(s.queue_capacity);
-  }
   rotorsim_lcm::rotorsim_state_t st;
   rotorsim_lcm::rotorsim_exec_stats_t ss;
   rotorsim_lcm::rotorsim_blade_loads_t bl;
@@ -50,6 +44,69 @@ LcmBridge::LcmBridge(const LcmBridgeSettings& s, Executive& exec, InputLatch& la
   buffer_size_ = static_cast<std::size_t>(
       std::max({st.getEncodedSize(), ss.getEncodedSize(), bl.getEncodedSize(), ct.getEncodedSize()}));
   buffer_ = std::make_unique<unsigned char[]>(buffer_size_);
+  if (open()) return;
+  const bool udpm = s.url.rfind("udpm", 0) == 0;
+  const std::string why = fmt::format(
+      "LCM URL '{}': expected LCM to start, got a failure{}", s.url,
+      udpm ? fmt::format(" (most often no multicast route; enable loopback multicast with: {})", kMulticastRouteFix) : "");
+  if (!s.retry_unavailable) throw LcmUnavailable(why);
+  fmt::print(s.messages, "rotorsim: warning: {}; flying on without LCM, retrying every {:g} s (or pass --lcm none)\n",
+             why, s.retry_interval_s);
+  std::fflush(s.messages);
+  lost_ = true;
+  lost_events_.fetch_add(1, std::memory_order_relaxed);
+  lost_since_ns_ = steady_ns();
+  next_retry_ns_ = lost_since_ns_ + static_cast<std::int64_t>(s.retry_interval_s * 1e9);
+}
+
+bool LcmBridge::open() {
+  if (s_.faults && s_.faults->down.load(std::memory_order_relaxed)) return false;
+  auto l = std::make_unique<lcm::LCM>(s_.url);
+  if (!l->good()) return false;
+  if (s_.subscribe_controls) {
+    lcm::Subscription* sub = l->subscribe(s_.channels.controls, &Handler::handle, handler_.get());
+    // LCM 1.3 keeps 30 undelivered messages per subscription by default and drops the rest silently.
+    sub->setQueueCapacity(s_.queue_capacity);
+  }
+  lcm_ = std::move(l);
+  open_.store(true, std::memory_order_release);
+  return true;
+}
+
+void LcmBridge::note_publish(bool ok, const std::string& channel) {
+  if (ok) {
+    published_.fetch_add(1, std::memory_order_relaxed);
+    if (lost_) {
+      lost_ = false;
+      recoveries_.fetch_add(1, std::memory_order_relaxed);
+      fmt::print(s_.messages, "rotorsim: LCM is back after {:.1f} s: publishing again ({} publications lost so far)\n",
+                 static_cast<double>(steady_ns() - lost_since_ns_) * 1e-9, publish_failures_.load());
+      std::fflush(s_.messages);
+    }
+    return;
+  }
+  publish_failures_.fetch_add(1, std::memory_order_relaxed);
+  if (!lost_) {
+    lost_ = true;
+    lost_since_ns_ = steady_ns();
+    lost_events_.fetch_add(1, std::memory_order_relaxed);
+    fmt::print(s_.messages, "rotorsim: warning: LCM lost (publishing on {} failed); flying on, publications are "
+               "dropped and counted until it returns\n", channel);
+    std::fflush(s_.messages);
+  }
+}
+
+void LcmBridge::discard() {
+  // LCM is down: empty the queues so they hold fresh data when it returns; each record is a lost publication.
+  std::int64_t n = 0;
+  AppliedInput a;
+  while (exec_.applied_out().try_pop(a)) ++n;
+  StateRecord r;
+  while (exec_.state_out().try_pop(r)) ++n;
+  while (exec_.blade_loads_out().try_pop(r)) ++n;
+  StatsSnapshot st;
+  while (exec_.stats_out().try_pop(st)) ++n;
+  publish_failures_.fetch_add(n, std::memory_order_relaxed);
 }
 
 LcmBridge::~LcmBridge() { stop(); }
@@ -83,6 +140,15 @@ void LcmBridge::on_controls(const void* data, std::uint32_t size) {
       return;
     }
   if (clamp_controls(c.values) > 0) clamped_.fetch_add(1, std::memory_order_relaxed);
+  // A source numbers its messages: a jump means messages lost before they reached us (an LCM queue overflow).
+  int i = 0;
+  while (i < n_sources_ && sources_[i].source != c.source_id) ++i;
+  if (i < n_sources_) {
+    if (c.sequence > sources_[i].last + 1) sequence_gaps_.fetch_add(c.sequence - sources_[i].last - 1, std::memory_order_relaxed);
+    sources_[i].last = c.sequence;
+  } else if (n_sources_ < static_cast<int>(sources_.size())) {
+    sources_[n_sources_++] = {c.source_id, c.sequence};
+  }
   latch_.offer(c);
 }
 
@@ -100,8 +166,9 @@ void LcmBridge::drain() {
   auto utime_of = [&](auto frame) { return frame * exec_.settings().pacing.frame_period_ns / 1000; };
   auto publish = [&](const std::string& channel, const auto& msg) {
     const int n = msg.encode(buffer_.get(), 0, static_cast<int>(buffer_size_));
-    if (n > 0 && lcm_->publish(channel, buffer_.get(), static_cast<unsigned>(n)) == 0)
-      published_.fetch_add(1, std::memory_order_relaxed);
+    if (n <= 0) return;
+    const bool down = s_.faults && s_.faults->down.load(std::memory_order_relaxed);
+    note_publish(!down && lcm_->publish(channel, buffer_.get(), static_cast<unsigned>(n)) == 0, channel);
   };
   AppliedInput a;
   while (exec_.applied_out().try_pop(a)) {
@@ -147,9 +214,9 @@ void LcmBridge::drain() {
     m.held = r.held ? 1 : 0;
     publish(s_.channels.state, m);
     if (s_.warn_on_stale && r.input_stale && !stale_warned_)
-      std::fprintf(stderr, "rotorsim: warning: no control input for more than %g s: holding the last input\n",
+      std::fprintf(s_.messages, "rotorsim: warning: no control input for more than %g s: holding the last input\n",
                    s_.input_timeout_s);
-    if (!r.input_stale && stale_warned_) std::fprintf(stderr, "rotorsim: control input resumed\n");
+    if (!r.input_stale && stale_warned_) std::fprintf(s_.messages, "rotorsim: control input resumed\n");
     stale_warned_ = r.input_stale;
   }
   while (exec_.blade_loads_out().try_pop(r)) {
@@ -194,8 +261,30 @@ void LcmBridge::drain() {
 
 void LcmBridge::loop() {
   while (!stop_.load(std::memory_order_relaxed)) {
+    if (!lcm_) {
+      // Unavailable since start: retry now and then; meanwhile the frame keeps flying and nothing piles up.
+      if (steady_ns() >= next_retry_ns_) {
+        if (open()) {
+          fmt::print(s_.messages, "rotorsim: LCM started on '{}' after {:.1f} s: publishing ({} publications lost "
+                     "before)\n", s_.url, static_cast<double>(steady_ns() - lost_since_ns_) * 1e-9,
+                     publish_failures_.load());
+          std::fflush(s_.messages);
+          lost_ = false;
+          recoveries_.fetch_add(1, std::memory_order_relaxed);
+          continue;
+        }
+        next_retry_ns_ = steady_ns() + static_cast<std::int64_t>(s_.retry_interval_s * 1e9);
+      }
+      discard();
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      continue;
+    }
     lcm_->handleTimeout(1);  // ms; returns at once when a message was handled
     drain();
+  }
+  if (!lcm_) {
+    discard();
+    return;
   }
   // Deliver what is still pending on the subscription, then publish the rest of the queues, then
   // deliver those last messages to in-process subscribers (memq://, loggers in the same process).

@@ -53,6 +53,21 @@ RunSession::RunSession(const RunOptions& o)
   if (!o.scenario_path.empty() && !o.replay_path.empty())
     throw InputError("--scenario and --replay: expected one source of scripted inputs, got both");
 
+  // A replay is read and checked against the model the configuration names before the model is built (the
+  // aircraft's trim takes seconds): a log of another model is refused naming both.
+  std::optional<InputLog> replay;
+  if (!o.replay_path.empty()) {
+    replay = is_lcm_log_file(o.replay_path)
+                 ? read_lcm_input_log(o.replay_path, ec.channels.applied_controls, ec.channels.state, ec.channels.stats)
+                 : read_input_log(o.replay_path);
+    const std::string expected_model =
+        ec.model == config::RunModel::Bo105 ? aircraft_.name : std::string(config::run_model_name(ec.model));
+    check_log_model(*replay, o.replay_path, expected_model, o.config_path);
+    if (replay->end_reason == "incomplete")
+      throw InputError(fmt::format("{}: expected a complete input log, got one that ends 'incomplete' (the recorder "
+                                   "fell behind and dropped inputs: a replay would fly other controls)", o.replay_path));
+  }
+
   if (ec.model == config::RunModel::Bo105) {
     if (!o.aircraft_factory)
       throw InputError(fmt::format("{}: executive.model: bo105 needs the aircraft's model factory (rotorsim run gives "
@@ -79,10 +94,9 @@ RunSession::RunSession(const RunOptions& o)
       throw InputError(fmt::format("--duration: expected a positive number of seconds, got {:g}", *o.duration_s));
     frames = frames_of(*o.duration_s);
   }
-  if (!o.replay_path.empty()) {
-    InputLog log = is_lcm_log_file(o.replay_path)
-                       ? read_lcm_input_log(o.replay_path, ec.channels.applied_controls, ec.channels.state, ec.channels.stats)
-                       : read_input_log(o.replay_path);
+  if (replay) {
+    const InputLog& log = *replay;
+    check_log_model(log, o.replay_path, std::string(model_->name()), o.config_path);
     check_log_matches(log, o.replay_path, fingerprint_, ec.frame_period_ns);
     std::vector<ControlCommand> cmds;
     for (const AppliedInput& a : log.inputs) {
@@ -116,6 +130,7 @@ RunSession::RunSession(const RunOptions& o)
   s.input_timeout_s = ec.input_timeout_s;
   s.record_inputs = !o.record_path.empty();
   s.record_trajectory = !o.out_path.empty();
+  s.record_wait_ns = -1;  // automatic: paced frames never wait for the recorder, fast ones up to 5 s
   s.publish = false;
   clock_ = std::make_unique<MonotonicClock>();
 
@@ -132,15 +147,12 @@ RunSession::RunSession(const RunOptions& o)
     b.subscribe_controls = o.replay_path.empty();
     b.config_fingerprint = fingerprint_;
     b.input_timeout_s = ec.input_timeout_s;
-    try {
-      impl_->bridge = std::make_unique<LcmBridge>(b, *executive_, *latch_);
-    } catch (const LcmUnavailable& e) {
-      if (o.lcm_url) throw;
-      fmt::print(o.messages, "rotorsim: warning: {}; continuing without LCM (or pass --lcm none)\n", e.what());
-      // Rebuild the executive without publication so its queues do not fill for nobody.
-      s.publish = false;
-      executive_ = std::make_unique<Executive>(*model_, *clock_, *latch_, s);
-    }
+    // An explicit --lcm URL must work (LcmUnavailable, exit 2); the configured default flies on without it,
+    // warns, and retries: the simulation never waits for the network.
+    b.retry_unavailable = !o.lcm_url;
+    b.faults = o.lcm_faults;
+    b.messages = o.messages;
+    impl_->bridge = std::make_unique<LcmBridge>(b, *executive_, *latch_);
   }
   if (impl_->bridge) executive_->set_input_counters(&impl_->bridge->malformed(), &impl_->bridge->clamped());
   if (!o.record_path.empty() || !o.out_path.empty())
@@ -187,6 +199,8 @@ RunReport RunSession::run() {
       rep.divergence_dump_path.clear();
     }
   }
+  // A recording that lost entries (a stalled consumer) says so in its end line: it cannot be replayed.
+  if (rep.result.stats.record_drops > 0) reason = "incomplete";
   if (impl_->recorder) {
     impl_->recorder->finish(rep.result.frames, reason);
     rep.trajectory_hash = impl_->recorder->trajectory_hash();
@@ -198,6 +212,12 @@ RunReport RunSession::run() {
     rep.lcm_active = true;
     rep.lcm_malformed = impl_->bridge->malformed().load();
     rep.lcm_clamped = impl_->bridge->clamped().load();
+    rep.lcm_lost_events = impl_->bridge->lost_events();
+    rep.lcm_recoveries = impl_->bridge->recoveries();
+    rep.lcm_publish_failures = impl_->bridge->publish_failures();
+    rep.lcm_sequence_gaps = impl_->bridge->sequence_gaps();
+    rep.lcm_published = impl_->bridge->published();
+    rep.lcm_available_at_end = impl_->bridge->available() && rep.lcm_lost_events == rep.lcm_recoveries;
     rep.result.stats.inputs_malformed = rep.lcm_malformed;
     rep.result.stats.inputs_clamped = rep.lcm_clamped;
   }
@@ -255,9 +275,18 @@ std::string format_summary(const RunReport& r, PacingMode mode) {
                      s.longest_overrun_streak, s.skipped_slots, s.debt_clamps);
   out += fmt::format("  time ratio (compute / simulated) {:.4f}   pacing ratio (wall / simulated) {:.4f}\n",
                      s.time_ratio, s.pacing_ratio);
-  out += fmt::format("  inputs: received {}, applied-late {}, coalesced {}, malformed {}, clamped {}{}\n",
+  out += fmt::format("  inputs: received {}, applied-late {}, coalesced {}, malformed {}, clamped {}, dropped {}{}\n",
                      s.inputs_received, s.inputs_late, s.inputs_coalesced, s.inputs_malformed, s.inputs_clamped,
+                     s.inputs_dropped,
                      s.publish_drops ? fmt::format(", LCM publications dropped {}", s.publish_drops) : "");
+  if (s.record_drops > 0)
+    out += fmt::format("  RECORDING INCOMPLETE: {} records dropped (the recorder fell behind; the frame did not wait)\n",
+                       s.record_drops);
+  if (r.lcm_active)
+    out += fmt::format("  LCM: {} publications, lost {} times, recovered {} times, {} publications failed or dropped "
+                       "while down, {} control messages missing from their sequence{}\n",
+                       r.lcm_published, r.lcm_lost_events, r.lcm_recoveries, r.lcm_publish_failures, r.lcm_sequence_gaps,
+                       r.lcm_available_at_end ? "" : " (DOWN at the end)");
   if (r.trajectory_rows > 0)
     out += fmt::format("  trajectory: {} rows, FNV-1a {:016x}\n", r.trajectory_rows, r.trajectory_hash);
   out += fmt::format("  config fingerprint {:016x}\n", r.config_fingerprint);

@@ -22,3 +22,13 @@ rotorsim_gtest(exec_timing LABEL timing TIMEOUT 120 SERIAL
 rotorsim_gtest(exec_soak LABEL soak TIMEOUT 120 SERIAL
   SOURCES test_soak.cpp exec_test_support.cpp
   LIBS lcmtypes)
+# Fault injection (issue 18 item 5): divergence guard, dead injector, LCM unavailable / lost, flood, stalled
+# recorder, replay of another model; in process (memq://, seams), a few seconds of realtime runs, serial.
+rotorsim_gtest(exec_faults LABEL unit TIMEOUT 120 SERIAL
+  SOURCES test_faults.cpp test_faults_cli.cpp exec_test_support.cpp
+  LIBS lcmtypes)
+add_dependencies(exec_faults rotorsim_cli)
+# Soak of the aircraft (issue 18 item 6): ROTORSIM_SOAK_SECONDS (default 120 s simulated; 3600 the long form).
+rotorsim_gtest(exec_soak_aircraft LABEL soak TIMEOUT 900 SERIAL
+  SOURCES test_soak_aircraft.cpp exec_test_support.cpp
+  LIBS lcmtypes)

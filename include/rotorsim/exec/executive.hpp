@@ -38,10 +38,22 @@ struct ExecutiveSettings {
   bool record_inputs = false;       // fill the input-record queue (every applied input, lossless)
   bool record_trajectory = false;   // fill the trajectory queue (lossless)
   std::size_t queue_capacity = 4096;
+  // Divergence guard, at the stage boundary after every step (and on the initial state): every published
+  // output (VehicleOutputs) and the controls must be finite, |body velocity| <= max_speed_m_s and each body
+  // rate <= max_rate_rad_s. Past these no model of a helicopter (nor the demonstration body) means anything:
+  // 1000 m/s is about Mach 3; 100 rad/s is 16 rev/s of the airframe, twice the Bo105 rotor's speed.
+  bool divergence_guard = true;
+  double max_speed_m_s = 1000.0;
+  double max_rate_rad_s = 100.0;
+  // How long (wall ns) a frame may wait for the recorder when its lossless queue is full before the record
+  // is dropped (counted in record_drops, the log then ends "incomplete"). -1: automatic, 0 in realtime and
+  // scaled mode (the frame never blocks) and 5 s in fast mode (no deadline: a full recording matters more).
+  std::int64_t record_wait_ns = -1;
 };
 
-// Diverged: the model's step threw DivergenceError (a non-finite state); the frame it was stepping is
-// `frames` (the last completed frame is frames - 1), nothing of it was published.
+// Diverged: the model's step threw DivergenceError (a non-finite state) or the executive's divergence guard
+// found a non-finite or unphysical output after it; the frame it was stepping is `frames` (the last completed
+// frame is frames - 1), nothing of it was published or recorded.
 enum class RunEnd { Completed, Stopped, Aborted, Diverged };
 
 struct RunResult {
@@ -49,6 +61,7 @@ struct RunResult {
   RunEnd end = RunEnd::Completed;
   std::string abort_reason;  // Aborted: the overrun limit; Diverged: the model's message
   AppliedInput diverged_input;  // Diverged: the controls the failed step was given
+  bool diverged_by_guard = false;  // Diverged: found by the executive's guard (else thrown by the model)
   StatsSnapshot stats;
 };
 
@@ -88,11 +101,13 @@ class Executive {
 
  private:
   void make_record(std::int64_t frame, StateRecord& r) const;
+  // The divergence guard on outputs_ (frame `frame`); false and result filled when it trips.
+  bool guard_ok(std::int64_t frame, RunResult& result);
   void snapshot(StatsSnapshot& s, bool running) const;
   void hold_loop();
   void note_applied(const AppliedInput& a);
   template <class T>
-  void push_lossless(SpscQueue<T>& q, const T& v);
+  void push_record(SpscQueue<T>& q, const T& v, bool& stalled);
   static void task_state(void* self, std::int64_t frame);
   static void task_blade_loads(void* self, std::int64_t frame);
   static void task_stats(void* self, std::int64_t frame);
@@ -110,6 +125,12 @@ class Executive {
   bool held_ = false;
   std::int64_t wall_start_ns_ = 0;  // start of the current stretch of wall time (after start-up or a hold)
   std::int64_t publish_drops_ = 0;
+  std::int64_t record_drops_ = 0;
+  std::int64_t record_wait_ns_ = 0;
+  // Per record queue: a wait for the recorder timed out; drop without waiting until a push succeeds again.
+  bool trajectory_stalled_ = false, inputs_stalled_ = false;
+  VehicleOutputs outputs_;           // the model's outputs at frame outputs_frame_ (guard and records)
+  std::int64_t outputs_frame_ = -1;
   const std::atomic<std::int64_t>* malformed_ = nullptr;
   const std::atomic<std::int64_t>* clamped_ = nullptr;
   SpscQueue<StateRecord> state_out_, blade_loads_out_, trajectory_record_;

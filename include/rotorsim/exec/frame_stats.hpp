@@ -36,6 +36,8 @@ struct StatsSnapshot {
   double pacing_ratio = 0.0;  // wall time (holds excluded) / simulated time
   std::int64_t inputs_received = 0, inputs_malformed = 0, inputs_clamped = 0, inputs_coalesced = 0;
   std::int64_t inputs_late = 0, publish_drops = 0;
+  std::int64_t inputs_dropped = 0;  // stamped commands the latch had no room for (a flood)
+  std::int64_t record_drops = 0;    // records the recorder had no room for (a stalled consumer)
   bool input_stale = false;
   bool held = false;
 };

@@ -59,6 +59,11 @@ bool is_lcm_log_file(const std::string& path);
 void check_log_matches(const InputLog& log, const std::string& path, std::uint64_t config_fingerprint,
                        std::int64_t frame_period_ns);
 
+// Throws InputError unless the log names `model` (the model `config_path` flies), naming both. Logs without
+// a model name (lcm-logger files) pass: their fingerprint still has to match.
+void check_log_model(const InputLog& log, const std::string& path, const std::string& model,
+                     const std::string& config_path);
+
 // 64-bit FNV-1a, for config fingerprints and state-log hashes.
 struct Fnv1a {
   std::uint64_t h = 0xcbf29ce484222325ull;

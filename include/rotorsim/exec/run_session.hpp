@@ -19,6 +19,8 @@
 
 namespace rotorsim::exec {
 
+struct LcmFaults;  // lcm_bridge.hpp
+
 // What a model factory returns: the model, and what besides the configuration file changes its trajectory
 // (command-line model switches, the trim speed), folded into the config fingerprint so that a replay with
 // other switches is refused instead of silently flying another aircraft.
@@ -44,6 +46,7 @@ struct RunOptions {
   // Where a divergence writes its dump (state and the last inputs); empty: <out_path>.divergence.txt with
   // --out, else rotorsim-divergence.txt in the working directory.
   std::string divergence_dump_path;
+  LcmFaults* lcm_faults = nullptr;  // test seam of the LCM bridge (lcm_bridge.hpp); production: none
 };
 
 struct RunReport {
@@ -54,6 +57,9 @@ struct RunReport {
   std::int64_t inputs_recorded = 0;
   bool lcm_active = false;
   std::int64_t lcm_malformed = 0, lcm_clamped = 0;
+  std::int64_t lcm_lost_events = 0, lcm_recoveries = 0, lcm_publish_failures = 0, lcm_sequence_gaps = 0;
+  std::int64_t lcm_published = 0;
+  bool lcm_available_at_end = false;
   std::string divergence_dump_path;  // written when result.end == RunEnd::Diverged
 };
 
