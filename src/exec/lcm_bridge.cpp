@@ -62,7 +62,8 @@ LcmBridge::LcmBridge(const LcmBridgeSettings& s, Executive& exec, InputLatch& la
 bool LcmBridge::open() {
   if (s_.faults && s_.faults->down.load(std::memory_order_relaxed)) return false;
   auto l = std::make_unique<lcm::LCM>(s_.url);
-  if (!l->good()) return false;
+  // good() can be true without a usable descriptor (tcpq:// to a closed port): LCM's select() on -1 would abort.
+  if (!l->good() || l->getFileno() < 0) return false;
   if (s_.subscribe_controls) {
     lcm::Subscription* sub = l->subscribe(s_.channels.controls, &Handler::handle, handler_.get());
     // LCM 1.3 keeps 30 undelivered messages per subscription by default and drops the rest silently.

@@ -194,8 +194,9 @@ TEST(Faults, SessionWithTheDivergentDemoDumpsAndFlushes) {
   const std::string log = test::read_file(o.record_path);
   EXPECT_NE(log.find(" diverged\n"), std::string::npos);
   const std::string csv = test::read_file(o.out_path);
-  EXPECT_EQ(csv.find("nan"), std::string::npos);
-  EXPECT_EQ(csv.find("inf"), std::string::npos);
+  // Data rows only (the header has ",inflow_mean").
+  const std::string rows = csv.substr(csv.find('\n'));
+  for (const char* bad : {",nan", ",-nan", ",inf", ",-inf"}) EXPECT_EQ(rows.find(bad), std::string::npos) << bad;
   EXPECT_EQ(rep.trajectory_rows, rep.result.frames / 5 + 1);
 }
 
@@ -295,10 +296,10 @@ TEST(Faults, LcmUnavailableAtStartAndLostDuringARunTheSimFliesOnAndRecovers) {
   EXPECT_NE(text.find("LCM is back"), std::string::npos);
 }
 
-// An LCM URL that cannot be opened (tcpq to a closed port): given explicitly it is refused (exit 2); as the
-// configured default the run flies on without it and says so.
+// An LCM URL that cannot be opened (a log file in a directory that does not exist): given explicitly it is
+// refused (exit 2); as the configured default the run flies on without it and says so.
 TEST(Faults, AnLcmUrlThatCannotBeOpened) {
-  const std::string url = "tcpq://127.0.0.1:1";
+  const std::string url = "file:///nonexistent-rotorsim-dir/x.lcm?mode=w";
   RunOptions o;
   o.config_path = test::source_config();
   o.mode = PacingMode::Fast;
@@ -306,9 +307,9 @@ TEST(Faults, AnLcmUrlThatCannotBeOpened) {
   o.lcm_url = url;
   const std::string m = test::input_error_of([&] { RunSession s(o); });
   EXPECT_NE(m.find("expected LCM to start"), std::string::npos) << m;
-  std::FILE* msgs = message_file("faults_tcpq_msgs.txt");
+  std::FILE* msgs = message_file("faults_badurl_msgs.txt");
   RunOptions d;
-  d.config_path = test::config_variant("faults_tcpq.yaml", "  lcm_url: \"udpm://239.255.76.67:7667?ttl=0\"",
+  d.config_path = test::config_variant("faults_badurl.yaml", "  lcm_url: \"udpm://239.255.76.67:7667?ttl=0\"",
                                        "  lcm_url: \"" + url + "\"");
   d.mode = PacingMode::Fast;
   d.duration_s = 0.5;
@@ -316,7 +317,7 @@ TEST(Faults, AnLcmUrlThatCannotBeOpened) {
   RunSession s(d);
   const RunReport rep = s.run();
   std::fflush(msgs);
-  const std::string text = test::read_file(test::temp_path("faults_tcpq_msgs.txt"));
+  const std::string text = test::read_file(test::temp_path("faults_badurl_msgs.txt"));
   std::fclose(msgs);
   std::printf("configured %s: %s", url.c_str(), text.c_str());
   EXPECT_EQ(rep.result.frames, 250);

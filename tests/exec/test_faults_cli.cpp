@@ -99,15 +99,16 @@ TEST(FaultsCli, DivergentDemoExitsThreeWithDumpAndFiniteRecords) {
   EXPECT_EQ(out.find("completed"), std::string::npos) << out;
   EXPECT_NE(read_file(csv + ".divergence.txt").find("controls_of_the_failed_step_pct"), std::string::npos);
   const std::string c = read_file(csv);
-  EXPECT_EQ(c.find("nan"), std::string::npos);
-  EXPECT_EQ(c.find("inf"), std::string::npos);
+  // Data rows only (the header has ",inflow_mean").
+  const std::string rows = c.substr(c.find('\n'));
+  for (const char* bad : {",nan", ",-nan", ",inf", ",-inf"}) EXPECT_EQ(rows.find(bad), std::string::npos) << bad;
   EXPECT_NE(read_file(rec).find(" diverged\n"), std::string::npos);
 }
 
 TEST(FaultsCli, AnExplicitLcmUrlThatCannotBeOpenedIsRefused) {
-  const std::string log = temp_path("cli_tcpq.txt");
-  EXPECT_EQ(run({"run", "--config", source_config(), "--mode", "fast", "--duration", "0.2", "--lcm", "tcpq://127.0.0.1:1"},
-                log), 2) << read_file(log);
+  const std::string log = temp_path("cli_badurl.txt");
+  EXPECT_EQ(run({"run", "--config", source_config(), "--mode", "fast", "--duration", "0.2", "--lcm",
+                 "file:///nonexistent-rotorsim-dir/x.lcm?mode=w"}, log), 2) << read_file(log);
   EXPECT_NE(read_file(log).find("expected LCM to start"), std::string::npos) << read_file(log);
 }
 

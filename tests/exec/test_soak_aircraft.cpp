@@ -94,9 +94,10 @@ std::string write_schedule(double duration_s, std::uint64_t seed, int* n_events)
 
 // The safety pilot: controls = the schedule's + a linear feedback holding the trim attitude (and, slowly, the trim
 // velocity), clamped to the travel. Gains from the aircraft's measured control power (docs/response_cli.md: 10 % lateral gives a roll rate
-// of about 20 deg/s within 0.3 s, so about 0.4 rad/s^2 per %): 20 %/rad on roll attitude puts the roll mode near
-// 2.8 rad/s, well damped by the rotor's own roll damping. Signs: right stick rolls right, forward stick pitches
-// nose down, right pedal yaws right, collective up climbs (w < 0).
+// of about 20 deg/s within 0.3 s, so about 0.3 rad/s^2 per %): 20 %/rad on roll attitude puts the roll mode near
+// 2.3 rad/s, well damped by the rotor's own roll damping. Signs, measured (+3 % steps from the hover trim, 0.5 s,
+// 15 states): lateral +p (0.080 rad/s), longitudinal -q (0.123 rad/s), collective -w (0.50 m/s, climbing), and
+// pedal -r (nose left: 0.28 rad/s after 1.8 s), so the yaw damper adds pedal with +r.
 class SafetyPilot final : public FrameModel {
  public:
   explicit SafetyPilot(std::unique_ptr<FrameModel> inner) : inner_(std::move(inner)) {
@@ -120,7 +121,7 @@ class SafetyPilot final : public FrameModel {
     ControlInputs c = u;
     c.lateral_pct += -20.0 * phi_err - 2.0 * p;
     c.longitudinal_pct += 40.0 * theta_err + 10.0 * q;
-    c.pedal_pct += -20.0 * r;
+    c.pedal_pct += 20.0 * r;
     c.collective_pct += 2.0 * dw;
     clamp_controls(c);
     inner_->step(c, t, dt);
@@ -167,9 +168,10 @@ struct StateWatch {
   }
 };
 
-std::int64_t count_nonfinite_text(const std::string& s) {
+std::int64_t count_nonfinite_text(const std::string& text) {
+  const std::string s = text.substr(text.find('\n'));  // data rows (the header has ",inflow_mean")
   std::int64_t n = 0;
-  for (const char* w : {"nan", "inf"})
+  for (const char* w : {",nan", ",-nan", ",inf", ",-inf"})
     for (std::size_t p = s.find(w); p != std::string::npos; p = s.find(w, p + 1)) ++n;
   return n;
 }
