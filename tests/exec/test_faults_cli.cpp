@@ -10,7 +10,9 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <thread>
@@ -53,6 +55,29 @@ int run(const std::vector<std::string>& args, const std::string& log, int sig = 
 
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
+// Starts `path args` with stdout and stderr to `log`; returns its pid.
+pid_t spawn(const std::string& path, const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    FILE* f = std::fopen(log.c_str(), "w");
+    dup2(fileno(f), 1);
+    dup2(fileno(f), 2);
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(path.c_str()));
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
 }  // namespace
 
 TEST(FaultsCli, SigintAndSigtermFlushCloseAndSummarise) {
@@ -84,6 +109,45 @@ TEST(FaultsCli, SigintAndSigtermFlushCloseAndSummarise) {
                   log), 0) << read_file(log);
     EXPECT_EQ(read_file(csv2), c);
   }
+}
+
+// The real thing: rotorsim-inject (another process) publishing over UDP multicast is killed with SIGKILL mid-run.
+// The run completes, holds the injector's last value (lateral 60 %) to the end and warns once. Skipped when
+// multicast does not work on this machine (no route: `rotorsim run` then refuses the explicit URL).
+TEST(FaultsCli, InjectorProcessKilledMidRunTheLastInputHolds) {
+  const std::string url = "udpm://239.255.76.67:" + std::to_string(7700 + getpid() % 100) + "?ttl=0";
+  const std::string log = temp_path("kill_run.txt"), ilog = temp_path("kill_inject.txt"), rec = temp_path("kill.log");
+  const pid_t sim = spawn(bin(), {"run", "--config", source_config(), "--mode", "realtime", "--duration", "3", "--lcm",
+                                  url, "--record", rec}, log);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const pid_t inj = spawn(std::string(ROTORSIM_BINARY_DIR) + "/bin/rotorsim-inject",
+                          {"--lcm", url, "--base-pct", "50,50,60,50", "--rate-Hz", "50", "--duration-s", "20", "hold"},
+                          ilog);
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  kill(inj, SIGKILL);
+  const int inj_rc = wait_exit(inj);
+  const int rc = wait_exit(sim);
+  const std::string out = read_file(log);
+  std::printf("rotorsim run -> %d, rotorsim-inject killed -> %d\n%s", rc, inj_rc, out.c_str());
+  if (rc == 2 && out.find("expected LCM to start") != std::string::npos) GTEST_SKIP() << "no multicast here";
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_EQ(inj_rc, 128 + SIGKILL);
+  EXPECT_NE(out.find("completed"), std::string::npos) << out;
+  EXPECT_NE(out.find("no control input for more than 1 s: holding the last input"), std::string::npos) << out;
+  // The last applied input is the injector's (source 100) at 60 % lateral; nothing after it.
+  const std::string r = read_file(rec);
+  const auto last = r.rfind("\ninput ");
+  ASSERT_NE(last, std::string::npos) << r;
+  std::istringstream line(r.substr(last + 7));
+  long long frame = 0, seq = 0;
+  int source = 0;
+  std::string v[4];
+  line >> frame >> seq >> source >> v[0] >> v[1] >> v[2] >> v[3];
+  std::printf("last applied input: frame %lld, sequence %lld, source %d, lateral %s = %g %%\n", frame, seq, source,
+              v[2].c_str(), std::strtod(v[2].c_str(), nullptr));
+  EXPECT_EQ(source, 100);
+  EXPECT_EQ(std::strtod(v[2].c_str(), nullptr), 60.0);
+  EXPECT_LT(frame, 1500);  // before the end of the 3 s run: the injector died around 1.1 s
 }
 
 TEST(FaultsCli, DivergentDemoExitsThreeWithDumpAndFiniteRecords) {
