@@ -14,7 +14,7 @@ Usage (from anywhere; needs numpy and matplotlib, e.g. /usr/bin/python3):
   --reuse          with --work-dir: reuse the outputs of commands already run there with the same arguments
 
 One function per section (section_*): each runs the commands it needs, keeps the raw outputs, returns its markdown.
-A new section (e.g. the blade loads of `rotorsim loads`) is one more function in SECTIONS. Progress goes to stderr.
+A new section is one more function in SECTIONS. Progress goes to stderr.
 """
 import argparse
 import csv
@@ -649,22 +649,64 @@ def hi_mu(ctx):
 
 
 def section_loads(ctx):
-    return """## Figs 10–15: oscillatory blade loads (§3.4)
-
-Produced by `rotorsim loads` (issue 16, item 3; **to be added**): the paper's two conditions, trimmed to thrust and
-hub moments at μ = 0.197, α_s = −4.0° and μ = 0.306, α_s = −7.7°; flap bending at r/R = 0.144 and 0.57, chord bending
-at 0.144 and 0.45, torsion at 0.40 over one revolution, with and without fuselage interaction; harmonics 1P–8P and the
-vibratory root flap moment (k = m N_b, Fig. 15). No numbers are given here until that command exists; its section is
-one more function in `tools/paper_report.py`.
-
-What the paper states, to be set beside them: the 1P flap moment at the root is captured in amplitude and phase (the
-trim to thrust and hub moments); 2P over- and 3P under-predicted; the interaction improves 3P flap at both speeds and
-the chord moment up to 3P at μ = 0.306; the 8P content of the flight test (the 4th flap mode near 8P) is not captured;
-torsion at 0.40 R is mostly 1P with a phase error of ≈ 60°, unchanged by the interaction; Fig. 15 shows the measured
-vibratory flap moment as mostly 3P and 5P (the paper's text; for a 4-bladed rotor k = m N_b keeps 4P, 8P, …). The
-data we lack weigh most here: the blade structure [E] sets every mode and so every harmonic.
-
-"""
+    """Figs 10-15 from `rotorsim loads --json`: both cases, without and with the fuselage (the config's method)."""
+    argv = ["loads", "--config", ctx.config, "--case", "all", *ctx.model_args(), "--json"]
+    if ctx.quick:
+        argv += ["--targets", "weight"]  # the fast unit-test targets (C_T from the weight, zero hub moments) [E]
+    out, err, wall = ctx.run("loads", argv)
+    d = json.loads(out)
+    ctx.perf["loads_wall_s"] = wall
+    ctx.perf["loads_total_s"] = d.get("total_s")
+    names = [("flap_0.144", "flap 0.144 R"), ("flap_0.57", "flap 0.57 R"), ("chord_0.144", "chord 0.144 R"),
+             ("chord_0.45", "chord 0.45 R"), ("torsion_0.40", "torsion 0.40 R")]
+    text = ["## Figs 10–15: oscillatory blade loads (§3.4)\n",
+            "`rotorsim loads` (docs/loads_cli.md): the isolated rotor in the tunnel at the paper's two conditions, trimmed "
+            "to thrust and hub moments (targets: " + ("C_T from the weight and zero hub moments [E], the fast model"
+            if ctx.quick else "our own aircraft's main rotor trimmed at the same speed, since our copy of the paper "
+            "does not give the flight test's") + "), without and with fuselage interaction. Amplitudes in N m over one "
+            "revolution (blade 0), harmonics 1P–4P shown; all 8 are in the command's CSV.\n"]
+    data = {}
+    for c in d["cases"]:
+        runs = {r["fuselage"]: r for r in c["runs"]}
+        off = runs.get("off")
+        wf = next((r for k, r in runs.items() if k != "off"), None)
+        rows = []
+        for key, label in names:
+            for tag, r in (("off", off), (wf["fuselage"] if wf else "-", wf)):
+                if r is None:
+                    continue
+                L = r["loads"][key]
+                rows.append([label, tag, f"{L['mean_N_m']:.1f}"] + [f"{x:.1f}" for x in L["amplitude_N_m"][:4]])
+        text.append(f"### μ = {c['mu']:.3f}, α_s = {c['shaft_alpha_deg']:.1f}°\n")
+        text.append(md_table(["load", "fuselage", "mean", "1P", "2P", "3P", "4P"], rows))
+        if off and wf:
+            ch = {}
+            for key, _ in names:
+                a0 = off["loads"][key]["amplitude_N_m"]
+                a1 = wf["loads"][key]["amplitude_N_m"]
+                ch[key] = [100.0 * (y - x) / x if x else float("nan") for x, y in zip(a0[:3], a1[:3])]
+            data[c["case"]] = {"changes_pct": ch,
+                               "vibratory_pp_N_m": [off["vibratory_root_flap_peak_to_peak_N_m"], wf["vibratory_root_flap_peak_to_peak_N_m"]],
+                               "root_flap_1P": off["loads"]["flap_0.144"]["amplitude_N_m"][0],
+                               "root_flap_next": max(off["loads"]["flap_0.144"]["amplitude_N_m"][1:])}
+            text.append(f"\nThe fuselage's change of the 1P, 2P, 3P amplitudes (with − without, % of without): "
+                        + "; ".join(f"{lab} {ch[k][0]:+.1f}, {ch[k][1]:+.1f}, {ch[k][2]:+.1f}" for k, lab in names)
+                        + f". Vibratory root flap moment (k = m N_b, Fig. 15), peak to peak: {off['vibratory_root_flap_peak_to_peak_N_m']:.1f} N m "
+                          f"without, {wf['vibratory_root_flap_peak_to_peak_N_m']:.1f} N m with.\n")
+    ctx.data["loads"] = data
+    text.append("""
+What the paper states, beside these: the 1P flap moment at the root dominates and is captured in amplitude and phase
+(the trim to thrust and hub moments); 2P is over- and 3P under-predicted against flight test; the interaction improves
+3P flap at both speeds and the chord moment up to 3P at μ = 0.306; the 8P content of the flight test (the 4th flap mode
+near 8P) is not captured; torsion at 0.40 R is mostly 1P, unchanged by the interaction; Fig. 15's text calls the
+measured vibratory flap moment mostly 3P and 5P, which the filter k = m N_b it states removes for four blades (our
+command keeps 4P, 8P, …, the stated filter; docs/loads_cli.md). We have no flight-test amplitudes to set beside ours
+(the paper's figures are plots), and the blade structure is an estimate [E] that sets every mode and so every
+harmonic: these rows show the model's behaviour, not a validation of its amplitudes. The paper's claims checked on
+them (1P dominance, the fuselage's change of 3P flap and 1P–3P chord at μ = 0.306, torsion nearly unchanged) are
+printed MET / NOT MET by the `loads_validation` test.
+""")
+    return "\n".join(text) + "\n"
 
 
 def quick_scenario(ctx):
@@ -862,7 +904,7 @@ process) is the one the load does not inflate. Release build,
 | the full derivative set at 80 kt, direct (trim + 20 perturbation marches) | {set_s:.2f} s ({dd['frames']} frames) | {dd['_wall_s']:.1f} s for two sets (`--table1`: direct and off) | {f(ctx.cpu.get('derivs_direct'), '.1f')} s for the two | ≤ 30 s | {verdict(set_s, 30, ctx.cpu.get('derivs_direct'))} |
 | the same, neumann | {set_n:.2f} s | {dn['_wall_s']:.1f} s (model build {f(dn['_build_s'], '.2f')} s){' for two sets' if 'table1_other' in dn else ''} | {f(ctx.cpu.get('derivs_neumann'), '.1f')} s | ≤ 30 s | {verdict(set_n, 30, ctx.cpu.get('derivs_neumann'))} |
 {half}| the Fig. 16 response, 3 variants (trim + 6 s flight each) | time ratio {', '.join(f'{x:.3f}' for x in ratios)} (compute / simulated time of the flight) | {ctx.perf['response_wall_s']:.1f} s | {f(ctx.cpu.get('response_fig16'), '.1f')} s | real time: ratio < 1 | {'met' if ratios and max(ratios) < 1 else '**NOT MET**'}; the paper: ≈ 1.2 at 33 states and 625 panels on its 2.3 GHz dual core |
-| the blade-load cases (Figs 10–15) | `rotorsim loads`, to be added | | | | |
+| the blade-load cases (Figs 10–15), both conditions, without and with the fuselage | {f(ctx.perf.get('loads_total_s'), '.1f')} s | {ctx.perf['loads_wall_s']:.1f} s | {f(ctx.cpu.get('loads'), '.1f')} s | | |
 
 """
 
@@ -873,8 +915,8 @@ def section_commands(ctx):
         f"\nWORK is the directory of the raw outputs: {'the one given by `--work-dir`' if ctx.keep_work else 'a temporary directory, removed (`--work-dir DIR` keeps them)'}.\n"
 
 
-# The report's sections in order. Each takes the Context and returns markdown; the blade-load section is a stub until
-# `rotorsim loads` exists. The performance section reads what the sections before it measured.
+# The report's sections in order. Each takes the Context and returns markdown. The performance section reads what the
+# sections before it measured.
 SECTIONS = [section_header, section_data_gaps, section_fig9, section_table1, section_loads, section_response,
             section_performance, section_commands]
 

@@ -39,7 +39,7 @@ TEST(PaperReport, QuickReportHoldsTheCliNumbers) {
   const std::string md = read_whole_file(dir + "/paper.md");
   ASSERT_FALSE(md.empty());
 
-  // The sections, the blade-load section naming the command that will produce it.
+  // The sections, the blade-load section naming its command.
   for (const char* h : {"## What we lack", "## Fig. 9: trim", "## Table 1: stability and control derivatives",
                         "### The fuselage-interaction trends", "### Which fuselage method should be the default?",
                         "## Figs 10–15: oscillatory blade loads", "## Figs 16–17: nonlinear control response",
@@ -119,6 +119,20 @@ TEST(PaperReport, QuickReportHoldsTheCliNumbers) {
   EXPECT_EQ(n_ratio, 3);
   EXPECT_EQ(n_pre, 3);
   EXPECT_NE(md.find("initial off-axis ratio q/p"), std::string::npos);
+
+  // Figs 10-15: the root flap moment's 1P amplitude of every case and setting, as `rotorsim loads --json` gave it,
+  // in the case's table row "| flap 0.144 R | fuselage | mean | 1P |".
+  const std::string lj = read_whole_file(raw + "/loads.out");
+  const std::vector<double> n_runs = json_values(lj, "sum(len(c['runs']) for c in d['cases'])");
+  ASSERT_EQ(n_runs.size(), 1u);
+  EXPECT_EQ(n_runs[0], 4.0) << "two cases, without and with the fuselage";
+  for (int k = 0; k < static_cast<int>(n_runs[0]); ++k) {
+    const std::string run = "[r for c in d['cases'] for r in c['runs']][" + std::to_string(k) + "]";
+    const std::vector<double> v = json_values(lj, run + "['loads']['flap_0.144']['mean_N_m'], " + run + "['loads']['flap_0.144']['amplitude_N_m'][0]");
+    ASSERT_EQ(v.size(), 2u);
+    std::snprintf(cell, sizeof cell, "| %.1f | %.1f |", v[0], v[1]);
+    EXPECT_NE(md.find(cell), std::string::npos) << "root flap mean and 1P " << cell;
+  }
 }
 
 }  // namespace
