@@ -50,6 +50,7 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 constexpr int kMinPanels = 100, kMaxPanels = 2500;
 constexpr double kMaxSpeed_kt = 200.0, kMaxSeconds = 600.0;
 constexpr std::size_t kMaxListItems = 20;
+constexpr int kMaxInterleaveRounds = 1000;
 // The Peters-He presets of inflow/state_set.hpp, and 3 = (M, P) = (1, 1) (the three Pitt-Peters-like states
 // lambda_0, lambda_1c, lambda_1s: N(1, 1) = 1 + 2 x 1), which is not a preset: the bench builds the aircraft
 // with the 15-state preset and sets M = P = 1 in its options before the model is made.
@@ -152,8 +153,14 @@ struct Row {
   double speed_kt = 0.0;
   std::string fuselage;  // off | direct | neumann: what was built
   std::size_t actual_panels = 0;  // after the loader's checks (warped quads split into triangles)
-  double mesh_s = 0, operator_s = 0, modes_s = 0, trim_s = 0;  // start-up stages
+  double mesh_s = 0, operator_s = 0, modes_s = 0, trim_s = 0;  // start-up stages, wall clock
   double startup_s = std::numeric_limits<double>::quiet_NaN();
+  // The same stages in the process's CPU time (steady under load, where the wall clock waits for the core).
+  double mesh_cpu_s = 0, operator_cpu_s = 0, modes_cpu_s = 0, trim_cpu_s = 0;
+  double startup_cpu_s = std::numeric_limits<double>::quiet_NaN();
+  // --interleave: the flight continued in blocks alternating with the other panel counts' (see interleave()).
+  double ilv_min_us = std::numeric_limits<double>::quiet_NaN(), ilv_median_us = ilv_min_us, ilv_ratio = ilv_min_us;
+  int ilv_blocks = 0;
   long frames = 0;
   double simulated_s = 0, compute_s = 0;
   double time_ratio = std::numeric_limits<double>::quiet_NaN();
@@ -174,6 +181,12 @@ double thread_cpu_s() {
   ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
+// The process's CPU time (all threads: the operator build runs on every core the mask allows).
+double process_cpu_s() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 // Nearest-rank percentile of sorted values: the smallest value with at least p % of them at or below it.
 double percentile(const std::vector<double>& sorted, double p) {
@@ -181,6 +194,21 @@ double percentile(const std::vector<double>& sorted, double p) {
   const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(n)));
   return sorted[std::min(n - 1, rank == 0 ? 0 : rank - 1)];
 }
+
+// A trimmed aircraft kept after its row for --interleave (the workspace refers to the model: stable addresses).
+struct Flight {
+  std::unique_ptr<aircraft::AircraftModel> model;
+  std::unique_ptr<aircraft::AircraftState> state;
+  std::unique_ptr<aircraft::AircraftWorkspace> ws;
+  aircraft::PilotControls controls;
+  std::size_t row = 0;  // its row in the results
+};
+
+// The trim of every combination: KINSOL with the Jacobian re-formed every 10 iterations (modified Newton; KINSOL
+// re-forms it earlier when the line search fails) instead of at each: the same convergence test (every scaled
+// residual below the tolerance at a periodic march), about 20 % fewer frames at 80 kt.
+// tests/analysis/test_trim_jacobian_reuse.cpp shows the result within the trim tolerance of the full Newton's.
+constexpr int kBenchTrimJacobianReuse = 10;
 
 struct Plan {
   const config::AircraftConfig* cfg = nullptr;
@@ -190,6 +218,7 @@ struct Plan {
   Eigen::Vector3d hub_body_m = Eigen::Vector3d::Zero();
   std::filesystem::path mesh_dir;
   double seconds = 5.0;
+  bool keep_flights = false;  // --interleave: keep each trimmed aircraft (run_combination's `kept`)
 };
 
 // The temporary mesh directory, removed however the command ends.
@@ -201,7 +230,8 @@ struct TempDir {
   }
 };
 
-Row run_combination(const Plan& plan, int states, int panels, double speed_kt, std::vector<double>& frame_s) {
+Row run_combination(const Plan& plan, int states, int panels, double speed_kt, std::vector<double>& frame_s,
+                    std::unique_ptr<Flight>* kept) {
   Row row;
   row.states = states;
   row.panels = panels;
@@ -214,6 +244,12 @@ Row run_combination(const Plan& plan, int states, int panels, double speed_kt, s
   // 1. The mesh: the ROBIN body of about `panels` faces in body axes, written to a temporary OBJ that replaces the
   //    file's mesh (its transform made the identity: the mesh is already in body axes and metres).
   auto t = Clock::now();
+  double c = process_cpu_s();
+  const auto cpu_since = [&c] {
+    const double now = process_cpu_s(), d = now - c;
+    c = now;
+    return d;
+  };
   if (panels == 0) {
     sw.fuselage = "off";
   } else {
@@ -232,50 +268,66 @@ Row run_combination(const Plan& plan, int states, int panels, double speed_kt, s
     cfg.fuselage_mesh.translation_m.setZero();
   }
   row.mesh_s = seconds_since(t);
+  row.mesh_cpu_s = cpu_since();
 
   // 2. The options: the fuselage operator is built here (mesh read, checks, source body, rotor-plane operator).
   t = Clock::now();
+  cpu_since();
   config::AircraftBuild build = config::build_aircraft_options(cfg, sw);
   if (states == 3) {
     build.options.main_rotor.peters_he.max_harmonic = 1;
     build.options.main_rotor.peters_he.max_power = 1;
   }
   row.operator_s = seconds_since(t);
+  row.operator_cpu_s = cpu_since();
   row.fuselage = build.fuselage_method;
   row.actual_panels = build.fuselage_panels;
 
   // 3. The model: the blade modes are solved here (and the L-B and Peters-He constants made).
   t = Clock::now();
-  const aircraft::AircraftModel model(build.options);
+  cpu_since();
+  auto flight = std::make_unique<Flight>();
+  flight->model = std::make_unique<aircraft::AircraftModel>(build.options);
+  const aircraft::AircraftModel& model = *flight->model;
   row.modes_s = seconds_since(t);
+  row.modes_cpu_s = cpu_since();
   row.states_built = model.rotor->peters_he ? model.rotor->peters_he->set.total() : 0;
   const double dt = model.dt_s();
   row.frames = std::max(1L, std::lround(std::ceil(plan.seconds / dt - 1e-9)));
   row.simulated_s = static_cast<double>(row.frames) * dt;
 
   // 4. The trim, then the flight from it with the trimmed controls held, in still air.
-  aircraft::AircraftState state = aircraft::make_aircraft_state(model, {});
-  aircraft::AircraftWorkspace ws(model);
+  flight->state = std::make_unique<aircraft::AircraftState>(aircraft::make_aircraft_state(model, {}));
+  flight->ws = std::make_unique<aircraft::AircraftWorkspace>(model);
+  aircraft::AircraftState& state = *flight->state;
+  aircraft::AircraftWorkspace& ws = *flight->ws;
   analysis::FlightCondition condition;
   condition.airspeed_m_s = math::kt_to_m_s(speed_kt);
+  analysis::AircraftTrimOptions trim_options;
+  trim_options.max_setup_calls = kBenchTrimJacobianReuse;
   t = Clock::now();
+  cpu_since();
   analysis::AircraftTrimResult trim;
   try {
-    trim = analysis::trim_aircraft(model, condition, {}, {}, state, ws);
+    trim = analysis::trim_aircraft(model, condition, trim_options, {}, state, ws);
   } catch (const InputError& e) {
     row.trim_s = seconds_since(t);
+    row.trim_cpu_s = cpu_since();
     row.status = "trim_failed";
     row.message = e.what();
     return row;
   } catch (const DivergenceError& e) {
     row.trim_s = seconds_since(t);
+    row.trim_cpu_s = cpu_since();
     row.status = "diverged";
     row.message = std::string("in the trim: ") + e.what();
     return row;
   }
   row.trim_s = seconds_since(t);
+  row.trim_cpu_s = cpu_since();
   row.trim_iterations = trim.iterations;
   row.startup_s = row.mesh_s + row.operator_s + row.modes_s + row.trim_s;
+  row.startup_cpu_s = row.mesh_cpu_s + row.operator_cpu_s + row.modes_cpu_s + row.trim_cpu_s;
 
   const aircraft::PilotControls controls = trim.point.controls;
   const Eigen::Vector3d still_air = Eigen::Vector3d::Zero();
@@ -306,7 +358,59 @@ Row run_combination(const Plan& plan, int states, int panels, double speed_kt, s
   row.p50_us = 1e6 * percentile(frame_s, 50.0);
   row.p99_us = 1e6 * percentile(frame_s, 99.0);
   row.max_us = 1e6 * frame_s.back();
+  if (plan.keep_flights && kept != nullptr) {
+    flight->controls = controls;
+    *kept = std::move(flight);
+  }
   return row;
+}
+
+// --interleave ROUNDS: the kept flights of one state count and speed (every panel count) continue in turn, a block
+// of kInterleaveFrames frames each per round, the starting flight rotated each round, each block timed by the
+// thread's CPU time. Load raises a block's time and never lowers it, and whatever load there is falls on all the
+// panel counts alike (they alternate every 0.1 s of flight), so the minimum over the rounds per frame is the
+// figure compared; the ratio is that of the panel count over that of the panels-0 flight (the fuselage interaction
+// off). The flights keep their trimmed controls in still air, continuing from the end of their timed flight.
+constexpr int kInterleaveFrames = 50;
+void interleave(std::vector<Flight*>& group, std::vector<Row>& rows, int rounds) {
+  const std::size_t n = group.size();
+  std::vector<std::vector<double>> block_us(n);
+  std::vector<char> alive(n, 1);
+  const Eigen::Vector3d still_air = Eigen::Vector3d::Zero();
+  for (auto& b : block_us) b.reserve(static_cast<std::size_t>(rounds));
+  for (int r = 0; r < rounds; ++r)
+    for (std::size_t q = 0; q < n; ++q) {
+      const std::size_t i = (q + static_cast<std::size_t>(r)) % n;
+      if (!alive[i]) continue;
+      Flight& f = *group[i];
+      const double dt = f.model->dt_s();
+      const double c0 = thread_cpu_s();
+      try {
+        for (int k = 0; k < kInterleaveFrames; ++k) aircraft::aircraft_step(*f.model, f.controls, still_air, dt, *f.state, *f.ws);
+      } catch (const DivergenceError& e) {
+        alive[i] = 0;
+        Row& row = rows[f.row];
+        row.status = "diverged";
+        row.message = std::string("in the interleaved flight: ") + e.what();
+        continue;
+      }
+      block_us[i].push_back(1e6 * (thread_cpu_s() - c0) / kInterleaveFrames);
+    }
+  double off_us = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t i = 0; i < n; ++i) {
+    Row& row = rows[group[i]->row];
+    if (!alive[i] || block_us[i].empty()) continue;
+    std::vector<double> b = block_us[i];
+    std::sort(b.begin(), b.end());
+    row.ilv_blocks = static_cast<int>(b.size());
+    row.ilv_min_us = b.front();
+    row.ilv_median_us = percentile(b, 50.0);
+    if (row.panels == 0) off_us = row.ilv_min_us;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    Row& row = rows[group[i]->row];
+    if (std::isfinite(row.ilv_min_us)) row.ilv_ratio = row.ilv_min_us / off_us;
+  }
 }
 
 // ---- outputs --------------------------------------------------------------------------------------------------
@@ -329,15 +433,19 @@ std::string json_string(const std::string& s) {
 constexpr const char* kCsvHeader =
     "states,panels,speed_kt,time_ratio,frame_p50_us,frame_p99_us,startup_s,actual_panels,fuselage,mesh_s,operator_s,"
     "modes_s,trim_s,trim_iterations,frames,simulated_s,compute_s,frame_mean_us,frame_max_us,cpu_time_ratio,cpu_start,cpu_end,load_1min,"
-    "states_built,status";
+    "states_built,mesh_cpu_s,operator_cpu_s,modes_cpu_s,trim_cpu_s,startup_cpu_s,interleaved_min_frame_us,"
+    "interleaved_median_frame_us,interleaved_ratio_to_off,interleaved_blocks,status";
 
 std::string csv_line(const Row& r) {
-  return fmt::format("{},{},{:g},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", r.states, r.panels, r.speed_kt,
+  return fmt::format("{},{},{:g},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", r.states, r.panels, r.speed_kt,
                      num(r.time_ratio, "{:.6f}"), num(r.p50_us, "{:.3f}"), num(r.p99_us, "{:.3f}"), num(r.startup_s, "{:.4f}"),
                      r.actual_panels, r.fuselage, num(r.mesh_s, "{:.4f}"), num(r.operator_s, "{:.4f}"),
                      num(r.modes_s, "{:.4f}"), num(r.trim_s, "{:.4f}"), r.trim_iterations, r.frames,
                      num(r.simulated_s, "{:.4f}"), num(r.compute_s, "{:.7g}"), num(r.mean_us, "{:.3f}"),
-                     num(r.max_us, "{:.3f}"), num(r.cpu_time_ratio, "{:.6f}"), r.cpu_start, r.cpu_end, num(r.load_1min, "{:.2f}"), r.states_built, r.status);
+                     num(r.max_us, "{:.3f}"), num(r.cpu_time_ratio, "{:.6f}"), r.cpu_start, r.cpu_end, num(r.load_1min, "{:.2f}"), r.states_built,
+                     num(r.mesh_cpu_s, "{:.4f}"), num(r.operator_cpu_s, "{:.4f}"), num(r.modes_cpu_s, "{:.4f}"),
+                     num(r.trim_cpu_s, "{:.4f}"), num(r.startup_cpu_s, "{:.4f}"), num(r.ilv_min_us, "{:.3f}"),
+                     num(r.ilv_median_us, "{:.3f}"), num(r.ilv_ratio, "{:.5f}"), r.ilv_blocks, r.status);
 }
 
 struct Header {
@@ -346,6 +454,7 @@ struct Header {
   const aircraft::AircraftOptions* options;  // of the first combination built (the switches' common part)
   double seconds;
   double total_s;
+  int interleave_rounds;
 };
 
 void print_table(const Header& h, const std::vector<Row>& rows) {
@@ -355,25 +464,31 @@ void print_table(const Header& h, const std::vector<Row>& rows) {
              m.cpus_allowed == 1 ? ": pinned" : ": NOT pinned, use taskset -c 0", m.load_1min);
   fmt::print("  fast mode, aircraft_step alone timed per frame (steady_clock), {:g} s flown from each trim; time ratio = "
              "compute / simulated (cpu_ratio: the thread's CPU time instead); start-up = mesh + operator + modes + trim\n", h.seconds);
-  fmt::print("  {:>6} {:>6} {:>8} {:>10} {:>10} {:>9} {:>9} {:>9} {:>7} {:>7} {:>8} {:>7} {:>7} {:>5} {:>5} {}\n", "states", "panels",
-             "speed_kt", "time_ratio", "cpu_ratio", "p50_us", "p99_us", "startup_s", "actual", "mesh_s", "operator", "modes_s", "trim_s",
-             "cpu", "load", "status");
+  if (h.interleave_rounds > 0)
+    fmt::print("  interleaved: per state count and speed, the flights of every panel count continued in turn, {} rounds of {} "
+               "frames each, each block timed by the thread's CPU time; ilv_us = the fastest block per frame, ilv_ratio = "
+               "that / the same with the fuselage off (panels 0)\n", h.interleave_rounds, kInterleaveFrames);
+  fmt::print("  {:>6} {:>6} {:>8} {:>10} {:>10} {:>9} {:>9} {:>9} {:>9} {:>7} {:>7} {:>8} {:>7} {:>7} {:>8} {:>9} {:>5} {:>5} {}\n",
+             "states", "panels", "speed_kt", "time_ratio", "cpu_ratio", "p50_us", "p99_us", "startup_s", "start_cpu", "actual",
+             "mesh_s", "operator", "modes_s", "trim_s", "ilv_us", "ilv_ratio", "cpu", "load", "status");
   for (const Row& r : rows)
-    fmt::print("  {:>6} {:>6} {:>8g} {:>10} {:>10} {:>9} {:>9} {:>9} {:>7} {:>7} {:>8} {:>7} {:>7} {:>5} {:>5} {}\n", r.states, r.panels,
-               r.speed_kt, num(r.time_ratio, "{:.5f}"), num(r.cpu_time_ratio, "{:.5f}"), num(r.p50_us, "{:.2f}"), num(r.p99_us, "{:.2f}"),
-               num(r.startup_s, "{:.3f}"), r.actual_panels, num(r.mesh_s, "{:.3f}"), num(r.operator_s, "{:.3f}"),
-               num(r.modes_s, "{:.3f}"), num(r.trim_s, "{:.3f}"),
+    fmt::print("  {:>6} {:>6} {:>8g} {:>10} {:>10} {:>9} {:>9} {:>9} {:>9} {:>7} {:>7} {:>8} {:>7} {:>7} {:>8} {:>9} {:>5} {:>5} {}\n",
+               r.states, r.panels, r.speed_kt, num(r.time_ratio, "{:.5f}"), num(r.cpu_time_ratio, "{:.5f}"), num(r.p50_us, "{:.2f}"),
+               num(r.p99_us, "{:.2f}"), num(r.startup_s, "{:.3f}"), num(r.startup_cpu_s, "{:.3f}"), r.actual_panels,
+               num(r.mesh_s, "{:.3f}"), num(r.operator_s, "{:.3f}"), num(r.modes_s, "{:.3f}"), num(r.trim_s, "{:.3f}"),
+               num(r.ilv_min_us, "{:.2f}"), num(r.ilv_ratio, "{:.4f}"),
                r.cpu_start == r.cpu_end ? std::to_string(r.cpu_start) : fmt::format("{}>{}", r.cpu_start, r.cpu_end),
                num(r.load_1min, "{:.2f}"), r.status == "ok" ? r.status : r.status + ": " + r.message);
-  fmt::print("  (panels: asked; actual: after the loader split the warped quads; {:.1f} s in all)\n", h.total_s);
+  fmt::print("  (panels: asked; actual: after the loader split the warped quads; start_cpu: the start-up in the process's CPU "
+             "time; {:.1f} s in all)\n", h.total_s);
 }
 
 void print_json(const Header& h, const std::vector<Row>& rows) {
   const Machine& m = *h.machine;
   const aircraft::AircraftOptions& o = *h.options;
   std::string s = "{\n";
-  s += fmt::format("  \"config\": {}, \"seconds\": {}, \"total_s\": {},\n", json_string(h.config), json_number(h.seconds),
-                   json_number(h.total_s));
+  s += fmt::format("  \"config\": {}, \"seconds\": {}, \"total_s\": {}, \"interleave_rounds\": {}, \"interleave_frames\": {},\n",
+                   json_string(h.config), json_number(h.seconds), json_number(h.total_s), h.interleave_rounds, kInterleaveFrames);
   s += fmt::format("  \"machine\": {{\"cpu_model\": {}, \"cpus_allowed\": {}, \"pinned\": {}, \"cpu_at_start\": {}, "
                    "\"load_1min\": {}}},\n", json_string(m.cpu_model), m.cpus_allowed, m.cpus_allowed == 1 ? "true" : "false",
                    m.cpu_at_start, json_number(m.load_1min));
@@ -390,6 +505,11 @@ void print_json(const Header& h, const std::vector<Row>& rows) {
                      json_number(r.time_ratio), json_number(r.p50_us), json_number(r.p99_us), json_number(r.startup_s));
     s += fmt::format("\"startup\": {{\"mesh_s\": {}, \"operator_s\": {}, \"modes_s\": {}, \"trim_s\": {}}}, ",
                      json_number(r.mesh_s), json_number(r.operator_s), json_number(r.modes_s), json_number(r.trim_s));
+    s += fmt::format("\"startup_cpu_s\": {}, \"startup_cpu\": {{\"mesh_s\": {}, \"operator_s\": {}, \"modes_s\": {}, \"trim_s\": {}}}, ",
+                     json_number(r.startup_cpu_s), json_number(r.mesh_cpu_s), json_number(r.operator_cpu_s),
+                     json_number(r.modes_cpu_s), json_number(r.trim_cpu_s));
+    s += fmt::format("\"interleaved\": {{\"min_frame_us\": {}, \"median_frame_us\": {}, \"ratio_to_off\": {}, \"blocks\": {}}}, ",
+                     json_number(r.ilv_min_us), json_number(r.ilv_median_us), json_number(r.ilv_ratio), r.ilv_blocks);
     s += fmt::format("\"actual_panels\": {}, \"fuselage\": {}, \"trim_iterations\": {}, \"frames\": {}, \"simulated_s\": {}, "
                      "\"compute_s\": {}, \"frame_mean_us\": {}, \"frame_max_us\": {}, \"cpu_time_ratio\": {}, \"cpu_start\": {}, \"cpu_end\": {}, "
                      "\"load_1min\": {}, \"states_built\": {}, \"status\": {}, \"message\": {}}}",
@@ -405,6 +525,7 @@ void print_json(const Header& h, const std::vector<Row>& rows) {
 // ---- the command ----------------------------------------------------------------------------------------------
 struct BenchOptions {
   std::string config, states = "3,15,33,47,62,96", panels = "0,100,300,625,900,1600", speeds_kt = "0,80", seconds = "5";
+  std::string interleave = "0";
   std::string out, plot;
   bool json = false;
   std::shared_ptr<AircraftSwitchArgs> switches = std::make_shared<AircraftSwitchArgs>();
@@ -426,6 +547,16 @@ void run_bench(const BenchOptions& o) {
     if (!parse_double(o.seconds, s)) bad_option("--seconds", what, "'" + o.seconds + "'");
     if (!(s > 0.0 && s <= kMaxSeconds)) bad_option("--seconds", what, fmt::format("{:g}", s));
     plan.seconds = s;
+  }
+  int interleave_rounds = 0;
+  {
+    const std::string what = fmt::format("a whole number of rounds in [0, {}] (0: off)", kMaxInterleaveRounds);
+    double r = 0.0;
+    if (!parse_double(o.interleave, r) || o.interleave.find_first_not_of("0123456789") != std::string::npos)
+      bad_option("--interleave", what, "'" + o.interleave + "'");
+    if (!(r >= 0.0 && r <= kMaxInterleaveRounds)) bad_option("--interleave", what, fmt::format("{:g}", r));
+    interleave_rounds = static_cast<int>(r);
+    plan.keep_flights = interleave_rounds > 0;
   }
   if (o.json && !o.out.empty())
     throw InputError("rotorsim bench: --json and --out: expected at most one of them (JSON on stdout or a CSV file), got both");
@@ -485,28 +616,53 @@ void run_bench(const BenchOptions& o) {
   // 3. Every combination, states outermost.
   std::vector<Row> rows;
   std::vector<double> frame_s;
+  std::vector<std::unique_ptr<Flight>> flights;  // --interleave only
   const std::size_t count = states.size() * panels.size() * speeds.size();
   for (int n_states : states)
     for (int n_panels : panels)
       for (double v : speeds) {
         fmt::print(stderr, "rotorsim bench: [{}/{}] {} states, {} panels, {:g} kt: building, trimming, flying {:g} s...\n",
                    rows.size() + 1, count, n_states, n_panels, v, plan.seconds);
-        rows.push_back(run_combination(plan, n_states, n_panels, v, frame_s));
+        std::unique_ptr<Flight> kept;
+        rows.push_back(run_combination(plan, n_states, n_panels, v, frame_s, &kept));
+        if (kept) {
+          kept->row = rows.size() - 1;
+          flights.push_back(std::move(kept));
+        }
         const Row& r = rows.back();
         if (r.status == "ok")
           fmt::print(stderr, "rotorsim bench: [{}/{}] time ratio {:.5f} (CPU time {:.5f}), frame p50 {:.2f} us, p99 {:.2f} us; start-up {:.3f} s "
-                     "(mesh {:.3f}, operator {:.3f}, modes {:.3f}, trim {:.3f}: {} iterations){}\n", rows.size(), count,
-                     r.time_ratio, r.cpu_time_ratio, r.p50_us, r.p99_us, r.startup_s, r.mesh_s, r.operator_s, r.modes_s, r.trim_s,
-                     r.trim_iterations, r.panels ? fmt::format("; {} panels built", r.actual_panels) : std::string());
+                     "(mesh {:.3f}, operator {:.3f}, modes {:.3f}, trim {:.3f}: {} iterations; CPU time {:.3f} s: {:.3f}, {:.3f}, {:.3f}, "
+                     "{:.3f}){}\n", rows.size(), count, r.time_ratio, r.cpu_time_ratio, r.p50_us, r.p99_us, r.startup_s, r.mesh_s,
+                     r.operator_s, r.modes_s, r.trim_s, r.trim_iterations, r.startup_cpu_s, r.mesh_cpu_s, r.operator_cpu_s,
+                     r.modes_cpu_s, r.trim_cpu_s, r.panels ? fmt::format("; {} panels built", r.actual_panels) : std::string());
         else
           fmt::print(stderr, "rotorsim bench: [{}/{}] FAILED ({}): {}\n", rows.size(), count, r.status, r.message);
       }
+  if (interleave_rounds > 0)
+    for (int n_states : states)
+      for (double v : speeds) {
+        std::vector<Flight*> group;
+        for (auto& f : flights)
+          if (rows[f->row].states == n_states && rows[f->row].speed_kt == v) group.push_back(f.get());
+        if (group.empty()) continue;
+        fmt::print(stderr, "rotorsim bench: interleaved: {} states, {:g} kt, {} flights, {} rounds of {} frames...\n", n_states, v,
+                   group.size(), interleave_rounds, kInterleaveFrames);
+        interleave(group, rows, interleave_rounds);
+        for (const Flight* f : group) {
+          const Row& r = rows[f->row];
+          fmt::print(stderr, "rotorsim bench: interleaved: {} panels: fastest block {} us per frame (median {}), {} of the "
+                     "fuselage off{}\n", r.panels, num(r.ilv_min_us, "{:.3f}"), num(r.ilv_median_us, "{:.3f}"),
+                     num(r.ilv_ratio, "{:.4f}"), r.status == "ok" ? "" : " (" + r.status + ")");
+        }
+      }
+  flights.clear();
 
   // 4. Outputs. The model data of the header (elements, modes, step) are the switches' and the file's (one build).
   config::AircraftSwitches sw0 = plan.switches;
   sw0.fuselage = "off";
   const config::AircraftBuild b0 = config::build_aircraft_options(cfg, sw0);
-  Header h{config_path, &machine, &b0.options, plan.seconds, seconds_since(t_all)};
+  Header h{config_path, &machine, &b0.options, plan.seconds, seconds_since(t_all), interleave_rounds};
   if (o.json) print_json(h, rows);
   else print_table(h, rows);
   if (!o.out.empty()) {
@@ -549,6 +705,12 @@ const CommandRegistration kBench{"bench", 48, [](CLI::App& app) {
                                              "(default 0,80)");
   c->add_option("--seconds", o->seconds, "Simulated seconds flown from each trim, (0, 600] s (default 5), whole 2 ms frames "
                                          "(rounded up)");
+  c->add_option("--interleave", o->interleave,
+                fmt::format("Rounds, [0, {}] (default 0: off): after the sweep, per state count and speed, the trimmed "
+                            "aircraft of every panel count fly on in turn, {} frames each per round, each block timed by "
+                            "the thread's CPU time; reports the fastest block per frame and its ratio to the fuselage off "
+                            "(--panels 0 in the list): the panel-count comparison robust to the machine's load",
+                            kMaxInterleaveRounds, kInterleaveFrames));
   add_aircraft_switches(c, o->switches, {.states = false, .mesh = false});
   c->add_flag("--json", o->json, "Write the results as one JSON document on stdout (instead of the table)");
   c->add_option("--out", o->out, "Also write a CSV: states, panels, speed_kt, time_ratio, frame_p50_us, frame_p99_us, "

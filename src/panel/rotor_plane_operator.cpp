@@ -90,17 +90,17 @@ RotorPlaneOperator::RotorPlaneOperator(const SourceBody& body, const RotorDiscGr
   wake_.assign(static_cast<std::size_t>(grid_.n_skew) * n_nodes_ * 3, 0.0);
   const KernelOptions kernel = body.kernel();
   parallel_for(n_nodes_, [&](std::size_t node_index) {
-    // Nodes are stored azimuth-major (all radial stations of one azimuth together): a blade's elements
-    // at one instant read one contiguous block.
+    // Nodes azimuth-major, and within an azimuth each of the 18 (+ 3 per skew) map entries as a run over the radial
+    // stations (header: main_, wake_): a blade's elements at one instant read contiguous runs, element-wise lanes.
     const int k = static_cast<int>(node_index / n_radial), i = static_cast<int>(node_index % n_radial);
     const Eigen::Vector3d P = disc_point_body(grid_, grid_.radial_stations_m[i], k * dpsi_);
     // Row block B_p (3 x N) of velocity per unit sigma, folded at once into G_p = B_p X.
     Eigen::Matrix<double, 3, Eigen::Dynamic> B(3, N);
     for (Eigen::Index j = 0; j < N; ++j) B.col(j) = source_velocity(panels[static_cast<std::size_t>(j)], P, kernel);
     const Eigen::Matrix<double, 3, Eigen::Dynamic> G = B * X;
-    std::copy(G.data(), G.data() + 18, main_.data() + node_index * 18);
+    for (std::size_t e = 0; e < 18; ++e) main_[main_offset(i, k) + e * n_radial] = G.data()[e];
     for (int s = 0; s < grid_.n_skew; ++s)
-      for (int r = 0; r < 3; ++r) wake_[(static_cast<std::size_t>(s) * n_nodes_ + node_index) * 3 + r] = G(r, 6 + s);
+      for (int r = 0; r < 3; ++r) wake_[wake_offset(s, i, k) + static_cast<std::size_t>(r) * n_radial] = G(r, 6 + s);
   });
 }
 
@@ -119,41 +119,99 @@ void RotorPlaneOperator::prepare(FuselageOnset& o) const {
 namespace {
 // [G_V G_omega] (3 x 6, column-major) times (v_air, omega), plus the two bracketing skew columns of G_w
 // weighted by the downwash.
-inline void apply_node(const double* g, const double* w0, const double* w1, const FuselageOnset& o, double scale,
-                       double* out) {
+// Entry e of the node's [G_V G_omega] at g[e * stride], its wake columns' row r at w0[r * stride], w1[r * stride].
+inline void apply_node(const double* g, const double* w0, const double* w1, std::size_t stride, const FuselageOnset& o,
+                       double scale, double* out) {
   const double* u = o.input.data();
-  for (int r = 0; r < 3; ++r) {
+  for (std::size_t r = 0; r < 3; ++r) {
     double acc = 0.0;
-    for (int c = 0; c < 6; ++c) acc += g[3 * c + r] * u[c];
-    acc += w0[r] * u[6] + w1[r] * u[7];
+    for (std::size_t c = 0; c < 6; ++c) acc += g[(3 * c + r) * stride] * u[c];
+    acc += w0[r * stride] * u[6] + w1[r * stride] * u[7];
     out[r] += scale * acc;
   }
+}
+
+// The azimuth bracket of psi: nodes k0, k1 and the weight t of k1. floor and wrap without libm or integer division
+// on the usual path (0 <= psi < 2 pi).
+inline void azimuth_bracket(double psi, double inv_dpsi, int n_azimuth, int& k0, int& k1, double& t) {
+  const double x = psi * inv_dpsi;
+  long k = static_cast<long>(x);
+  if (x < static_cast<double>(k)) --k;
+  t = x - static_cast<double>(k);
+  if (k < 0 || k >= n_azimuth) {
+    k %= n_azimuth;
+    if (k < 0) k += n_azimuth;
+  }
+  k0 = static_cast<int>(k);
+  k1 = k0 + 1 == n_azimuth ? 0 : k0 + 1;
 }
 }  // namespace
 
 Eigen::Vector3d RotorPlaneOperator::induced_velocity_at_node(const FuselageOnset& o, int i, int k) const {
   Eigen::Vector3d v = Eigen::Vector3d::Zero();
-  const std::size_t n = index(i, k);
-  apply_node(&main_[n * 18], wake(o.skew_index, n), wake(o.skew_index + 1, n), o, 1.0, v.data());
+  const std::size_t nr = grid_.radial_stations_m.size();
+  apply_node(&main_[main_offset(i, k)], &wake_[wake_offset(o.skew_index, i, k)], &wake_[wake_offset(o.skew_index + 1, i, k)],
+             nr, o, 1.0, v.data());
   return v;
 }
 
 Eigen::Vector3d RotorPlaneOperator::induced_velocity(const FuselageOnset& o, int i, double psi) const {
-  // floor and wrap without libm or integer division on the usual path (0 <= psi < 2 pi).
-  const double x = psi * inv_dpsi_;
-  long k = static_cast<long>(x);
-  if (x < static_cast<double>(k)) --k;
-  const double t = x - static_cast<double>(k);
-  if (k < 0 || k >= grid_.n_azimuth) {
-    k %= grid_.n_azimuth;
-    if (k < 0) k += grid_.n_azimuth;
-  }
-  const int k0 = static_cast<int>(k), k1 = k0 + 1 == grid_.n_azimuth ? 0 : k0 + 1;
+  int k0 = 0, k1 = 0;
+  double t = 0.0;
+  azimuth_bracket(psi, inv_dpsi_, grid_.n_azimuth, k0, k1, t);
   Eigen::Vector3d v = Eigen::Vector3d::Zero();
-  const std::size_t n0 = index(i, k0), n1 = index(i, k1);
-  apply_node(&main_[n0 * 18], wake(o.skew_index, n0), wake(o.skew_index + 1, n0), o, 1.0 - t, v.data());
-  apply_node(&main_[n1 * 18], wake(o.skew_index, n1), wake(o.skew_index + 1, n1), o, t, v.data());
+  const std::size_t nr = grid_.radial_stations_m.size();
+  const int s = o.skew_index;
+  apply_node(&main_[main_offset(i, k0)], &wake_[wake_offset(s, i, k0)], &wake_[wake_offset(s + 1, i, k0)], nr, o, 1.0 - t,
+             v.data());
+  apply_node(&main_[main_offset(i, k1)], &wake_[wake_offset(s, i, k1)], &wake_[wake_offset(s + 1, i, k1)], nr, o, t, v.data());
   return v;
+}
+
+void RotorPlaneOperator::induced_velocity_row(const FuselageOnset& o, int n, double psi, double* x, double* y,
+                                              double* z) const {
+  if (n < 0 || n > n_radial()) throw std::invalid_argument("RotorPlaneOperator::induced_velocity_row: n outside the stations");
+  int k0 = 0, k1 = 0;
+  double t = 0.0;
+  azimuth_bracket(psi, inv_dpsi_, grid_.n_azimuth, k0, k1, t);
+  const double s0 = 1.0 - t;
+  const std::size_t nr = grid_.radial_stations_m.size();
+  const double* u = o.input.data();
+  const double u0 = u[0], u1 = u[1], u2 = u[2], u3 = u[3], u4 = u[4], u5 = u[5], u6 = u[6], u7 = u[7];
+  double* out[3] = {x, y, z};
+  // Station i of row r: apply_node's operations in its order, node k0 then k1 (element-wise lanes, no reassociation).
+  for (std::size_t r = 0; r < 3; ++r) {
+    const double* __restrict g0 = &main_[main_offset(0, k0)] + r * nr;
+    const double* __restrict g1 = &main_[main_offset(0, k1)] + r * nr;
+    const double* __restrict a0 = &wake_[wake_offset(o.skew_index, 0, k0)] + r * nr;
+    const double* __restrict b0 = &wake_[wake_offset(o.skew_index + 1, 0, k0)] + r * nr;
+    const double* __restrict a1 = &wake_[wake_offset(o.skew_index, 0, k1)] + r * nr;
+    const double* __restrict b1 = &wake_[wake_offset(o.skew_index + 1, 0, k1)] + r * nr;
+    double* __restrict v = out[r];
+    const std::size_t c1 = 3 * nr, c2 = 6 * nr, c3 = 9 * nr, c4 = 12 * nr, c5 = 15 * nr;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
+      double acc0 = 0.0;
+      acc0 += g0[i] * u0;
+      acc0 += g0[c1 + i] * u1;
+      acc0 += g0[c2 + i] * u2;
+      acc0 += g0[c3 + i] * u3;
+      acc0 += g0[c4 + i] * u4;
+      acc0 += g0[c5 + i] * u5;
+      acc0 += a0[i] * u6 + b0[i] * u7;
+      double acc1 = 0.0;
+      acc1 += g1[i] * u0;
+      acc1 += g1[c1 + i] * u1;
+      acc1 += g1[c2 + i] * u2;
+      acc1 += g1[c3 + i] * u3;
+      acc1 += g1[c4 + i] * u4;
+      acc1 += g1[c5 + i] * u5;
+      acc1 += a1[i] * u6 + b1[i] * u7;
+      double w = 0.0;  // as induced_velocity's Zero() and two accumulations (same bits)
+      w += s0 * acc0;
+      w += t * acc1;
+      v[i] = w;
+    }
+  }
 }
 
 Eigen::Vector3d RotorPlaneOperator::induced_velocity_at(const FuselageOnset& o, double r, double psi) const {
@@ -167,13 +225,19 @@ Eigen::Vector3d RotorPlaneOperator::induced_velocity_at(const FuselageOnset& o, 
 }
 
 Eigen::Matrix3d RotorPlaneOperator::G_V(int i, int k) const {
-  return Eigen::Map<const Eigen::Matrix3d>(&main_[index(i, k) * 18]);
+  const Eigen::Index nr = n_radial();
+  return Eigen::Map<const Eigen::Matrix3d, 0, Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>>(
+      &main_[main_offset(i, k)], Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>(3 * nr, nr));
 }
 Eigen::Matrix3d RotorPlaneOperator::G_omega(int i, int k) const {
-  return Eigen::Map<const Eigen::Matrix3d>(&main_[index(i, k) * 18 + 9]);
+  const Eigen::Index nr = n_radial();
+  return Eigen::Map<const Eigen::Matrix3d, 0, Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>>(
+      &main_[main_offset(i, k) + 9 * static_cast<std::size_t>(nr)], Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>(3 * nr, nr));
 }
 Eigen::Vector3d RotorPlaneOperator::G_w(int i, int k, int s) const {
-  return Eigen::Map<const Eigen::Vector3d>(wake(s, index(i, k)));
+  const Eigen::Index nr = n_radial();
+  return Eigen::Map<const Eigen::Vector3d, 0, Eigen::InnerStride<Eigen::Dynamic>>(&wake_[wake_offset(s, i, k)],
+                                                                                  Eigen::InnerStride<Eigen::Dynamic>(nr));
 }
 
 std::size_t RotorPlaneOperator::memory_bytes() const {

@@ -253,6 +253,9 @@ RotorModel::RotorModel(const RotorOptions& options)
         if (std::abs(g.radial_stations_m[static_cast<std::size_t>(i)] - r) <= tol_m) index = i;
       fuselage_radial_index.push_back(index);
     }
+    fuselage_row_lookup = true;
+    for (std::size_t j = 0; j < fuselage_radial_index.size(); ++j)
+      fuselage_row_lookup = fuselage_row_lookup && fuselage_radial_index[j] == static_cast<int>(j);
   }
 }
 

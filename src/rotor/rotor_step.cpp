@@ -237,7 +237,13 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
     ws.lag_rad[i] = std::asin(w_tip_lag * inv_span);
     // d/dt asin(w / L) = w_dot / (L cos beta)
     ws.flap_rate_rad_s[i] = w_tip_flap_dot * inv_span / std::cos(ws.flap_rad[i]);
-    if (o.fuselage)  // the operator's velocity at each element (rotor_model.hpp, "Fuselage-induced velocity")
+    if (o.fuselage && m.fuselage_row_lookup) {  // element j at station j: the blade's row at once, the same bits
+      const std::size_t p0 = static_cast<std::size_t>(i * ne);
+      o.fuselage->induced_velocity_row(ws.fuselage_onset, ne, ws.psi_blade_rad[i],
+                                       ws.fuselage_induced_body_m_s.x.data() + p0,
+                                       ws.fuselage_induced_body_m_s.y.data() + p0,
+                                       ws.fuselage_induced_body_m_s.z.data() + p0);
+    } else if (o.fuselage)  // the operator's velocity at each element (rotor_model.hpp, "Fuselage-induced velocity")
       for (int j = 0; j < ne; ++j) {
         const std::size_t p = static_cast<std::size_t>(i * ne + j);
         const int ir = m.fuselage_radial_index[static_cast<std::size_t>(j)];

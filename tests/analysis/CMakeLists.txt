@@ -15,3 +15,6 @@ rotorsim_gtest(analysis_derivatives_tests LABEL unit SOURCES test_derivatives.cp
 # against the aircraft's own accelerations, Table 1 beside ours without and with the fuselage interaction (direct,
 # neumann), the issue's interaction bands.
 rotorsim_gtest(analysis_derivatives_validation LABEL validation SOURCES test_derivatives_validation.cpp TIMEOUT 300)
+# The trim of `rotorsim bench` (the Jacobian re-formed every 10 iterations) against the full Newton at 80 kt on
+# config/bo105.yaml: both converge, the bench's in fewer frames, its point a trim by a second, independent march.
+rotorsim_gtest(analysis_trim_jacobian_reuse_tests LABEL unit SOURCES test_trim_jacobian_reuse.cpp TIMEOUT 120)

@@ -93,6 +93,12 @@ TEST(BenchCli, CsvHasOneRowPerCombination) {
     const double parts = c.num(i, "mesh_s") + c.num(i, "operator_s") + c.num(i, "modes_s") + c.num(i, "trim_s");
     EXPECT_NEAR(c.num(i, "startup_s"), parts, 2.5e-4);
     EXPECT_GT(c.num(i, "trim_s"), 0.0);
+    // The same in the process's CPU time.
+    const double cpu_parts = c.num(i, "mesh_cpu_s") + c.num(i, "operator_cpu_s") + c.num(i, "modes_cpu_s") + c.num(i, "trim_cpu_s");
+    EXPECT_NEAR(c.num(i, "startup_cpu_s"), cpu_parts, 2.5e-4);
+    EXPECT_GT(c.num(i, "trim_cpu_s"), 0.0);
+    EXPECT_EQ(c.rows[i].at("interleaved_min_frame_us"), "nan");  // without --interleave
+    EXPECT_EQ(c.num(i, "interleaved_blocks"), 0.0);
     EXPECT_GE(c.num(i, "cpu_start"), 0.0);
   }
   EXPECT_EQ(c.rows[0].at("fuselage"), "off");
@@ -103,6 +109,28 @@ TEST(BenchCli, CsvHasOneRowPerCombination) {
   EXPECT_NEAR(actual, 100.0, 20.0);
   EXPECT_NE(r.out.find("time_ratio"), std::string::npos);  // the table
   EXPECT_NE(r.err.find("[2/2]"), std::string::npos);       // the progress
+}
+
+// --interleave 3: both flights continue 3 blocks of 50 frames each; the fuselage-off row is its own reference (ratio
+// exactly 1), the fastest block is at most the median, and the other row's ratio is its fastest block over the off
+// row's (the definition, from the printed numbers: 3 + 5 significant digits).
+TEST(BenchCli, InterleaveReportsTheFastestBlockAndTheRatioToTheFuselageOff) {
+  const std::string out = tmp("bench_ilv.csv");
+  const auto r = run_cli(kFast + "--states 15 --panels 0,100 --speeds-kt 0 --seconds 0.1 --interleave 3 --out " + out);
+  std::printf("exit %d\n%s%s", r.exit_code, r.out.c_str(), r.err.c_str());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Csv c = read_csv(out);
+  std::remove(out.c_str());
+  ASSERT_EQ(c.rows.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(c.num(i, "interleaved_blocks"), 3.0);
+    EXPECT_GT(c.num(i, "interleaved_min_frame_us"), 0.0);
+    EXPECT_LE(c.num(i, "interleaved_min_frame_us"), c.num(i, "interleaved_median_frame_us"));
+  }
+  EXPECT_EQ(c.num(0, "interleaved_ratio_to_off"), 1.0);
+  const double expected = c.num(1, "interleaved_min_frame_us") / c.num(0, "interleaved_min_frame_us");
+  EXPECT_NEAR(c.num(1, "interleaved_ratio_to_off"), expected, 2e-3 * expected);
+  EXPECT_NE(r.out.find("ilv_ratio"), std::string::npos);
 }
 
 TEST(BenchCli, ThreeStatesAndJson) {
@@ -147,6 +175,10 @@ TEST(BenchCli, BadOptionsExit2NamingTheOption) {
       {quick + "--seconds -1", "--seconds"},
       {quick + "--seconds nan", "--seconds"},
       {quick + "--seconds 601", "--seconds"},
+      {quick + "--interleave -1", "--interleave"},
+      {quick + "--interleave 1.5", "--interleave"},
+      {quick + "--interleave 1001", "--interleave"},
+      {quick + "--interleave x", "--interleave"},
       {quick + "--json --out " + tmp("x.csv"), "--json"},
       {quick + "--plot " + tmp("x.png"), "--plot"},
       {"bench --panels 0,100 --fuselage off", "--fuselage"},

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -55,6 +56,44 @@ TEST(BenchTiming, TimeRatiosOfTheIssuesThreeConfigurationsInHover) {
                 2.0 * k.target, m["cpu_time_ratio"] <= k.target ? "" : "  (target NOT MET)");
     EXPECT_LE(m["cpu_time_ratio"], 2.0 * k.target);
   }
+}
+
+// Issue 17: "the ratio at 1600 panels within 5 % of the ratio with fuselage interaction off". Method (robust to the
+// shared machine's load): `rotorsim bench --interleave 60` trims the reference configuration (33 states, 80 kt) with
+// the fuselage off and with the 1600-panel body, then flies the two in turn, 60 rounds of 50 frames each (the order
+// rotated each round), each block timed by the thread's CPU time; the figure is the fastest block per frame of each
+// (load only ever adds time, and alternating every 0.1 s of flight puts whatever load there is on both alike). The
+// issue's 5 % is printed (met / NOT MET); asserted with the timing label's headroom, twice the target: within 10 %.
+TEST(BenchTiming, RatioAt1600PanelsWithinFivePercentOfTheFuselageOff) {
+  const std::string out = std::string(ROTORSIM_BINARY_DIR) + "/bench_flat_" + std::to_string(::getpid()) + ".csv";
+  const auto r = rotorsim::test::run_cli("bench --states 33 --panels 0,1600 --speeds-kt 80 --seconds 0.2 --interleave 60 --out '" +
+                                         out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(out);
+  std::string header;
+  std::getline(in, header);
+  const std::vector<std::string> h = split(header);
+  std::vector<std::map<std::string, double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    const std::vector<std::string> v = split(line);
+    ASSERT_EQ(h.size(), v.size());
+    std::map<std::string, double> m;
+    for (std::size_t i = 0; i < h.size(); ++i)
+      if (h[i] != "status" && h[i] != "fuselage") m[h[i]] = std::stod(v[i]);
+    rows.push_back(m);
+  }
+  std::remove(out.c_str());
+  ASSERT_EQ(rows.size(), 2u);
+  const double off_us = rows[0]["interleaved_min_frame_us"], body_us = rows[1]["interleaved_min_frame_us"];
+  const double ratio = rows[1]["interleaved_ratio_to_off"];
+  std::printf("33 states, 80 kt, interleaved 60 x 50 frames: fastest block %.3f us per frame with the fuselage off (median "
+              "%.3f), %.3f us with %.0f panels (median %.3f): ratio %.4f, %+.2f %% (target within 5 %%: %s; asserted within "
+              "10 %%)\n", off_us, rows[0]["interleaved_median_frame_us"], body_us, rows[1]["actual_panels"],
+              rows[1]["interleaved_median_frame_us"], ratio, 100.0 * (ratio - 1.0),
+              std::abs(ratio - 1.0) <= 0.05 ? "met" : "NOT MET");
+  EXPECT_EQ(rows[0]["interleaved_blocks"], 60.0);
+  EXPECT_EQ(rows[1]["interleaved_blocks"], 60.0);
+  EXPECT_LE(std::abs(ratio - 1.0), 0.10);
 }
 
 }  // namespace

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <stdexcept>
+#include <vector>
 
 using namespace rotorsim::panel;
 using Eigen::Vector3d;
@@ -160,4 +162,64 @@ TEST(RotorPlaneOperator, LookupAllocatesNothingAndIsDeterministic) {
     EXPECT_EQ(c.count(), 0u);
   }
   EXPECT_EQ(first, second);  // bit-identical
+}
+
+// induced_velocity_row (a blade's elements in one call, used by rotor_step) against induced_velocity station by
+// station: the same operations in the same order, so every component is compared bit for bit (==), at azimuths on
+// and between the nodes, wrapped (negative, beyond 2 pi), every skew bracket, the full row and a shorter one; it
+// allocates nothing and refuses a row longer than the stations. G_V, G_omega, G_w read back from the storage layout
+// against the lookup at a node with unit inputs (a second path to the same entries).
+TEST(RotorPlaneOperator, RowLookupEqualsTheElementLookupBitForBit) {
+  const RotorDiscGrid g = disc();
+  const RotorPlaneOperator op(SourceBody(body_panels(10, 12), SourceMethod::Neumann), g);
+  const int nr = op.n_radial();
+  std::vector<double> x(static_cast<std::size_t>(nr)), y(x), z(x);
+  long compared = 0, differ = 0;
+  for (int s = 0; s <= 20; ++s) {
+    FuselageOnset o;
+    o.v_air_body = {-40.0 + s, 1.0 - 0.1 * s, 2.0};
+    o.omega_body = {0.2, 0.1 * s, -0.1};
+    o.w_wake_m_s = 6.0 + 0.3 * s;
+    o.wake_skew_rad = 0.5 * M_PI * s / 20.0;
+    op.prepare(o);
+    for (int step = -40; step < 400; ++step) {
+      const double psi = step % 7 == 0 ? 2.0 * M_PI * step / op.n_azimuth() : 0.0871 * step + 0.013 * s;
+      const int n = step % 5 == 0 ? nr - 2 : nr;
+      {
+        rotorsim::test::AllocationCounter c;
+        op.induced_velocity_row(o, n, psi, x.data(), y.data(), z.data());
+        ASSERT_EQ(c.count(), 0u);
+      }
+      for (int e = 0; e < n; ++e) {
+        const Vector3d v = op.induced_velocity(o, e, psi);
+        const std::size_t k = static_cast<std::size_t>(e);
+        differ += (v.x() != x[k]) + (v.y() != y[k]) + (v.z() != z[k]);
+        compared += 3;
+      }
+    }
+  }
+  std::printf("row lookup vs station lookup: %ld components compared, %ld differ (expected 0)\n", compared, differ);
+  EXPECT_EQ(differ, 0);
+  FuselageOnset o;
+  op.prepare(o);
+  EXPECT_THROW(op.induced_velocity_row(o, nr + 1, 0.0, x.data(), y.data(), z.data()), std::invalid_argument);
+  // The accessors: G_V e_c, G_omega e_c and G_w (skew 0: entry 0 with weight 1) against the node lookup.
+  double worst = 0.0;
+  for (int i = 0; i < nr; ++i)
+    for (int k = 0; k < op.n_azimuth(); k += 5)
+      for (int c = 0; c < 3; ++c) {
+        FuselageOnset a, b, w;
+        a.v_air_body = Vector3d::Unit(c);
+        b.omega_body = Vector3d::Unit(c);
+        w.w_wake_m_s = 1.0;
+        w.wake_skew_rad = 0.0;
+        op.prepare(a);
+        op.prepare(b);
+        op.prepare(w);
+        worst = std::max(worst, (op.G_V(i, k).col(c) - op.induced_velocity_at_node(a, i, k)).cwiseAbs().maxCoeff());
+        worst = std::max(worst, (op.G_omega(i, k).col(c) - op.induced_velocity_at_node(b, i, k)).cwiseAbs().maxCoeff());
+        worst = std::max(worst, (op.G_w(i, k, 0) - op.induced_velocity_at_node(w, i, k)).cwiseAbs().maxCoeff());
+      }
+  std::printf("G_V, G_omega, G_w against unit-input node lookups: largest difference %.3g (expected 0)\n", worst);
+  EXPECT_EQ(worst, 0.0);
 }

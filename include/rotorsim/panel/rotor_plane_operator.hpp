@@ -73,6 +73,11 @@ class RotorPlaneOperator {
   void prepare(FuselageOnset& onset) const;
   // Induced velocity (body axes, m/s) at radial station i and any azimuth (periodic linear interpolation).
   Eigen::Vector3d induced_velocity(const FuselageOnset& onset, int i_radial, double psi_rad) const;
+  // The same at the radial stations 0 .. n-1 of one azimuth (the elements of a blade whose element radii are the
+  // stations), into x, y, z [0..n): station i gets exactly induced_velocity(onset, i, psi_rad), bit for bit (the same
+  // operations in the same order, done station-wise in vector lanes); the azimuth bracket is found once, no call per
+  // element. No allocation. std::invalid_argument unless 0 <= n <= n_radial().
+  void induced_velocity_row(const FuselageOnset& onset, int n, double psi_rad, double* x, double* y, double* z) const;
   // Same at any radius (linear between stations, held outside them) and azimuth.
   Eigen::Vector3d induced_velocity_at(const FuselageOnset& onset, double r_m, double psi_rad) const;
   // At a grid node, no interpolation.
@@ -87,17 +92,23 @@ class RotorPlaneOperator {
   std::size_t memory_bytes() const;
 
  private:
-  std::size_t index(int i_radial, int i_azimuth) const {
-    return static_cast<std::size_t>(i_azimuth) * grid_.radial_stations_m.size() + static_cast<std::size_t>(i_radial);
+  // Offsets of a node's first entry; its entry e (0..17) of [G_V G_omega] and row r of G_w follow at strides of
+  // n_radial (the layout of main_ and wake_ below).
+  std::size_t main_offset(int i_radial, int i_azimuth) const {
+    return static_cast<std::size_t>(i_azimuth) * 18 * grid_.radial_stations_m.size() + static_cast<std::size_t>(i_radial);
   }
-  const double* wake(int i_skew, std::size_t node_index) const {
-    return &wake_[(static_cast<std::size_t>(i_skew) * n_nodes_ + node_index) * 3];
+  std::size_t wake_offset(int i_skew, int i_radial, int i_azimuth) const {
+    return (static_cast<std::size_t>(i_skew) * static_cast<std::size_t>(grid_.n_azimuth) + static_cast<std::size_t>(i_azimuth)) *
+               3 * grid_.radial_stations_m.size() +
+           static_cast<std::size_t>(i_radial);
   }
   RotorDiscGrid grid_;
   SourceMethod method_ = SourceMethod::Direct;
   std::size_t n_nodes_ = 0;
-  std::vector<double> main_;   // per node: [G_V G_omega], 3 x 6 column-major
-  std::vector<double> wake_;   // per skew entry, per node: G_w (3)
+  // Per azimuth k, per entry e of [G_V G_omega] (3 x 6 column-major), the n_radial stations: [(k 18 + e) n_radial + i].
+  std::vector<double> main_;
+  // Per skew entry s, per azimuth k, per row r of G_w, the stations: [((s n_azimuth + k) 3 + r) n_radial + i].
+  std::vector<double> wake_;
   double dpsi_ = 0.0, inv_dpsi_ = 0.0, dchi_ = 0.0;
 };
 

@@ -181,6 +181,7 @@ class RotorModel {
   // Per element: the operator's radial station at the element's radius (exact grid lookup), or -1 where
   // the element lies between stations (radial interpolation). Empty without a fuselage.
   std::vector<int> fuselage_radial_index;
+  bool fuselage_row_lookup = false;  // index j == j for every element: a blade's lookups in one call (induced_velocity_row)
 };
 
 // A flight's rotor state: a plain value (copy to save, assign to restore: same continuation bit for bit).
