@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -131,6 +132,16 @@ inline void apply_node(const double* g, const double* w0, const double* w1, std:
   }
 }
 
+#if defined(__SSE2__)
+typedef double v2 __attribute__((vector_size(16)));
+inline v2 load2(const double* p) {
+  v2 x;
+  std::memcpy(&x, p, sizeof x);
+  return x;
+}
+inline void store2(double* p, v2 x) { std::memcpy(p, &x, sizeof x); }
+#endif
+
 // The azimuth bracket of psi: nodes k0, k1 and the weight t of k1. floor and wrap without libm or integer division
 // on the usual path (0 <= psi < 2 pi).
 inline void azimuth_bracket(double psi, double inv_dpsi, int n_azimuth, int& k0, int& k1, double& t) {
@@ -189,7 +200,36 @@ void RotorPlaneOperator::induced_velocity_row(const FuselageOnset& o, int n, dou
     const double* __restrict b1 = &wake_[wake_offset(o.skew_index + 1, 0, k1)] + r * nr;
     double* __restrict v = out[r];
     const std::size_t c1 = 3 * nr, c2 = 6 * nr, c3 = 9 * nr, c4 = 12 * nr, c5 = 15 * nr;
-    for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
+    std::size_t i = 0;
+#if defined(__SSE2__)
+    // Two stations per operation (SSE2 lanes): each lane performs the scalar loop's operations in its order (no
+    // FMA in this build), so the bits are the same.
+    const v2 U0 = {u0, u0}, U1 = {u1, u1}, U2 = {u2, u2}, U3 = {u3, u3}, U4 = {u4, u4}, U5 = {u5, u5}, U6 = {u6, u6},
+             U7 = {u7, u7}, S0 = {s0, s0}, T = {t, t};
+    for (; i + 2 <= static_cast<std::size_t>(n); i += 2) {
+      v2 acc0 = {0.0, 0.0};
+      acc0 += load2(g0 + i) * U0;
+      acc0 += load2(g0 + c1 + i) * U1;
+      acc0 += load2(g0 + c2 + i) * U2;
+      acc0 += load2(g0 + c3 + i) * U3;
+      acc0 += load2(g0 + c4 + i) * U4;
+      acc0 += load2(g0 + c5 + i) * U5;
+      acc0 += load2(a0 + i) * U6 + load2(b0 + i) * U7;
+      v2 acc1 = {0.0, 0.0};
+      acc1 += load2(g1 + i) * U0;
+      acc1 += load2(g1 + c1 + i) * U1;
+      acc1 += load2(g1 + c2 + i) * U2;
+      acc1 += load2(g1 + c3 + i) * U3;
+      acc1 += load2(g1 + c4 + i) * U4;
+      acc1 += load2(g1 + c5 + i) * U5;
+      acc1 += load2(a1 + i) * U6 + load2(b1 + i) * U7;
+      v2 w = {0.0, 0.0};
+      w += S0 * acc0;
+      w += T * acc1;
+      store2(v + i, w);
+    }
+#endif
+    for (; i < static_cast<std::size_t>(n); ++i) {
       double acc0 = 0.0;
       acc0 += g0[i] * u0;
       acc0 += g0[c1 + i] * u1;
