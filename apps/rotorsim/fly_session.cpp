@@ -15,11 +15,23 @@
 #include <cstdio>
 #include <iterator>
 #include <string>
+#include <utility>
 
 namespace rotorsim::cli {
 namespace {
 
 using math::rad_to_deg;
+
+// A progress line on stderr unless the caller draws its own (spec.quiet: rotorsim batch).
+template <typename... Args>
+void say(const FlightSpec& o, fmt::format_string<Args...> f, Args&&... args) {
+  if (!o.quiet) fmt::print(stderr, f, std::forward<Args>(args)...);
+}
+
+void report(const FlightSpec& o, FlightStage stage, double fraction) {
+  if (o.on_stage) o.on_stage(stage, fraction);
+}
+
 
 // Row times are met at the frame instants n dt, which are not exact in binary (50 x 0.002 need not be 0.1): a row
 // takes effect at the first frame within 1 ns of its time.
@@ -213,12 +225,13 @@ FlightResult trim_and_fly(const FlightSpec& o, const config::AircraftConfig& cfg
   FlightResult result;
 
   // 1. The model.
+  report(o, FlightStage::Build, 0.0);
   const auto t_build = clock::now();
-  fmt::print(stderr, "rotorsim {}: building the aircraft from {}...\n", cmd, o.config_path);
+  say(o, "rotorsim {}: building the aircraft from {}...\n", cmd, o.config_path);
   const config::AircraftBuild build = config::build_aircraft_options(cfg, switches);
   const aircraft::AircraftModel model(build.options);
   const double dt = model.dt_s();
-  fmt::print(stderr, "rotorsim {}: {} inflow states, fuselage flow {}{}, frame {:g} s ({:.2f} s)\n", cmd, build.inflow_states,
+  say(o, "rotorsim {}: {} inflow states, fuselage flow {}{}, frame {:g} s ({:.2f} s)\n", cmd, build.inflow_states,
              build.fuselage_method, build.fuselage_method == "off" ? "" : fmt::format(" ({} panels)", build.fuselage_panels),
              dt, std::chrono::duration<double>(clock::now() - t_build).count());
 
@@ -241,18 +254,19 @@ FlightResult trim_and_fly(const FlightSpec& o, const config::AircraftConfig& cfg
                   fmt::format("{:g} s", duration_s));
 
   // 2. Trim.
+  report(o, FlightStage::Trim, 0.0);
   aircraft::AircraftState state = aircraft::make_aircraft_state(model, {});
   aircraft::AircraftWorkspace ws(model);
   analysis::FlightCondition condition;
   condition.airspeed_m_s = math::kt_to_m_s(speed_kt);
-  fmt::print(stderr, "rotorsim {}: trimming in level flight at {:g} kt ({:.3f} m/s)...\n", cmd, speed_kt, condition.airspeed_m_s);
+  say(o, "rotorsim {}: trimming in level flight at {:g} kt ({:.3f} m/s)...\n", cmd, speed_kt, condition.airspeed_m_s);
   const auto t_trim = clock::now();
   result.trim = analysis::trim_aircraft(model, condition, {}, {}, state, ws);
   const analysis::AircraftTrimResult& trim = result.trim;
   const double trim_s = std::chrono::duration<double>(clock::now() - t_trim).count();
   result.trim_s = trim_s;
   const aircraft::PilotControls& k = trim.point.controls;
-  fmt::print(stderr, "rotorsim {}: trimmed in {:.2f} s ({} iterations, {} marches, {} frames): collective {:.3f} %, "
+  say(o, "rotorsim {}: trimmed in {:.2f} s ({} iterations, {} marches, {} frames): collective {:.3f} %, "
              "longitudinal {:.3f} %, lateral {:.3f} %, pedal {:.3f} %, pitch {:.3f} deg, roll {:.3f} deg, power {:.1f} kW, "
              "largest residual {:.1e}\n", cmd, trim_s, trim.iterations, trim.residual_evaluations, trim.frames, k.collective_pct,
              k.longitudinal_pct, k.lateral_pct, k.pedal_pct, rad_to_deg(trim.point.pitch_rad), rad_to_deg(trim.point.roll_rad),
@@ -263,9 +277,10 @@ FlightResult trim_and_fly(const FlightSpec& o, const config::AircraftConfig& cfg
   std::FILE* out = std::fopen(o.out.c_str(), "w");
   if (!out) bad_option_of(o.command, "--out", "a writable file", fmt::format("'{}' (cannot open it for writing)", o.out));
   std::fprintf(out, "%s\n", trajectory_header().c_str());
+  report(o, FlightStage::Fly, 0.0);
   const Schedule empty;
   const Schedule& sched = o.schedule ? *o.schedule : empty;
-  fmt::print(stderr, "rotorsim {}: flying {:g} s ({} frames, a row every {} frames){}...\n", cmd, static_cast<double>(n_last) * dt,
+  say(o, "rotorsim {}: flying {:g} s ({} frames, a row every {} frames){}...\n", cmd, static_cast<double>(n_last) * dt,
              n_last + 1, every,
              o.schedule ? fmt::format(" with {} schedule rows from {}", o.schedule->count(), o.schedule_source) : "");
   History history;
@@ -275,6 +290,7 @@ FlightResult trim_and_fly(const FlightSpec& o, const config::AircraftConfig& cfg
   double last_row_t = 0.0;
   const Eigen::Vector3d still_air = Eigen::Vector3d::Zero();
   const long progress_every = std::max(1L, n_last / 10);
+  const long stage_every = std::max(1L, n_last / 100);  // the caller's progress: every 1 %, not every frame
   aircraft::AircraftOutputs step_out{};  // reused: one frame's outputs
   // (Eigen members are not zeroed by {}: set the ones GCC cannot see aircraft_step write, for -Wmaybe-uninitialized)
   step_out.rotor.body.force_N.setZero();
@@ -324,7 +340,7 @@ FlightResult trim_and_fly(const FlightSpec& o, const config::AircraftConfig& cfg
       const std::string dump = stem_of(o.out) + "_divergence.txt";
       const RunInfo info{&o, &build, dt, &trim};
       write_dump(dump, info, n, t, diverged, history, have_last, last, rows, last_row_t);
-      fmt::print(stderr, "rotorsim {}: DIVERGED at t = {:.4f} s (frame {}) after {:.2f} s of compute (time ratio {:.4f})\n", cmd, t,
+      say(o, "rotorsim {}: DIVERGED at t = {:.4f} s (frame {}) after {:.2f} s of compute (time ratio {:.4f})\n", cmd, t,
                  n, compute_s, t > 0.0 ? compute_s / t : 0.0);
       result.diverged = true;
       result.rows = rows;
@@ -335,13 +351,14 @@ FlightResult trim_and_fly(const FlightSpec& o, const config::AircraftConfig& cfg
     }
     last = step_out;
     have_last = true;
+    if (n > 0 && n % stage_every == 0) report(o, FlightStage::Fly, static_cast<double>(n) / static_cast<double>(n_last));
     if (n > 0 && n % progress_every == 0)
-      fmt::print(stderr, "rotorsim {}: t = {:.2f} s ({:.0f} %)\n", cmd, t, 100.0 * static_cast<double>(n) / static_cast<double>(n_last));
+      say(o, "rotorsim {}: t = {:.2f} s ({:.0f} %)\n", cmd, t, 100.0 * static_cast<double>(n) / static_cast<double>(n_last));
   }
   result.compute_s = std::chrono::duration<double>(clock::now() - t_fly).count();
   std::fclose(out);
   result.simulated_s = static_cast<double>(n_last) * dt;
-  fmt::print(stderr, "rotorsim {}: wrote {} ({} rows, {} columns)\n", cmd, o.out, rows, kColumns.size());
+  say(o, "rotorsim {}: wrote {} ({} rows, {} columns)\n", cmd, o.out, rows, kColumns.size());
   result.rows = rows;
   result.frames = n_last + 1;
   result.dt_s = dt;

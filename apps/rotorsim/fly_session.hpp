@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,9 @@ aircraft::PilotControls scheduled_controls(const Schedule& s, const aircraft::Pi
 std::string trajectory_header();
 std::size_t trajectory_columns();
 
+// The session's stages, for a caller's progress display (FlightSpec::on_stage).
+enum class FlightStage { Build, Trim, Fly };
+
 struct FlightSpec {
   std::string command;      // "fly", "response": messages begin "rotorsim <command>: "
   std::string config_path;  // for the progress lines
@@ -55,6 +59,10 @@ struct FlightSpec {
   std::string output_rate;  // --output-rate-Hz text; empty: 100 Hz
   double speed_kt = 0, duration_s = 0;
   const Schedule* schedule = nullptr;  // null: the controls stay at the trim
+  bool quiet = false;  // no progress lines on stderr (rotorsim batch draws one bar for all its flights)
+  // Called at the start of each stage and, while flying, every 1 % of the frames with the fraction flown (outside
+  // aircraft_step; the callee must be cheap and thread-safe for its own data).
+  std::function<void(FlightStage, double fraction)> on_stage;
 };
 
 struct FlightResult {
