@@ -99,6 +99,7 @@ double process_cpu_s() {  // user + system time of every thread of the process
 
 struct BatchOptions {
   std::string scenarios, out = ".", jobs;
+  bool jobs_given = false;  // an empty --jobs '' is refused, not taken for the default
 };
 
 int parse_jobs(const std::string& text) {
@@ -191,7 +192,7 @@ void run_batch(const BatchOptions& o) {
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = process_cpu_s();
   const unsigned hw = std::thread::hardware_concurrency();
-  const int jobs_asked = o.jobs.empty() ? std::clamp(static_cast<int>(hw), 1, kMaxJobs) : parse_jobs(o.jobs);
+  const int jobs_asked = !o.jobs_given ? std::clamp(static_cast<int>(hw), 1, kMaxJobs) : parse_jobs(o.jobs);
   const std::vector<std::string> paths = list_scenarios(o.scenarios);
   {
     std::error_code ec;
@@ -351,11 +352,14 @@ const CommandRegistration kBatch{"batch", 50, [](CLI::App& app) {
   c->add_option("--scenarios", o->scenarios, "Directory of response scenario YAML files (*.yaml, *.yml; not recursive; "
                                              "`rotorsim run` scenarios, with a top-level `scenario:`, are skipped), e.g. "
                                              "config/scenarios")->required();
-  c->add_option("--jobs", o->jobs, fmt::format("Flights at once (threads), a whole number in [1, {}] (default the cores: {})",
+  auto* jobs = c->add_option("--jobs", o->jobs, fmt::format("Flights at once (threads), a whole number in [1, {}] (default the cores: {})",
                                                kMaxJobs, std::max(1u, std::thread::hardware_concurrency())));
   c->add_option("--out", o->out, "Output directory for <scenario>_<variant>.csv and any <scenario>_<variant>_divergence.txt "
                                  "(made when missing; default .)");
-  c->callback([o] { run_batch(*o); });
+  c->callback([o, jobs] {
+    o->jobs_given = jobs->count() > 0;
+    run_batch(*o);
+  });
 }};
 
 }  // namespace

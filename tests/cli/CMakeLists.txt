@@ -45,7 +45,7 @@ target_compile_definitions(numeric_options_tests PRIVATE ROTORSIM_CLI="$<TARGET_
 rotorsim_gtest(response_cli_tests LABEL unit SOURCES test_response_cli.cpp TIMEOUT 120)
 add_dependencies(response_cli_tests rotorsim_cli)
 target_compile_definitions(response_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
-# `rotorsim batch` on fast scenarios: response's files byte for byte with 1, 2 and 5 jobs; a bad file, an output-name
+# `rotorsim batch` on fast scenarios: response's files byte for byte with 2 and 5 jobs; a bad file, an output-name
 # collision and a divergence do not stop the others (summary, exit 2 / 3); bad options -> exit 2 (docs/batch_cli.md).
 rotorsim_gtest(batch_cli_tests LABEL unit SOURCES test_batch_cli.cpp TIMEOUT 180)
 add_dependencies(batch_cli_tests rotorsim_cli)
