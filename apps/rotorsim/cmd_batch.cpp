@@ -244,10 +244,12 @@ void run_batch(const BatchOptions& o) {
   std::mutex m;
   std::condition_variable cv;
   std::vector<std::size_t> finished;  // job indices in the order they finished (guarded by m)
-  const auto worker = [&] {
+  std::vector<double> worker_cpu_s(static_cast<std::size_t>(threads), 0.0);  // slot t written by worker t only
+  const auto worker = [&](std::size_t t) {
+    const double cpu_start = thread_cpu_s();
     for (;;) {
       const std::size_t j = next.fetch_add(1);
-      if (j >= jobs.size()) return;
+      if (j >= jobs.size()) break;
       const ScenarioFile& f = files[jobs[j].file];
       live[j].stage.store(static_cast<int>(FlightStage::Build), std::memory_order_relaxed);
       results[j] = run_job(f, f.scenario->variants[jobs[j].variant], o.out, live[j]);
@@ -258,10 +260,11 @@ void run_batch(const BatchOptions& o) {
       }
       cv.notify_one();
     }
+    worker_cpu_s[t] = thread_cpu_s() - cpu_start;
   };
   std::vector<std::thread> pool;
   if (!jobs.empty())
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker, static_cast<std::size_t>(t));
 
   // The progress bar: a line per finished flight; on a terminal also a status line of the running ones, redrawn.
   const bool tty = ::isatty(STDERR_FILENO) != 0;
@@ -305,16 +308,19 @@ void run_batch(const BatchOptions& o) {
 
   // 3. The summary, in file and variant order (the same text whatever the finishing order, times aside).
   std::size_t count[5] = {0, 0, 0, 0, 0};
+  std::size_t w = 24;  // the case column: the longest label
+  for (const Job& jb : jobs) w = std::max(w, jb.label.size());
+  for (const ScenarioFile& f : files) w = std::max(w, std::filesystem::path(f.path).filename().string().size());
   double jobs_cpu_s = 0, jobs_wall_s = 0;
   fmt::print("rotorsim batch: {} flights of {} files in {} on {} threads (--jobs {}), outputs in {}\n", jobs.size(), files.size(),
              o.scenarios, threads, jobs_asked, o.out);
-  fmt::print("{:<48} {:<10} {:>8} {:>8} {:>7} {:>8} {:>8}\n", "case", "status", "rows", "trim_s", "ratio", "wall_s", "cpu_s");
+  fmt::print("{:<{}} {:<10} {:>8} {:>8} {:>7} {:>8} {:>8}\n", "case", w, "status", "rows", "trim_s", "ratio", "wall_s", "cpu_s");
   std::vector<std::string> notes;
   std::size_t j = 0;
   for (const ScenarioFile& f : files) {
     if (f.status != Status::Ok) {
       ++count[static_cast<int>(f.status)];
-      fmt::print("{:<48} {:<10}\n", std::filesystem::path(f.path).filename().string(), status_name(f.status));
+      fmt::print("{:<{}} {}\n", std::filesystem::path(f.path).filename().string(), w, status_name(f.status));
       notes.push_back(fmt::format("{}: {}: {}", std::filesystem::path(f.path).filename().string(), status_name(f.status), f.message));
       continue;
     }
@@ -325,10 +331,10 @@ void run_batch(const BatchOptions& o) {
       jobs_wall_s += r.wall_s;
       const FlightResult& fr = r.flight;
       if (r.status == Status::Ok)
-        fmt::print("{:<48} {:<10} {:>8} {:>8.2f} {:>7.4f} {:>8.2f} {:>8.2f}\n", jobs[j].label, "ok", fr.rows, fr.trim_s,
+        fmt::print("{:<{}} {:<10} {:>8} {:>8.2f} {:>7.4f} {:>8.2f} {:>8.2f}\n", jobs[j].label, w, "ok", fr.rows, fr.trim_s,
                    fr.simulated_s > 0 ? fr.compute_s / fr.simulated_s : 0.0, r.wall_s, r.cpu_s);
       else {
-        fmt::print("{:<48} {:<10} {:>8} {:>8} {:>7} {:>8.2f} {:>8.2f}\n", jobs[j].label, status_name(r.status),
+        fmt::print("{:<{}} {:<10} {:>8} {:>8} {:>7} {:>8.2f} {:>8.2f}\n", jobs[j].label, w, status_name(r.status),
                    r.status == Status::Diverged ? fmt::format("{}", fr.rows) : "-", "-", "-", r.wall_s, r.cpu_s);
         notes.push_back(fmt::format("{}: {}: {}", jobs[j].label, status_name(r.status), r.message));
       }
@@ -339,6 +345,19 @@ void run_batch(const BatchOptions& o) {
              "system of all threads), CPU / wall {:.2f}; the flights' own thread CPU {:.2f} s, their wall times summed {:.2f} s\n",
              count[0], count[1], count[2], count[3], count[4], wall_s, cpu_s, wall_s > 0 ? cpu_s / wall_s : 0.0, jobs_cpu_s,
              jobs_wall_s);
+  // With a core per thread the wall time would be about the busiest thread's CPU time: the speed-up the pool allows
+  // whatever else shares the machine (the measured wall time depends on it).
+  if (!worker_cpu_s.empty()) {
+    std::string per;
+    double most = 0, sum = 0;
+    for (const double c : worker_cpu_s) {
+      per += fmt::format("{}{:.2f}", per.empty() ? "" : ", ", c);
+      most = std::max(most, c);
+      sum += c;
+    }
+    fmt::print("rotorsim batch: CPU per thread {} s; summed CPU / the busiest thread's {:.2f} (the speed-up over one "
+               "thread with a free core per thread)\n", per, most > 0 ? sum / most : 0.0);
+  }
   set_exit_code(count[static_cast<int>(Status::BadInput)]   ? kExitBadInput
                 : count[static_cast<int>(Status::Diverged)] ? kExitDiverged
                 : count[static_cast<int>(Status::Failed)]   ? kExitFailure
