@@ -367,7 +367,8 @@ void run_batch(const BatchOptions& o) {
 const CommandRegistration kBatch{"batch", 50, [](CLI::App& app) {
   auto o = std::make_shared<BatchOptions>();
   auto* c = app.add_subcommand("batch", "Fly every response scenario of a directory on all cores: one job per variant, the "
-                                        "same CSVs as `rotorsim response` one by one, a summary per case (docs/batch_cli.md)");
+                                        "same CSVs as `rotorsim response` one by one, a summary per case; exit 2 if any case had bad "
+                                        "input, else 3 if any diverged (docs/batch_cli.md)");
   c->add_option("--scenarios", o->scenarios, "Directory of response scenario YAML files (*.yaml, *.yml; not recursive; "
                                              "`rotorsim run` scenarios, with a top-level `scenario:`, are skipped), e.g. "
                                              "config/scenarios")->required();
