@@ -65,3 +65,8 @@ target_compile_definitions(loads_validation PRIVATE ROTORSIM_CLI="$<TARGET_FILE:
 # table is the test's table, so the two cannot drift.
 rotorsim_gtest(errors_doc_tests LABEL unit SOURCES test_errors_doc.cpp TIMEOUT 300)
 add_dependencies(errors_doc_tests rotorsim_cli rotorsim_inject)
+# `rotorsim batch` on fast scenarios: response's files byte for byte with 2 and 5 jobs; a bad file, an output-name
+# collision and a divergence do not stop the others (summary, exit 2 / 3); bad options -> exit 2 (docs/batch_cli.md).
+rotorsim_gtest(batch_cli_tests LABEL unit SOURCES test_batch_cli.cpp TIMEOUT 180)
+add_dependencies(batch_cli_tests rotorsim_cli)
+target_compile_definitions(batch_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
