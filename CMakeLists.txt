@@ -14,6 +14,12 @@ endif()
 
 option(ROTORSIM_BUILD_TESTS "Build the ctest suite and benchmarks" ON)
 option(ROTORSIM_WERROR "Treat warnings in project code as errors" ON)
+# libFuzzer binaries of tests/fuzz (preset `fuzz`, docs/reliability.md); the corpus replay tests exist without it.
+option(ROTORSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(ROTORSIM_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "ROTORSIM_FUZZ=ON needs clang (libFuzzer), got ${CMAKE_CXX_COMPILER_ID}: "
+                      "use `cmake --preset fuzz` (clang-14, apt packages clang-14 libclang-rt-14-dev)")
+endif()
 
 include(GNUInstallDirs)
 # Installed executables find the installed librotorsim next to them (prefix/bin -> prefix/lib).

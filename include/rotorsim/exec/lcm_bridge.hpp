@@ -29,6 +29,11 @@ class LcmUnavailable : public InputError {
   using InputError::InputError;
 };
 
+// Decodes one message of the controls channel into `out`: false (malformed) unless it is exactly one
+// rotorsim_controls_t (size and type fingerprint) with finite values. Values outside the control limits
+// are clamped; `clamped` tells whether any was. Never throws (bytes come from programs we do not control).
+bool decode_controls(const void* data, std::uint32_t size, ControlCommand& out, bool& clamped) noexcept;
+
 struct LcmBridgeSettings {
   std::string url;
   config::ExecutiveChannelsConfig channels;
