@@ -20,6 +20,9 @@ if(ROTORSIM_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "ROTORSIM_FUZZ=ON needs clang (libFuzzer), got ${CMAKE_CXX_COMPILER_ID}: "
                       "use `cmake --preset fuzz` (clang-14, apt packages clang-14 libclang-rt-14-dev)")
 endif()
+# Coverage for libFuzzer and the sanitizers, on the code that reads outside bytes only (tests/fuzz).
+set(ROTORSIM_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
 include(GNUInstallDirs)
 # Installed executables find the installed librotorsim next to them (prefix/bin -> prefix/lib).
@@ -32,6 +35,9 @@ include(cmake/Warnings.cmake)
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/rotorsim/version.hpp @ONLY)
 
 add_subdirectory(src)
+if(ROTORSIM_FUZZ)  # the configuration loader's fuzz target links this library: instrument it
+  target_compile_options(rotorsim_config PRIVATE ${ROTORSIM_FUZZ_FLAGS})
+endif()
 add_subdirectory(apps)
 if(ROTORSIM_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace rotorsim::config {
 
@@ -59,6 +60,7 @@ AirfoilTable parse_airfoil_table(const std::string& text, const std::string& fil
   bool have_header = false;
 
   std::vector<double> mach_rows, alpha_first, alpha_block, cl, cd, cm;
+  std::vector<int> alpha_first_lines, alpha_block_lines;  // file line of each alpha of the first block
   int block_start_line = 0, last_line = 0;
   auto close_block = [&](int at_line) {
     if (alpha_block.empty()) return;
@@ -69,12 +71,14 @@ AirfoilTable parse_airfoil_table(const std::string& text, const std::string& fil
                        block_start_line));
     if (alpha_first.empty()) {
       alpha_first = alpha_block;
+      alpha_first_lines = alpha_block_lines;
     } else if (alpha_block.size() != alpha_first.size()) {
       fail(file, at_line, 1, "column 'alpha_deg'",
            fmt::format("the same {} alpha values in every Mach block", alpha_first.size()),
            fmt::format("{} in the Mach {:g} block", alpha_block.size(), mach_rows.back()));
     }
     alpha_block.clear();
+    alpha_block_lines.clear();
   };
 
   while (std::getline(in, line)) {
@@ -138,6 +142,7 @@ AirfoilTable parse_airfoil_table(const std::string& text, const std::string& fil
              fa.text);
     }
     alpha_block.push_back(a);
+    alpha_block_lines.push_back(line_no);
     cl.push_back(v[2]);
     cd.push_back(v[3]);
     cm.push_back(v[4]);
@@ -151,7 +156,17 @@ AirfoilTable parse_airfoil_table(const std::string& text, const std::string& fil
   for (std::size_t i = 0; i < alpha_first.size(); ++i) alpha_rad[i] = math::deg_to_rad(alpha_first[i]);
   alpha_rad.front() = -math::kPi;
   alpha_rad.back() = math::kPi;
-  return AirfoilTable(name, std::move(alpha_rad), std::move(mach_rows), std::move(cl), std::move(cd), std::move(cm));
+  // The ends snap to -pi and pi (within 1e-9 deg): a neighbour as close as that would no longer increase.
+  for (std::size_t i = 1; i < alpha_rad.size(); ++i)
+    if (!(alpha_rad[i] > alpha_rad[i - 1]))
+      fail(file, alpha_first_lines[i], 1, "column 'alpha_deg'",
+           "alpha values at least 1e-9 deg from -180 and 180 except the end rows",
+           fmt::format("{:.17g} next to {:.17g}", alpha_first[i], alpha_first[i - 1]));
+  try {
+    return AirfoilTable(name, std::move(alpha_rad), std::move(mach_rows), std::move(cl), std::move(cd), std::move(cm));
+  } catch (const std::invalid_argument& e) {  // every rule is checked above; this names the file if one is missed
+    throw InputError(fmt::format("{}: aerofoil table: {}", file, e.what()));
+  }
 }
 
 AirfoilTable load_airfoil_table(const std::string& path, const std::string& name) {

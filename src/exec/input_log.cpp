@@ -95,7 +95,7 @@ InputLog read_input_log(const std::string& path) {
     std::string kind;
     s >> kind;
     if (kind == "end") {
-      if (!(s >> log.end_frame >> log.end_reason) || log.end_frame < 0)
+      if (!(s >> log.end_frame >> log.end_reason) || log.end_frame < 0 || !(s >> std::ws).eof())
         fail(path, n, "'end <frames> <reason>'", fmt::format("'{}'", line));
       ended = true;
       continue;
@@ -103,7 +103,7 @@ InputLog read_input_log(const std::string& path) {
     if (kind != "input") fail(path, n, "'input ...' or 'end ...'", fmt::format("'{}'", line));
     AppliedInput a;
     std::string v[4];
-    if (!(s >> a.frame >> a.sequence >> a.source_id >> v[0] >> v[1] >> v[2] >> v[3]))
+    if (!(s >> a.frame >> a.sequence >> a.source_id >> v[0] >> v[1] >> v[2] >> v[3]) || !(s >> std::ws).eof())
       fail(path, n, "'input <frame> <sequence> <source> <4 controls in %>'", fmt::format("'{}'", line));
     double* dst[4] = {&a.values.collective_pct, &a.values.longitudinal_pct, &a.values.lateral_pct, &a.values.pedal_pct};
     for (int i = 0; i < 4; ++i) {
@@ -163,6 +163,14 @@ InputLog read_lcm_input_log(const std::string& path, const std::string& applied_
       a.sequence = m.sequence;
       a.source_id = m.source_id;
       a.values = {m.collective_pct, m.longitudinal_pct, m.lateral_pct, m.pedal_pct};
+      // The session applied these after clamping, so a value outside 0..100 % (or NaN) is a corrupt log.
+      for (double v : {a.values.collective_pct, a.values.longitudinal_pct, a.values.lateral_pct, a.values.pedal_pct})
+        if (!std::isfinite(v) || v < 0.0 || v > 100.0)
+          throw InputError(fmt::format("{}: event {} (channel {}): expected control values in % of travel between 0 "
+                                       "and 100, got {} (a corrupt log)", path, events, ev->channel, v));
+      if (a.frame < 0)
+        throw InputError(fmt::format("{}: event {} (channel {}): expected an applied frame >= 0, got {}", path,
+                                     events, ev->channel, a.frame));
       if (!log.inputs.empty() && a.frame <= log.inputs.back().frame)
         throw InputError(fmt::format("{}: event {}: expected applied frames in increasing order, got frame {} after {} "
                                      "(two sessions in one log?)", path, events, a.frame, log.inputs.back().frame));

@@ -243,3 +243,17 @@ TEST(AeroConfigSection, ResolvesTheAerofoilRelativeToTheAircraftFileAndReadsTheM
 
 }  // namespace
 }  // namespace rotorsim::aero
+
+// Found while writing the fuzz target (tests/fuzz/airfoil_table/regress_alpha_snaps_to_neighbour.csv):
+// the end rows may sit within 1e-9 deg of -180/180 and are snapped to -pi/pi, so a first row at
+// -180.0000000005 followed by one at exactly -180 (-pi after conversion) left two equal nodes and the
+// table constructor's std::invalid_argument escaped the reader (exit 1, no file or line).
+TEST(AirfoilCsv, AlphaThatSnapsOntoItsNeighbourIsALocatedError) {
+  const std::string text =
+      "mach,alpha_deg,cl,cd,cm\n"
+      "0,-180.0000000005,0,0.02,0\n0,-180,0,0.02,0\n0,180,0,0.02,0\n"
+      "0.5,-180.0000000005,0,0.02,0\n0.5,-180,0,0.02,0\n0.5,180,0,0.02,0\n";
+  const std::string e = table_error(text);
+  EXPECT_NE(e.find("bad.csv:3:1: column 'alpha_deg'"), std::string::npos) << e;
+  EXPECT_NE(e.find("at least 1e-9 deg from -180"), std::string::npos) << e;
+}

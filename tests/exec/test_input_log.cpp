@@ -7,8 +7,12 @@
 #include "rotorsim/core/errors.hpp"
 
 #include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+#include <rotorsim_lcm/rotorsim_controls_t.hpp>
 
+#include <cmath>
 #include <fstream>
+#include <vector>
 
 using namespace rotorsim::exec;
 using rotorsim::InputError;
@@ -90,4 +94,49 @@ TEST(InputLog, LogOfAnotherConfigurationIsRefused) {
     std::printf("  error: %s\n", e.what());
     EXPECT_NE(std::string(e.what()).find("another or an edited configuration"), std::string::npos);
   }
+}
+
+// Found while writing the fuzz target of the replay readers (tests/fuzz/input_log/regress_*): text after
+// the last field of an input or end line was ignored, and an lcm-logger log replayed applied values the
+// live session can never have recorded (it drops NaN and clamps to 0..100 %) and negative frames.
+TEST(InputLog, TrailingTextOnAnInputOrEndLineIsRefused) {
+  const std::string whole = test::read_file(write_log("trail_base.log", true));
+  for (const std::string& from : {std::string("end 100 completed"), std::string("input 17 4 42")}) {
+    std::string t = whole;
+    const std::size_t at = t.find('\n', t.find(from));
+    t.insert(at, " 0x1p+0");
+    const std::string p = test::temp_path("trail.log");
+    std::ofstream(p) << t;
+    const std::string msg = expect_error(p);
+    EXPECT_NE(msg.find("expected '"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("0x1p+0'"), std::string::npos) << msg;
+  }
+}
+
+TEST(InputLog, LcmLogWithImpossibleAppliedValuesIsRefused) {
+  auto log_with = [](const std::string& name, double collective, std::int64_t frame) {
+    rotorsim_lcm::rotorsim_controls_t m{};
+    m.collective_pct = collective;
+    m.longitudinal_pct = m.lateral_pct = m.pedal_pct = 50.0;
+    m.apply_frame = frame;
+    std::vector<unsigned char> data(static_cast<std::size_t>(m.getEncodedSize()));
+    m.encode(data.data(), 0, static_cast<int>(data.size()));
+    const std::string path = test::temp_path(name);
+    lcm::LogFile f(path, "w");
+    lcm::LogEvent ev;
+    ev.eventnum = 0;
+    ev.timestamp = 0;
+    ev.channel = "APPLIED";
+    ev.datalen = static_cast<std::int32_t>(data.size());
+    ev.data = data.data();
+    f.writeEvent(&ev);
+    return path;
+  };
+  auto error_of = [](const std::string& path) {
+    return rotorsim::test::input_error_message([&] { read_lcm_input_log(path, "APPLIED", "STATE", "STATS"); });
+  };
+  EXPECT_NO_THROW(read_lcm_input_log(log_with("ok.lcmlog", 100.0, 0), "APPLIED", "STATE", "STATS"));
+  EXPECT_NE(error_of(log_with("nan.lcmlog", std::nan(""), 0)).find("between 0 and 100, got nan"), std::string::npos);
+  EXPECT_NE(error_of(log_with("big.lcmlog", 150.0, 0)).find("between 0 and 100, got 150"), std::string::npos);
+  EXPECT_NE(error_of(log_with("neg.lcmlog", 50.0, -5)).find("an applied frame >= 0, got -5"), std::string::npos);
 }

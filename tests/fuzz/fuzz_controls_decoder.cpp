@@ -2,7 +2,7 @@
 // publish them. A decoded command holds finite values inside the control limits; nothing else is taken.
 #include "fuzz_support.hpp"
 
-#include "rotorsim/exec/lcm_bridge.hpp"
+#include "rotorsim/exec/control_decoder.hpp"
 
 #include <cmath>
 

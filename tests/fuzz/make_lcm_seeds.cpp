@@ -1,12 +1,14 @@
 // Writes the binary seeds of the LCM fuzz targets (run once by hand; the files are in the repository):
 //   fuzz_make_lcm_seeds <tests/fuzz dir>
 // controls_decoder/: an encoded rotorsim_controls_t in range, one out of range (clamped), one foreign type.
-// input_log/: an lcm-logger file with applied inputs and a state event, as `lcm-logger` records a session.
+// input_log/: an lcm-logger file with applied inputs and a state event, as `lcm-logger` records a session,
+// and the regress_lcm_* logs below.
 #include <rotorsim_lcm/rotorsim_controls_t.hpp>
 #include <rotorsim_lcm/rotorsim_state_t.hpp>
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -69,5 +71,21 @@ int main(int argc, char** argv) {
     event("ROTORSIM_APPLIED", encode(controls(20, 60.0)));
     event("OTHER_CHANNEL", {1, 2, 3});
   }
+  // Regressions (found by reading the reader for the fuzz target): applied values the live session can
+  // never have recorded (it clamps to 0..100 % and drops NaN) were replayed as they were.
+  auto one_event_log = [&](const std::string& name, const rotorsim_lcm::rotorsim_controls_t& m) {
+    lcm::LogFile log(dir + "/input_log/" + name, "w");
+    std::vector<unsigned char> data = encode(m);
+    lcm::LogEvent ev;
+    ev.eventnum = 0;
+    ev.timestamp = 0;
+    ev.channel = "ROTORSIM_APPLIED";
+    ev.datalen = static_cast<std::int32_t>(data.size());
+    ev.data = data.data();
+    log.writeEvent(&ev);
+  };
+  one_event_log("regress_lcm_nan_control.lcmlog", controls(3, std::nan("")));
+  one_event_log("regress_lcm_control_150pct.lcmlog", controls(3, 150.0));
+  one_event_log("regress_lcm_negative_frame.lcmlog", controls(-5, 50.0));
   return 0;
 }

@@ -5,6 +5,7 @@
 
 #include "rotorsim/config/executive_config.hpp"
 #include "rotorsim/core/errors.hpp"
+#include "rotorsim/exec/control_decoder.hpp"
 #include "rotorsim/exec/executive.hpp"
 #include "rotorsim/exec/input_latch.hpp"
 #include "rotorsim/config/lcm_url.hpp"
@@ -28,11 +29,6 @@ class LcmUnavailable : public InputError {
  public:
   using InputError::InputError;
 };
-
-// Decodes one message of the controls channel into `out`: false (malformed) unless it is exactly one
-// rotorsim_controls_t (size and type fingerprint) with finite values. Values outside the control limits
-// are clamped; `clamped` tells whether any was. Never throws (bytes come from programs we do not control).
-bool decode_controls(const void* data, std::uint32_t size, ControlCommand& out, bool& clamped) noexcept;
 
 struct LcmBridgeSettings {
   std::string url;
