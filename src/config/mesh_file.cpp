@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <tuple>
 
@@ -68,6 +69,21 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
   for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], M, path, T, weld, out, n_split);
 }
 
+// assimp 5.2.5 reads a PLY file whose header never ends (a `format` line, no `end_header`) forever (found by
+// tests/fuzz, regression tests/fuzz/mesh/regress_ply_header_without_end.ply). A PLY file (by name or by its
+// `ply` magic, which assimp also sniffs) must therefore show `end_header` within its first 64 kB.
+void check_ply_header(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::string head(64 * 1024, '\0');
+  f.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(f.gcount()));
+  const std::string ext = std::filesystem::path(path).extension().string();
+  const bool ply = head.rfind("ply", 0) == 0 || ext == ".ply" || ext == ".PLY";
+  if (ply && head.find("end_header") == std::string::npos)
+    throw InputError(fmt::format("{}: expected a PLY header ending in an 'end_header' line within the first 64 kB, "
+                                 "got none (a truncated or damaged PLY file)", path));
+}
+
 }  // namespace
 
 SurfaceMesh load_mesh(const std::string& path, const MeshTransform& transform, int* n_polygons_split) {
@@ -75,6 +91,7 @@ SurfaceMesh load_mesh(const std::string& path, const MeshTransform& transform, i
   if (!std::filesystem::is_regular_file(path)) throw InputError(fmt::format("{}: not a regular file", path));
   if (!(transform.scale > 0.0) || !std::isfinite(transform.scale))
     throw InputError(fmt::format("{}: expected a positive finite mesh scale, got {}", path, transform.scale));
+  check_ply_header(path);
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
                               aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS | aiComponent_COLORS |

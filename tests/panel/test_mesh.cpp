@@ -116,6 +116,11 @@ TEST(PanelMesh, BadFilesAreLocatedInputErrors) {
   expect_error(write_file("junk.xyzq", "this is not a mesh\n"), "assimp can read");
   expect_error(write_file("empty.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n"), "no faces");
   expect_error(write_file("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"), "finite");
+  // Found by tests/fuzz (regress_ply_*): assimp 5.2.5 read a PLY header without `end_header` forever,
+  // under either name (it sniffs the `ply` magic too). The reader now refuses it at once.
+  expect_error(write_file("no_end.ply", "ply\nformat ascii 1.0\ncomment x\nv 0 0 0\n"), "'end_header'");
+  expect_error(write_file("no_end_binary.ply", "ply\nformat binary_little_endian 1.0\n"), "'end_header'");
+  expect_error(write_file("no_end_ply.obj", "ply\nformat ascii 1.0\n"), "'end_header'");
 }
 
 TEST(PanelMesh, DegenerateFacesAreDroppedAndCounted) {
