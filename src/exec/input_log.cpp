@@ -103,7 +103,7 @@ InputLog read_input_log(const std::string& path) {
     if (kind != "input") fail(path, n, "'input ...' or 'end ...'", fmt::format("'{}'", line));
     AppliedInput a;
     std::string v[4];
-    if (!(s >> a.frame >> a.sequence >> a.source_id >> v[0] >> v[1] >> v[2] >> v[3]) || !(s >> std::ws).eof())
+    if (!(s >> a.frame >> a.sequence >> a.source_id >> v[0] >> v[1] >> v[2] >> v[3]))
       fail(path, n, "'input <frame> <sequence> <source> <4 controls in %>'", fmt::format("'{}'", line));
     double* dst[4] = {&a.values.collective_pct, &a.values.longitudinal_pct, &a.values.lateral_pct, &a.values.pedal_pct};
     for (int i = 0; i < 4; ++i) {
@@ -111,6 +111,8 @@ InputLog read_input_log(const std::string& path) {
       if (*endp != '\0' || !std::isfinite(*dst[i]) || *dst[i] < 0.0 || *dst[i] > 100.0)
         fail(path, n, "a control value in % of travel between 0 and 100", v[i]);
     }
+    if (!(s >> std::ws).eof())  // checked after the values, so a bad value is named first
+      fail(path, n, "'input <frame> <sequence> <source> <4 controls in %>' and nothing after", fmt::format("'{}'", line));
     if (!log.inputs.empty() && a.frame <= log.inputs.back().frame)
       fail(path, n, fmt::format("a frame after {} (one applied input per frame, in order)", log.inputs.back().frame),
            std::to_string(a.frame));
