@@ -10,6 +10,8 @@
 #include "rotorsim/core/errors.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -60,7 +62,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     check(a.main_rotor.radius_m > 0.0 && std::isfinite(a.main_rotor.radius_m), "a positive finite rotor radius");
     check(a.mass.mass_kg > 0.0 && std::isfinite(a.mass.mass_kg), "a positive finite mass");
     check(!resolved.empty(), "the resolved record lists what was read");
-  } catch (const rotorsim::InputError&) {
+  } catch (const rotorsim::InputError& e) {
+    // ROTORSIM_FUZZ_VERBOSE=1 prints each refusal: shows how far an input (a seed) gets.
+    static const bool verbose = std::getenv("ROTORSIM_FUZZ_VERBOSE") != nullptr;
+    if (verbose) std::fprintf(stderr, "refused: %s\n", e.what());
   }
   return 0;
 }
