@@ -14,7 +14,9 @@ foreach(t ${ROTORSIM_FUZZ_TARGETS})
   target_compile_definitions(fuzz_replay_${t} PRIVATE ROTORSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   rotorsim_warnings(fuzz_replay_${t})
   add_test(NAME fuzz_corpus.${t} COMMAND fuzz_replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/${t})
-  set_tests_properties(fuzz_corpus.${t} PROPERTIES LABELS unit TIMEOUT 120)
+  # Under the sanitizers (asan preset): assimp's own leak on a bad PLY body is suppressed, reason in lsan.supp.
+  set_tests_properties(fuzz_corpus.${t} PROPERTIES LABELS unit TIMEOUT 120
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 endforeach()
 
 if(ROTORSIM_FUZZ)
