@@ -253,7 +253,7 @@ TEST(AirfoilCsv, AlphaThatSnapsOntoItsNeighbourIsALocatedError) {
       "mach,alpha_deg,cl,cd,cm\n"
       "0,-180.0000000005,0,0.02,0\n0,-180,0,0.02,0\n0,180,0,0.02,0\n"
       "0.5,-180.0000000005,0,0.02,0\n0.5,-180,0,0.02,0\n0.5,180,0,0.02,0\n";
-  const std::string e = table_error(text);
+  const std::string e = rotorsim::aero::table_error(text);
   EXPECT_NE(e.find("bad.csv:3:1: column 'alpha_deg'"), std::string::npos) << e;
   EXPECT_NE(e.find("at least 1e-9 deg from -180"), std::string::npos) << e;
 }
