@@ -14,6 +14,15 @@ endif()
 
 option(ROTORSIM_BUILD_TESTS "Build the ctest suite and benchmarks" ON)
 option(ROTORSIM_WERROR "Treat warnings in project code as errors" ON)
+# libFuzzer binaries of tests/fuzz (preset `fuzz`, docs/reliability.md); the corpus replay tests exist without it.
+option(ROTORSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(ROTORSIM_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "ROTORSIM_FUZZ=ON needs clang (libFuzzer), got ${CMAKE_CXX_COMPILER_ID}: "
+                      "use `cmake --preset fuzz` (clang-14, apt packages clang-14 libclang-rt-14-dev)")
+endif()
+# Coverage for libFuzzer and the sanitizers, on the code that reads outside bytes only (tests/fuzz).
+set(ROTORSIM_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
 include(GNUInstallDirs)
 # Installed executables find the installed librotorsim next to them (prefix/bin -> prefix/lib).
@@ -26,6 +35,9 @@ include(cmake/Warnings.cmake)
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/rotorsim/version.hpp @ONLY)
 
 add_subdirectory(src)
+if(ROTORSIM_FUZZ)  # the configuration loader's fuzz target links this library: instrument it
+  target_compile_options(rotorsim_config PRIVATE ${ROTORSIM_FUZZ_FLAGS})
+endif()
 add_subdirectory(apps)
 if(ROTORSIM_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -98,7 +98,7 @@ InputLog read_input_log(const std::string& path) {
     std::string kind;
     s >> kind;
     if (kind == "end") {
-      if (!(s >> log.end_frame >> log.end_reason) || log.end_frame < 0)
+      if (!(s >> log.end_frame >> log.end_reason) || log.end_frame < 0 || !(s >> std::ws).eof())
         fail(path, n, "'end <frames> <reason>'", fmt::format("'{}'", line));
       ended = true;
       continue;
@@ -114,6 +114,8 @@ InputLog read_input_log(const std::string& path) {
       if (*endp != '\0' || !std::isfinite(*dst[i]) || *dst[i] < 0.0 || *dst[i] > 100.0)
         fail(path, n, "a control value in % of travel between 0 and 100", v[i]);
     }
+    if (!(s >> std::ws).eof())  // checked after the values, so a bad value is named first
+      fail(path, n, "'input <frame> <sequence> <source> <4 controls in %>' and nothing after", fmt::format("'{}'", line));
     if (!log.inputs.empty() && a.frame <= log.inputs.back().frame)
       fail(path, n, fmt::format("a frame after {} (one applied input per frame, in order)", log.inputs.back().frame),
            std::to_string(a.frame));
@@ -166,6 +168,14 @@ InputLog read_lcm_input_log(const std::string& path, const std::string& applied_
       a.sequence = m.sequence;
       a.source_id = m.source_id;
       a.values = {m.collective_pct, m.longitudinal_pct, m.lateral_pct, m.pedal_pct};
+      // The session applied these after clamping, so a value outside 0..100 % (or NaN) is a corrupt log.
+      for (double v : {a.values.collective_pct, a.values.longitudinal_pct, a.values.lateral_pct, a.values.pedal_pct})
+        if (!std::isfinite(v) || v < 0.0 || v > 100.0)
+          throw InputError(fmt::format("{}: event {} (channel {}): expected control values in % of travel between 0 "
+                                       "and 100, got {} (a corrupt log)", path, events, ev->channel, v));
+      if (a.frame < 0)
+        throw InputError(fmt::format("{}: event {} (channel {}): expected an applied frame >= 0, got {}", path,
+                                     events, ev->channel, a.frame));
       if (!log.inputs.empty() && a.frame <= log.inputs.back().frame)
         throw InputError(fmt::format("{}: event {}: expected applied frames in increasing order, got frame {} after {} "
                                      "(two sessions in one log?)", path, events, a.frame, log.inputs.back().frame));

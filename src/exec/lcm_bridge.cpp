@@ -124,23 +124,13 @@ void LcmBridge::stop() {
 }
 
 void LcmBridge::on_controls(const void* data, std::uint32_t size) {
-  rotorsim_lcm::rotorsim_controls_t m;
-  // decode() checks the type fingerprint: foreign types on this channel fail here and are counted.
-  if (m.decode(data, 0, static_cast<int>(size)) < 0 || static_cast<int>(size) != m.getEncodedSize()) {
+  ControlCommand c;
+  bool clamped = false;
+  if (!decode_controls(data, size, c, clamped)) {
     malformed_.fetch_add(1, std::memory_order_relaxed);
     return;
   }
-  ControlCommand c;
-  c.sequence = m.sequence;
-  c.source_id = m.source_id;
-  c.values = {m.collective_pct, m.longitudinal_pct, m.lateral_pct, m.pedal_pct};
-  c.apply_frame = m.apply_frame < 0 ? -1 : m.apply_frame;
-  for (double v : {c.values.collective_pct, c.values.longitudinal_pct, c.values.lateral_pct, c.values.pedal_pct})
-    if (!std::isfinite(v)) {
-      malformed_.fetch_add(1, std::memory_order_relaxed);
-      return;
-    }
-  if (clamp_controls(c.values) > 0) clamped_.fetch_add(1, std::memory_order_relaxed);
+  if (clamped) clamped_.fetch_add(1, std::memory_order_relaxed);
   // A source numbers its messages: a jump means messages lost before they reached us (an LCM queue overflow).
   int i = 0;
   while (i < n_sources_ && sources_[i].source != c.source_id) ++i;

@@ -5,6 +5,7 @@
 
 #include "rotorsim/config/executive_config.hpp"
 #include "rotorsim/core/errors.hpp"
+#include "rotorsim/exec/control_decoder.hpp"
 #include "rotorsim/exec/executive.hpp"
 #include "rotorsim/exec/input_latch.hpp"
 #include "rotorsim/config/lcm_url.hpp"
