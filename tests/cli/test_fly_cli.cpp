@@ -78,13 +78,13 @@ TEST(FlyCli, ColumnsCarryTheirUnitsAndTheAnglesFollowTheRigging) {
   EXPECT_EQ(c.rows, 31u);
   EXPECT_TRUE(c.all_finite);
   for (std::size_t i = 0; i < c.rows; ++i) EXPECT_NEAR(c["time_s"][i], 0.01 * static_cast<double>(i), 1e-9);
-  // The rigging of config/bo105.yaml (controls:): collective 0..22 deg, longitudinal -11..11, lateral -7..7, pedal
+  // The rigging of config/bo105.yaml (controls:): collective 0..19.6 deg, longitudinal 7.75..-7.75, lateral 5..-5, pedal
   // -8..22 deg over 0..100 %; theta = at_0 + (at_100 - at_0) pct / 100. Written with 10 digits: 1e-6 deg.
   double worst = 0.0;
   for (std::size_t i = 0; i < c.rows; ++i) {
-    worst = std::max({worst, std::abs(c["theta0_deg"][i] - 22.0 * c["collective_pct"][i] / 100.0),
-                      std::abs(c["theta1s_deg"][i] - (11.0 - 22.0 * c["longitudinal_pct"][i] / 100.0)),
-                      std::abs(c["theta1c_deg"][i] - (7.0 - 14.0 * c["lateral_pct"][i] / 100.0)),
+    worst = std::max({worst, std::abs(c["theta0_deg"][i] - 19.6 * c["collective_pct"][i] / 100.0),
+                      std::abs(c["theta1s_deg"][i] - (7.75 - 15.5 * c["longitudinal_pct"][i] / 100.0)),
+                      std::abs(c["theta1c_deg"][i] - (5.0 - 10.0 * c["lateral_pct"][i] / 100.0)),
                       std::abs(c["theta0_tr_deg"][i] - (-8.0 + 30.0 * c["pedal_pct"][i] / 100.0))});
   }
   std::printf("blade angles against the rigging by hand: worst error %.2e deg (tol 1e-6)\n", worst);
@@ -99,7 +99,7 @@ TEST(FlyCli, ColumnsCarryTheirUnitsAndTheAnglesFollowTheRigging) {
 
 // A step of +1 % lateral at 0.1 s and a ramp of collective 0 -> +2 % between 0.2 and 0.3 s (then held), written at
 // every frame (500 Hz): read back, the lateral moves by exactly 1 % at the 0.1 s row and not before, theta1c by
-// 1 % of its 7..-7 deg range (-0.14 deg); the collective is +1 % at the ramp's midpoint 0.25 s and +2 % after 0.3 s.
+// 1 % of its 5..-5 deg range (-0.10 deg); the collective is +1 % at the ramp's midpoint 0.25 s and +2 % after 0.3 s.
 TEST(FlyCli, AScheduleStepAndRampMoveTheControlsByTheAskedPercentAtTheAskedTime) {
   const std::string sched = write("step.csv",
                                   "# lateral step, collective ramp\n"
@@ -117,13 +117,13 @@ TEST(FlyCli, AScheduleStepAndRampMoveTheControlsByTheAskedPercentAtTheAskedTime)
   const std::size_t before = index_at(c, 0.098), at = index_at(c, 0.1), mid = index_at(c, 0.25), end = index_at(c, 0.3),
                     last = c.rows - 1;
   std::printf("lateral: %.8f %% at 0.098 s, %.8f %% at 0.100 s (trim %.8f, +1 asked); theta1c %+.8f deg at the step "
-              "(-0.14 asked)\n", c["lateral_pct"][before], c["lateral_pct"][at], lat0, c["theta1c_deg"][at] - t1c0);
+              "(-0.10 asked)\n", c["lateral_pct"][before], c["lateral_pct"][at], lat0, c["theta1c_deg"][at] - t1c0);
   std::printf("collective: %+.8f %% at 0.25 s (+1 asked), %+.8f %% at 0.3 s and %+.8f %% at 0.4 s (+2 asked)\n",
               c["collective_pct"][mid] - col0, c["collective_pct"][end] - col0, c["collective_pct"][last] - col0);
   EXPECT_NEAR(c["lateral_pct"][before], lat0, 1e-9);
   EXPECT_NEAR(c["lateral_pct"][at] - lat0, 1.0, 1e-6);
   EXPECT_NEAR(c["lateral_pct"][last] - lat0, 1.0, 1e-6);
-  EXPECT_NEAR(c["theta1c_deg"][at] - t1c0, -0.14, 1e-6);
+  EXPECT_NEAR(c["theta1c_deg"][at] - t1c0, -0.10, 1e-6);
   EXPECT_NEAR(c["collective_pct"][index_at(c, 0.2)], col0, 1e-9);
   EXPECT_NEAR(c["collective_pct"][mid] - col0, 1.0, 1e-6);
   EXPECT_NEAR(c["collective_pct"][end] - col0, 2.0, 1e-6);
@@ -135,7 +135,7 @@ TEST(FlyCli, AScheduleStepAndRampMoveTheControlsByTheAskedPercentAtTheAskedTime)
   // about 90 deg later, down over the starboard side (psi = 90 deg), so the disc and the thrust tilt to starboard
   // and the aircraft rolls RIGHT (p > 0) within 0.1 s (config/bo105.yaml `controls:`).
   const double p_after = c["p_rad_s"][index_at(c, 0.2)] * 180.0 / kPi;
-  std::printf("roll rate 0.1 s after the +1 %% lateral (-0.14 deg theta1c) step: %+.4f deg/s (expected > 0: roll to "
+  std::printf("roll rate 0.1 s after the +1 %% lateral (-0.10 deg theta1c) step: %+.4f deg/s (expected > 0: roll to "
               "starboard)\n", p_after);
   EXPECT_GT(p_after, 0.0);
   std::remove(sched.c_str());

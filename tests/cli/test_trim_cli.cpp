@@ -105,9 +105,9 @@ TEST(TrimCli, HoverCsvIsAnEquilibriumByHand) {
   EXPECT_EQ(c.num(0, "fuselage_Z_N"), 0.0);  // no free stream in hover: the polynomials give nothing
 
   // The rigging (% of travel -> deg), to the CSV's 4-5 decimals.
-  EXPECT_NEAR(c.num(0, "theta0_deg"), 22.0 * c.num(0, "collective_pct") / 100.0, 1e-3);
-  EXPECT_NEAR(c.num(0, "theta1s_deg"), 11.0 - 22.0 * c.num(0, "longitudinal_pct") / 100.0, 1e-3);  // 11..-11 deg
-  EXPECT_NEAR(c.num(0, "theta1c_deg"), 7.0 - 14.0 * c.num(0, "lateral_pct") / 100.0, 1e-3);       // 7..-7 deg
+  EXPECT_NEAR(c.num(0, "theta0_deg"), 19.6 * c.num(0, "collective_pct") / 100.0, 1e-3);    // 0..19.6 deg
+  EXPECT_NEAR(c.num(0, "theta1s_deg"), 7.75 - 15.5 * c.num(0, "longitudinal_pct") / 100.0, 1e-3);  // 7.75..-7.75 deg
+  EXPECT_NEAR(c.num(0, "theta1c_deg"), 5.0 - 10.0 * c.num(0, "lateral_pct") / 100.0, 1e-3);       // 5..-5 deg
   EXPECT_NEAR(c.num(0, "theta0_tr_deg"), -8.0 + 30.0 * c.num(0, "pedal_pct") / 100.0, 1e-3);
 
   // The same command again: the same numbers, bit for bit (all but the wall time trim_s).

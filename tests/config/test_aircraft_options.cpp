@@ -70,10 +70,10 @@ TEST(AircraftOptions, Bo105FileMapsOntoTheAircraftOptionsWithTheFilesNumbers) {
   EXPECT_EQ(o.fuselage.polynomials.X_N_vs_alpha, hand.fuselage.polynomials.X_N_vs_alpha);
   EXPECT_DOUBLE_EQ(o.mass.mass_kg, 2200.0);
   EXPECT_DOUBLE_EQ(o.mass.Ixz_kg_m2, 660.0);
-  EXPECT_DOUBLE_EQ(o.main_rigging.longitudinal_cyclic.at_0_pct_rad, deg_to_rad(11.0));   // forward stick: theta1s < 0
-  EXPECT_DOUBLE_EQ(o.main_rigging.lateral_cyclic.at_100_pct_rad, deg_to_rad(-7.0));      // right stick: theta1c < 0
+  EXPECT_DOUBLE_EQ(o.main_rigging.longitudinal_cyclic.at_0_pct_rad, deg_to_rad(7.75));   // forward stick: theta1s < 0 (the paper's 15.5 deg span)
+  EXPECT_DOUBLE_EQ(o.main_rigging.lateral_cyclic.at_100_pct_rad, deg_to_rad(-5.0));      // right stick: theta1c < 0 (10 deg span)
   EXPECT_DOUBLE_EQ(o.pedal.at_100_pct_rad, deg_to_rad(22.0));
-  EXPECT_DOUBLE_EQ(o.main_rigging.collective.at_100_pct_rad, hand.main_rigging.collective.at_100_pct_rad);
+  EXPECT_DOUBLE_EQ(o.main_rigging.collective.at_100_pct_rad, deg_to_rad(19.6));  // the paper's 19.6 deg span
 }
 
 TEST(AircraftOptions, SwitchesReplaceTheFilesChoices) {

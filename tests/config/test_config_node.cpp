@@ -100,7 +100,7 @@ TEST(AircraftConfig, Bo105LoadsWithTheDocumentedValues) {
   EXPECT_DOUBLE_EQ(I(0, 2), -660.0);
   EXPECT_GT(I.determinant(), 0.0);
   // Control mapping: 50 % collective is mid-range.
-  EXPECT_NEAR(a.controls.collective.to_rad(50.0), 11.0 * M_PI / 180.0, 1e-15);
+  EXPECT_NEAR(a.controls.collective.to_rad(50.0), 9.8 * M_PI / 180.0, 1e-15);  // half the paper's 19.6 deg span
   std::printf("bo105: R = %.2f m, Omega R = %.1f m/s, mass %.0f kg\n", a.main_rotor.radius_m,
               a.main_rotor.radius_m * a.main_rotor.omega_rad_s, a.mass.mass_kg);
 }

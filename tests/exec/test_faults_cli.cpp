@@ -194,14 +194,14 @@ TEST(FaultsCli, PanelRefusesNonPhysicalNumbersAndNeverWritesNonFinite) {
   EXPECT_EQ(read_file(surf).find("nan"), std::string::npos);
 
   EXPECT_EQ(run({"panel", "--mesh", mesh, "--vinf", "1e300,0,0", "--surface", surf}, log), 2);
-  EXPECT_NE(read_file(log).find("--vinf: expected each component in [-1000, 1000] m/s, got 1e300"), std::string::npos)
+  EXPECT_NE(read_file(log).find("--vinf: expected three finite numbers X,Y,Z in [-1000, 1000] m/s, got 1e+300"), std::string::npos)
       << read_file(log);
   EXPECT_EQ(run({"panel", "--mesh", mesh, "--vinf", "10,0,0", "--omega", "0,0,1e9", "--surface", surf}, log), 2);
-  EXPECT_NE(read_file(log).find("--omega: expected each component in [-100, 100] rad/s"), std::string::npos)
+  EXPECT_NE(read_file(log).find("--omega: expected three finite numbers X,Y,Z in [-100, 100] rad/s"), std::string::npos)
       << read_file(log);
   write(pts, "x,y,z\n2,0,0\n1e300,0,0\n");
   EXPECT_EQ(run({"panel", "--mesh", mesh, "--vinf", "10,0,0", "--points", pts, "--out", out}, log), 2);
-  EXPECT_NE(read_file(log).find("cube_points.csv:3: x: expected a coordinate in [-1e+06, 1e+06] m, got 1e+300"),
+  EXPECT_NE(read_file(log).find("cube_points.csv:3: expected x,y,z in metres, each in [-1e6, 1e6], got '1e300,0,0'"),
             std::string::npos) << read_file(log);
   EXPECT_EQ(run({"panel", "--mesh", mesh, "--vinf", "0,0,0", "--surface", surf}, log), 2);
   EXPECT_NE(read_file(log).find("expected a nonzero onset"), std::string::npos) << read_file(log);

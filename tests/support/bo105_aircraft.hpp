@@ -1,6 +1,8 @@
 // The Bo105 aircraft of the aircraft and trim tests (tests/aircraft/test_aircraft_step.cpp,
 // tests/analysis/test_aircraft_trim.cpp), written once: config/bo105.yaml's numbers ([H], [C], [E] as marked
 // there) by hand, with the rotor of bo105_rotor.hpp at the 6-state inflow (M, P) = (2, 3) to keep the tests short.
+// The rigging keeps the configuration's earlier estimated spans (22, 22, 14 deg; the file now has the paper's 19.6,
+// 15.5, 10 deg): the tests' numbers are built on it, and none of them depends on which spans the aircraft flies.
 #pragma once
 
 #include "bo105_rotor.hpp"

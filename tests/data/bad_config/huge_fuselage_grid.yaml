@@ -67,23 +67,23 @@ fuselage_polynomials:              # [H] Padfield App. 4B: F = c0 + c1 a + c2 a^
   N_N_m_vs_beta_rad: [0.0, -10028.0]
 
 controls:                          # pilot input in % of travel maps linearly onto blade angles
-  collective:                      # [E] range chosen around the CR-3144 hover trim of 14.3 deg; travel [C]
+  collective:                      # span [P] (the paper's theta_0^R = 19.6 deg, text of its Fig. 9), offset [E]; travel [C]
     at_0_pct_deg: 0.0
-    at_100_pct_deg: 22.0
+    at_100_pct_deg: 19.6
     travel_m: 0.2286
   # Cyclic senses (rotor/rotor_controls.hpp: theta = theta0 + theta1c cos psi + theta1s sin psi, psi from aft in the
-  # direction of rotation, counterclockwise from above: 90 deg = starboard): a hingeless blade's flapping peaks
-  # about 90 deg after its pitch, so theta1s > 0 tilts the disc back (nose up) and theta1c < 0 tilts it to
-  # starboard (roll right). Forward stick therefore needs theta1s < 0 and right stick theta1c < 0. (Before
-  # 2026-12-17 both ranges ran the other way; the trim measured +2 % longitudinal pitching the nose up and
-  # +2 % lateral rolling left: docs/trim_cli.md.)
-  longitudinal_cyclic:             # [E] theta_1s, forward stick (100 %) = nose-down cyclic; travel [C]
-    at_0_pct_deg: 11.0
-    at_100_pct_deg: -11.0
+  # direction of rotation, counterclockwise from above: 90 deg = starboard): flapping peaks about 90 deg after the
+  # pitch, so forward stick needs theta1s < 0 and right stick theta1c < 0 (reversed before 2026-12-17: docs/trim_cli.md).
+  # [P] = the reference paper (shared/reference/paper.md). The cyclic spans are its theta_1s^R = 15.5 and theta_1c^R =
+  # 10 deg, centred [E] on the trims of docs/trim_cli.md; until 2026-12-17 they were estimates of 22 and 14 deg, which
+  # made the per-% control derivatives about twice the identified ones (docs/derivs_cli.md).
+  longitudinal_cyclic:             # span [P], centred [E]; theta_1s, forward stick (100 %) = nose-down cyclic; travel [C]
+    at_0_pct_deg: 7.75
+    at_100_pct_deg: -7.75
     travel_m: 0.3078
-  lateral_cyclic:                  # [E] theta_1c, right stick (100 %) = roll-right cyclic; travel [C]
-    at_0_pct_deg: 7.0
-    at_100_pct_deg: -7.0
+  lateral_cyclic:                  # span [P], centred [E]; theta_1c, right stick (100 %) = roll-right cyclic; travel [C]
+    at_0_pct_deg: 5.0
+    at_100_pct_deg: -5.0
     travel_m: 0.2197
   pedal:                           # [E] tail-rotor collective, right pedal (100 %); travel [C]
     at_0_pct_deg: -8.0

@@ -5,7 +5,6 @@
 # Sources (see ../shared/reference/): [H] bo105_helisim.yaml = Padfield's Helisim Bo105 set from the public
 # Toucan code (medium confidence); [C] NASA CR-3144 (Heffley 1979) via bo105.yaml (medium);
 # [E] = an ESTIMATE made for rotorsim where no public figure was found (the comment says what it rests on).
-# [P] = the reference paper itself (shared/reference/paper.md), where it states a Bo105 figure.
 schema_version: 1
 name: bo105
 

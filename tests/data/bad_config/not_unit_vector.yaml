@@ -5,7 +5,6 @@
 # Sources (see ../shared/reference/): [H] bo105_helisim.yaml = Padfield's Helisim Bo105 set from the public
 # Toucan code (medium confidence); [C] NASA CR-3144 (Heffley 1979) via bo105.yaml (medium);
 # [E] = an ESTIMATE made for rotorsim where no public figure was found (the comment says what it rests on).
-# [P] = the reference paper itself (shared/reference/paper.md), where it states a Bo105 figure.
 schema_version: 1
 name: bo105
 
@@ -68,26 +67,21 @@ fuselage_polynomials:              # [H] Padfield App. 4B: F = c0 + c1 a + c2 a^
   N_N_m_vs_beta_rad: [0.0, -10028.0]
 
 controls:                          # pilot input in % of travel maps linearly onto blade angles
-  # Spans [P]: the paper's Bo105 control ranges (shared/reference/paper.md, the text of Fig. 9: theta_0^R = 19.6,
-  # theta_1s^R = 15.5, theta_1c^R = 10 deg); where each span sits is [E], centred on the trims of docs/trim_cli.md
-  # (hover to mu 0.36: theta0 6.7..12.5 deg, theta1s -0.3..-1.8 deg, theta1c 0.3..2.0 deg). Until 2026-12-17 the
-  # spans were estimates of 22, 22 and 14 deg, which made every per-% control derivative about twice the identified
-  # ones (docs/derivs_cli.md).
-  collective:                      # [P] span, [E] offset; travel [C]
+  collective:                      # span [P] (the paper's theta_0^R = 19.6 deg, text of its Fig. 9), offset [E]; travel [C]
     at_0_pct_deg: 0.0
     at_100_pct_deg: 19.6
     travel_m: 0.2286
   # Cyclic senses (rotor/rotor_controls.hpp: theta = theta0 + theta1c cos psi + theta1s sin psi, psi from aft in the
-  # direction of rotation, counterclockwise from above: 90 deg = starboard): a hingeless blade's flapping peaks
-  # about 90 deg after its pitch, so theta1s > 0 tilts the disc back (nose up) and theta1c < 0 tilts it to
-  # starboard (roll right). Forward stick therefore needs theta1s < 0 and right stick theta1c < 0. (Before
-  # 2026-12-17 both ranges ran the other way; the trim measured +2 % longitudinal pitching the nose up and
-  # +2 % lateral rolling left: docs/trim_cli.md.)
-  longitudinal_cyclic:             # [P] span, [E] centred; theta_1s, forward stick (100 %) = nose-down cyclic; travel [C]
+  # direction of rotation, counterclockwise from above: 90 deg = starboard): flapping peaks about 90 deg after the
+  # pitch, so forward stick needs theta1s < 0 and right stick theta1c < 0 (reversed before 2026-12-17: docs/trim_cli.md).
+  # [P] = the reference paper (shared/reference/paper.md). The cyclic spans are its theta_1s^R = 15.5 and theta_1c^R =
+  # 10 deg, centred [E] on the trims of docs/trim_cli.md; until 2026-12-17 they were estimates of 22 and 14 deg, which
+  # made the per-% control derivatives about twice the identified ones (docs/derivs_cli.md).
+  longitudinal_cyclic:             # span [P], centred [E]; theta_1s, forward stick (100 %) = nose-down cyclic; travel [C]
     at_0_pct_deg: 7.75
     at_100_pct_deg: -7.75
     travel_m: 0.3078
-  lateral_cyclic:                  # [P] span, [E] centred; theta_1c, right stick (100 %) = roll-right cyclic; travel [C]
+  lateral_cyclic:                  # span [P], centred [E]; theta_1c, right stick (100 %) = roll-right cyclic; travel [C]
     at_0_pct_deg: 5.0
     at_100_pct_deg: -5.0
     travel_m: 0.2197
