@@ -217,7 +217,7 @@ The comparisons below are limited first by data the paper used and we do not hav
 | the Bo105 fuselage geometry for the panel method | the ROBIN shape scaled to the Bo105 [E] (`meshes/bo105_fuselage.obj`, 1678 panels; the paper: 900) | every fuselage-interaction difference |
 | NACA 23012 section tables | an estimated table and Leishman–Beddoes set [E] (`airfoils/naca23012_lb.yaml`, tools/make_airfoil_table.py) | power, θ0, the control derivatives |
 | the wake-curvature (Zhao–Prasad) gains and time constants | K_Re schedule of J-GenHel's UH-60 [E], τ = 32/(15π V) [E] (`inflow:` in the config) | L_q, M_p, Fig. 17(b) without wake distortion |
-| the Bo105 control ranges (§3.2: θ0 19.6°, θ1s 15.5°, θ1c 10°) as our % scale | the config's `controls:` spans [E]: collective {rng['theta0']:.1f}°, longitudinal {rng['theta1s']:.1f}°, lateral {rng['theta1c']:.1f}°, pedal {rng['theta0tr']:.1f}° | every control derivative per % and every % input |
+| where the Bo105's control ranges (§3.2: θ0 19.6°, θ1s 15.5°, θ1c 10°) sit in the travel | the config's `controls:` spans [P], offsets centred on our trims [E]: collective {rng['theta0']:.1f}°, longitudinal {rng['theta1s']:.1f}°, lateral {rng['theta1c']:.1f}°, pedal {rng['theta0tr']:.1f}° | every control derivative per % and every % input |
 | the Fig. 16 input and the flight-test curves of Figs 9, 10–17 | an estimated ±10 % lateral doublet [E] (`{FIG16_SCENARIO}`) | no amplitude or phase comparison with flight test is possible |
 
 """
@@ -598,11 +598,13 @@ Checks of the numbers themselves: {halftext}; {det}.
 - **Cross-coupling M_p, L_q**: {g4(D['direct']['Mp'])}, {g4(D['direct']['Lq'])}: {where('Mp')}, {where('Lq')}. The paper's L_q changes by
   −9.3 % with the fuselage (the fore-aft upwash gradient over the disc in pitch); ours by {rel('Lq')} (direct) and
   {rel('Lq', 'neumann')} (neumann). The wake-curvature gains [E] enter both.
-- **N_r, L_r, N_p**: L_r {g4(D['direct']['Lr'])}, {where('Lr')}; docs/derivs_cli.md traces its sign to the main rotor's rolling moment
-  under a yaw rate (39 % of its roll-rate response), a rotor-module question left open. Through I_xz it also enlarges
+- **N_r, L_r, N_p**: L_r {g4(D['direct']['Lr'])}, {where('Lr')}. Its sign was wrong (−3.96) until the
+  blades' rigid D'Alembert share was taken out of the rotor's loads (the config's mass already holds the blades:
+  docs/derivs_cli.md, docs/aircraft.md); what is left of ∂L/∂r is mostly the 3° shaft tilt. Through I_xz L_r enters
   the primed N_r and N_p ({g4(D['direct']['Np'])}, {where('Np')}).
-- **Control derivatives**: ours are per % of the config's spans [E], not of the Bo105's travel; rescaled to the paper's
-  ranges (the paper's Table 1 is per % of full travel):
+- **Control derivatives**: ours are per % of the config's spans, set to the paper's ranges (§3.2) since
+  2026-12-17 (the spans [P], their offsets [E]); where a span differs the table rescales to the paper's ranges (the
+  paper's Table 1 is per % of full travel):
 
 {ctable}
   The rescaling removes a factor {PAPER_RANGE_DEG['theta1s'] / rng['theta1s']:.2f} (θ1s), {PAPER_RANGE_DEG['theta1c'] / rng['theta1c']:.2f} (θ1c),
