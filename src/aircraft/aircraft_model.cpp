@@ -92,7 +92,7 @@ AircraftOutputs aircraft_loads_frame(const AircraftModel& m, const PilotControls
   const double skew_before = m.rotor->peters_he ? 2.0 * std::atan(st.rotor.peters_he.distortion.skew_x) : 0.0;
   out.rotor = rotor::rotor_step(*m.rotor, ri, dt_s, st.rotor, ws.rotor);
   out.main_rotor = from_rotor(out.rotor.body);
-  {  // the rigid blades' share, already in the rigid body's mass and inertia (rotor_rigid_inertia.hpp)
+  if (m.options_.subtract_blade_rigid_share) {  // the rigid blades' share, already in the rigid body's mass and inertia (rotor_rigid_inertia.hpp)
     const BodyForces rigid = rigid_rotor_dalembert_load(m.rotor_rigid, ri.body.uvw_body_m_s, ri.body.uvw_dot_body_m_s2,
                                                         ri.body.pqr_body_rad_s, ri.body.pqr_dot_body_rad_s2);
     out.main_rotor.force_N -= rigid.force_N;

@@ -55,9 +55,11 @@ TEST(AircraftStep, AFrameIsItsStagesInOrder) {
   EXPECT_NEAR(out.theta0_rad, ri.theta0_rad, 1e-15);
   EXPECT_NEAR(out.theta1s_rad, ri.theta1s_rad, 1e-15);
   EXPECT_NEAR(out.theta1c_rad, ri.theta1c_rad, 1e-15);
-  // The main rotor's loads: the rotor step's less the blades' rigid share (aircraft/rotor_rigid_inertia.hpp).
-  const BodyForces rigid = rigid_rotor_dalembert_load(m.rotor_rigid, ri.body.uvw_body_m_s, ri.body.uvw_dot_body_m_s2,
-                                                      ri.body.pqr_body_rad_s, ri.body.pqr_dot_body_rad_s2);
+  // The main rotor's loads: the rotor step's (less the blades' rigid share when asked: aircraft/rotor_rigid_inertia.hpp).
+  BodyForces rigid;
+  if (m.options().subtract_blade_rigid_share)
+    rigid = rigid_rotor_dalembert_load(m.rotor_rigid, ri.body.uvw_body_m_s, ri.body.uvw_dot_body_m_s2,
+                                       ri.body.pqr_body_rad_s, ri.body.pqr_dot_body_rad_s2);
   EXPECT_NEAR((out.main_rotor.force_N - (ro.body.force_N - rigid.force_N)).norm(), 0.0, 1e-9 * ro.body.force_N.norm());
   EXPECT_NEAR((out.main_rotor.moment_N_m - (ro.body.moment_about_cg_N_m - rigid.moment_N_m)).norm(), 0.0,
               1e-9 * (1.0 + ro.body.moment_about_cg_N_m.norm()));

@@ -344,9 +344,11 @@ class CvodeReference {
       out.rotor_after = rotor_in;
       const rotor::RotorOutputs ro = rotor::rotor_step(*m_.rotor, ri, m_.dt_s(), out.rotor_after, *ws_);
       ++stats_.rotor_steps;
-      // The blades' rigid share taken out, as aircraft_loads_frame's stage 2 (aircraft/rotor_rigid_inertia.hpp).
-      const BodyForces rigid = rigid_rotor_dalembert_load(m_.rotor_rigid, ri.body.uvw_body_m_s, ri.body.uvw_dot_body_m_s2,
-                                                          ri.body.pqr_body_rad_s, ri.body.pqr_dot_body_rad_s2);
+      // The blades' rigid share taken out when the model asks, as aircraft_loads_frame's stage 2 (rotor_rigid_inertia.hpp).
+      BodyForces rigid;
+      if (m_.options().subtract_blade_rigid_share)
+        rigid = rigid_rotor_dalembert_load(m_.rotor_rigid, ri.body.uvw_body_m_s, ri.body.uvw_dot_body_m_s2,
+                                           ri.body.pqr_body_rad_s, ri.body.pqr_dot_body_rad_s2);
       const BodyForces F{ro.body.force_N - rigid.force_N, ro.body.moment_about_cg_N_m - rigid.moment_N_m};
       const double change = k == 0 ? 1.0 : relative_change(out.rotor_loads, F);
       out.rotor_loads = F;

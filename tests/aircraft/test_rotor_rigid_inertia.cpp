@@ -74,6 +74,7 @@ struct HeldAcceleration {
 HeldAcceleration held_acceleration(double density_factor, const Eigen::Vector3d& a) {
   AircraftOptions opt = test::bo105_aircraft_options();
   opt.main_rotor.density_kg_m3 *= density_factor;
+  opt.subtract_blade_rigid_share = true;
   const AircraftModel m(opt);
   AircraftWorkspace ws(m);
   const PilotControls c{55.0, 50.0, 50.0, 50.0};

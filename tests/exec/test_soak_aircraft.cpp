@@ -118,11 +118,14 @@ class SafetyPilot final : public FrameModel {
     // Outer loop: a drift to the right (v > 0) asks for a left bank, a drift forward for nose up, 0.02 rad per
     // m/s (g x 0.02 = 0.2 /s: a 5 s velocity time constant, far below the attitude loop).
     const double phi_err = dphi + 0.02 * dv, theta_err = dtheta - 0.02 * du;
+    // The % gains below were set on the earlier control spans (22, 22, 14 deg); scaled by old span / new span
+    // (config/bo105.yaml since 2026-12-17: 19.6, 15.5, 10 deg) they move the blades as before.
+    constexpr double kLat = 14.0 / 10.0, kLon = 22.0 / 15.5, kCol = 22.0 / 19.6;
     ControlInputs c = u;
-    c.lateral_pct += -20.0 * phi_err - 2.0 * p;
-    c.longitudinal_pct += 40.0 * theta_err + 10.0 * q;
+    c.lateral_pct += kLat * (-20.0 * phi_err - 2.0 * p);
+    c.longitudinal_pct += kLon * (40.0 * theta_err + 10.0 * q);
     c.pedal_pct += 20.0 * r;
-    c.collective_pct += 2.0 * dw;
+    c.collective_pct += kCol * 2.0 * dw;
     clamp_controls(c);
     inner_->step(c, t, dt);
   }

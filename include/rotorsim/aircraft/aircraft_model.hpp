@@ -8,8 +8,9 @@
 //  1. controls: % of travel -> theta0, theta1s, theta1c (rotor/rotor_controls.hpp) and the tail collective;
 //  2. main rotor: one rotor_step (docs/rotor.md) with the body's motion at t_n. Its body accelerations are the
 //     rigid-body rates of the previous frame (the rates at t_n need the loads at t_n: a one-frame lag, 2 ms).
-//     The D'Alembert load of the blades riding rigidly with the body is taken out of its loads: the mass
-//     properties are the whole helicopter's, blades included (aircraft/rotor_rigid_inertia.hpp);
+//     With subtract_blade_rigid_share, the D'Alembert load of the blades riding rigidly with the body is taken
+//     out of its loads (the mass properties are the whole helicopter's, blades included:
+//     aircraft/rotor_rigid_inertia.hpp);
 //  3. tail rotor, empennage (with the main-rotor wake of this frame: lambda_m Omega R, skew 2 atan X), fuselage;
 //  4. rigid body: the sum of the loads about the CG, one RK4 step (aircraft/rigid_body.hpp). ALL loads are held
 //     over the four RK4 stages (the rotor is updated by its own discrete scheme once per frame, as issue 14's
@@ -41,6 +42,11 @@ struct AircraftOptions {
   double gravity_m_s2 = 9.80665;
   rotor::MainRotorRigging main_rigging;
   rotor::ControlRange pedal;  // tail-rotor collective against pedal %
+  // Take the blades' rigid D'Alembert share out of the rotor's loads (rotor_rigid_inertia.hpp). OFF by default
+  // (2026-12-17): it corrects a double count of the blades' mass (L_r -3.96 -> +0.29 /s at 80 kt), but with it the
+  // hover aircraft shows a growing rotor-body whirl near 3.6 Hz (p and q in quadrature; lag damping 1 % [E]) that
+  // the soak's safety pilot cannot hold (tests/exec/test_soak_aircraft.cpp). docs/aircraft.md, "open".
+  bool subtract_blade_rigid_share = false;
 };
 
 class AircraftModel {
