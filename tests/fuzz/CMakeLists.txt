@@ -32,11 +32,11 @@ if(ROTORSIM_FUZZ)
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer,address,undefined)
     set_target_properties(fuzz_${t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
   endfunction()
-  rotorsim_fuzz_target(airfoil_table SOURCES ${src}/config/airfoil_csv.cpp ${src}/aero/airfoil_table.cpp
+  rotorsim_fuzz_target(airfoil_table SOURCES ${src}/config/airfoil_csv.cpp ${src}/config/text_file.cpp ${src}/aero/airfoil_table.cpp
                        LIBS fmt::fmt)
   rotorsim_fuzz_target(mesh SOURCES ${src}/config/mesh_file.cpp ${src}/panel/mesh.cpp ${src}/panel/panel_geometry.cpp
                        LIBS fmt::fmt assimp::assimp Eigen3::Eigen)
-  rotorsim_fuzz_target(input_log SOURCES ${src}/exec/input_log.cpp LIBS fmt::fmt lcmtypes)
+  rotorsim_fuzz_target(input_log SOURCES ${src}/exec/input_log.cpp ${src}/config/text_file.cpp LIBS fmt::fmt lcmtypes)
   rotorsim_fuzz_target(controls_decoder SOURCES ${src}/exec/control_decoder.cpp LIBS lcmtypes)
   rotorsim_fuzz_target(aircraft_config LIBS rotorsim_config)
 endif()
