@@ -45,9 +45,9 @@ target_compile_definitions(numeric_options_tests PRIVATE ROTORSIM_CLI="$<TARGET_
 rotorsim_gtest(response_cli_tests LABEL unit SOURCES test_response_cli.cpp TIMEOUT 120)
 add_dependencies(response_cli_tests rotorsim_cli)
 target_compile_definitions(response_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
-# tools/paper_report.py --quick (issue 16, item 4): docs/validation/paper.md's generator on the fast model; the report
+# tools/paper_report.py --quick (issue 16, item 4; label validation: it runs a dozen trims and marches, about 60 s): docs/validation/paper.md's generator on the fast model; the report
 # holds its sections and the numbers the CLI printed (derivatives from its JSON, its --table1 counts, trim, response).
-rotorsim_gtest(paper_report_tests LABEL unit SOURCES test_paper_report.cpp TIMEOUT 600)
+rotorsim_gtest(paper_report_tests LABEL validation SOURCES test_paper_report.cpp TIMEOUT 600)
 add_dependencies(paper_report_tests rotorsim_cli)
 target_compile_definitions(paper_report_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
 
