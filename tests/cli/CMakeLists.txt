@@ -28,7 +28,8 @@ target_compile_definitions(bench_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:r
 # `rotorsim derivs` on a fast model (15 states, fuselage off, modes 2,1,1): the JSON's derivatives by name, A, B, A8 against
 # closed forms of its own trim, the control senses, the modes' times, --threads determinism, the CSV, --table1, bad
 # options -> exit 2.
-rotorsim_gtest(derivs_cli_tests LABEL unit SOURCES test_derivs_cli.cpp TIMEOUT 120)
+# Label validation: each test trims the aircraft and marches every perturbation (2-5 s each).
+rotorsim_gtest(derivs_cli_tests LABEL validation SOURCES test_derivs_cli.cpp TIMEOUT 120)
 add_dependencies(derivs_cli_tests rotorsim_cli)
 target_compile_definitions(derivs_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
 # Issue 17's three time-ratio targets through `rotorsim bench` (label timing, serial, short: 2 s in hover each).
@@ -67,6 +68,7 @@ rotorsim_gtest(errors_doc_tests LABEL unit SOURCES test_errors_doc.cpp TIMEOUT 3
 add_dependencies(errors_doc_tests rotorsim_cli rotorsim_inject)
 # `rotorsim batch` on fast scenarios: response's files byte for byte with 2 and 5 jobs; a bad file, an output-name
 # collision and a divergence do not stop the others (summary, exit 2 / 3); bad options -> exit 2 (docs/batch_cli.md).
-rotorsim_gtest(batch_cli_tests LABEL unit SOURCES test_batch_cli.cpp TIMEOUT 180)
+# Label validation: it trims and flies several aircraft, one-by-one and in the pool (3-5 s each).
+rotorsim_gtest(batch_cli_tests LABEL validation SOURCES test_batch_cli.cpp TIMEOUT 180)
 add_dependencies(batch_cli_tests rotorsim_cli)
 target_compile_definitions(batch_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")

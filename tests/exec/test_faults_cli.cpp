@@ -129,7 +129,11 @@ TEST(FaultsCli, InjectorProcessKilledMidRunTheLastInputHolds) {
   const int rc = wait_exit(sim);
   const std::string out = read_file(log);
   std::printf("rotorsim run -> %d, rotorsim-inject killed -> %d\n%s", rc, inj_rc, out.c_str());
-  if (rc == 2 && out.find("expected LCM to start") != std::string::npos) GTEST_SKIP() << "no multicast here";
+  if (rc == 2 && out.find("expected LCM to start") != std::string::npos) {
+    // CI routes multicast over loopback (.ci/run) and says so: there the skip would hide a real failure.
+    if (std::getenv("ROTORSIM_REQUIRE_MULTICAST")) FAIL() << "LCM over udpm did not start although multicast is routed";
+    GTEST_SKIP() << "no multicast route on this machine";
+  }
   ASSERT_EQ(rc, 0) << out;
   EXPECT_EQ(inj_rc, 128 + SIGKILL);
   EXPECT_NE(out.find("completed"), std::string::npos) << out;
