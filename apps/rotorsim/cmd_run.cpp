@@ -96,7 +96,7 @@ const CommandRegistration kRun{"run", 40, [](CLI::App& app) {
                               "Simulated time to run, s, (0, 86400] (24 h; --allow-long: up to 1e8) (default: the replay's "
                               "or scenario's length, else until Ctrl-C)")
       ->check(finite_in({0.0, kMaxLongRunS, true, false}, "s"));
-  run->add_flag("--allow-long", a->allow_long, "Accept a --duration or a scenario longer than 86400 s (24 h simulated)");
+  run->add_flag("--allow-long", a->allow_long, "Accept a --duration, a scenario or a --replay longer than 86400 s (24 h simulated)");
   run->add_option("--mode", a->mode, "Pacing: realtime (wall clock), scaled (--rate x real time) or fast (no pacing)")
       ->check(CLI::IsMember({"realtime", "scaled", "fast"}));
   auto* rate = run->add_option("--rate", a->rate, "Scaled mode: simulated seconds per wall-clock second (dimensionless), (0, 1000]")
@@ -153,6 +153,7 @@ const CommandRegistration kRun{"run", 40, [](CLI::App& app) {
     o.scenario_path = a->scenario;
     o.record_path = a->record;
     o.replay_path = a->replay;
+    o.max_replay_s = a->allow_long ? kMaxLongRunS : kMaxRunS;
     o.out_path = a->out;
     o.rt_priority = a->rt_priority;
     o.lock_memory = a->lock_memory;

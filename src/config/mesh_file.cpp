@@ -2,6 +2,8 @@
 // writing (see mesh_file.hpp).
 #include "rotorsim/config/mesh_file.hpp"
 
+#include "rotorsim/config/ply_file.hpp"
+#include "rotorsim/config/text_file.hpp"
 #include "rotorsim/core/errors.hpp"
 
 #include <assimp/Importer.hpp>
@@ -12,10 +14,12 @@
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <array>
 #include <map>
 #include <tuple>
 
@@ -26,73 +30,101 @@ using panel::SurfaceMesh;
 
 namespace {
 
-void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, const std::string& path,
-             const MeshTransform& T, std::map<std::tuple<double, double, double>, int>& weld,
-             SurfaceMesh& out, int* n_split) {
+// Mesh files above this size are refused (a 20 000-panel binary PLY or STL is about 1 MB; the panel method's
+// dense operator stops well before 256 MiB of mesh).
+constexpr std::size_t kMaxMeshFileBytes = std::size_t{256} << 20;
+
+// Turns polygons of file coordinates into the SurfaceMesh: each vertex transformed and welded (equal coordinates
+// after the transform become one vertex), each face's repeated corners dropped (a face left with fewer than three
+// is counted as degenerate), quads kept, larger polygons fanned into triangles from their first corner.
+class MeshBuilder {
+ public:
+  MeshBuilder(const std::string& path, const MeshTransform& T) : path_(path), T_(T), R_(T.rotation_matrix()) {}
+
+  int add_vertex(const Eigen::Vector3d& p, const std::string& where) {
+    if (!p.allFinite())
+      throw InputError(fmt::format("{}: {}: expected finite coordinates, got ({}, {}, {})", path_, where, p.x(), p.y(),
+                                   p.z()));
+    const Eigen::Vector3d b = T_.translation_m + R_ * (T_.scale * p);
+    const auto key = std::make_tuple(b.x(), b.y(), b.z());
+    auto it = weld_.find(key);
+    if (it == weld_.end()) {
+      it = weld_.emplace(key, static_cast<int>(out.vertices.size())).first;
+      out.vertices.push_back(b);
+    }
+    return it->second;
+  }
+
+  void add_face(const int* corners, int n) {
+    corners_.clear();
+    for (int k = 0; k < n; ++k) {
+      bool repeated = false;
+      for (int c : corners_) repeated = repeated || c == corners[k];
+      if (!repeated) corners_.push_back(corners[k]);
+    }
+    const int m = static_cast<int>(corners_.size());
+    if (m < 3) {
+      ++out.n_degenerate_faces_read;
+      return;
+    }
+    if (m <= 4) {
+      std::array<int, 4> q{-1, -1, -1, -1};
+      for (int k = 0; k < m; ++k) q[k] = corners_[k];
+      out.faces.push_back(q);
+      return;
+    }
+    for (int k = 1; k + 1 < m; ++k) out.faces.push_back({corners_[0], corners_[k], corners_[k + 1], -1});
+    ++n_split;
+  }
+
+  SurfaceMesh out;
+  int n_split = 0;
+
+ private:
+  const std::string& path_;
+  const MeshTransform& T_;
+  Eigen::Matrix3d R_;
+  std::map<std::tuple<double, double, double>, int> weld_;
+  std::vector<int> corners_;
+};
+
+void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, MeshBuilder& b) {
   const aiMatrix4x4 M = parent * node->mTransformation;
-  const Eigen::Matrix3d R = T.rotation_matrix();
   for (unsigned im = 0; im < node->mNumMeshes; ++im) {
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[im]];
     std::vector<int> index(mesh->mNumVertices);
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D a = M * mesh->mVertices[v];
-      const Eigen::Vector3d p(a.x, a.y, a.z);
-      if (!p.allFinite())
-        throw InputError(fmt::format("{}: vertex {} of mesh '{}': expected finite coordinates, got ({}, {}, {})",
-                                     path, v + 1, mesh->mName.C_Str(), a.x, a.y, a.z));
-      const Eigen::Vector3d b = T.translation_m + R * (T.scale * p);
-      const auto key = std::make_tuple(b.x(), b.y(), b.z());
-      auto it = weld.find(key);
-      if (it == weld.end()) {
-        it = weld.emplace(key, static_cast<int>(out.vertices.size())).first;
-        out.vertices.push_back(b);
-      }
-      index[v] = it->second;
+      index[v] = b.add_vertex({a.x, a.y, a.z}, fmt::format("vertex {} of mesh '{}'", v + 1, mesh->mName.C_Str()));
     }
+    std::vector<int> corners;
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices < 3) {  // FindDegenerates turns collapsed faces into lines and points
-        ++out.n_degenerate_faces_read;
-        continue;
-      }
-      if (face.mNumIndices <= 4) {
-        std::array<int, 4> q{-1, -1, -1, -1};
-        for (unsigned k = 0; k < face.mNumIndices; ++k) q[k] = index[face.mIndices[k]];
-        out.faces.push_back(q);
-      } else {  // n-gon: fan of triangles from its first corner
-        for (unsigned k = 1; k + 1 < face.mNumIndices; ++k)
-          out.faces.push_back({index[face.mIndices[0]], index[face.mIndices[k]], index[face.mIndices[k + 1]], -1});
-        if (n_split) ++*n_split;
-      }
+      const aiFace& face = mesh->mFaces[f];  // FindDegenerates turns collapsed faces into lines and points
+      corners.clear();
+      for (unsigned k = 0; k < face.mNumIndices; ++k) corners.push_back(index[face.mIndices[k]]);
+      b.add_face(corners.data(), static_cast<int>(corners.size()));
     }
   }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], M, path, T, weld, out, n_split);
+  for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], M, b);
 }
 
-// assimp 5.2.5 reads a PLY file whose header never ends (a `format` line, no `end_header`) forever (found by
-// tests/fuzz, regression tests/fuzz/mesh/regress_ply_header_without_end.ply). A PLY file (by name or by its
-// `ply` magic, which assimp also sniffs) must therefore show `end_header` within its first 64 kB.
-void check_ply_header(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::string head(64 * 1024, '\0');
-  f.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(f.gcount()));
-  const std::string ext = std::filesystem::path(path).extension().string();
-  const bool ply = head.rfind("ply", 0) == 0 || ext == ".ply" || ext == ".PLY";
-  if (ply && head.find("end_header") == std::string::npos)
-    throw InputError(fmt::format("{}: expected a PLY header ending in an 'end_header' line within the first 64 kB, "
-                                 "got none (a truncated or damaged PLY file)", path));
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
 }
 
-}  // namespace
-
-SurfaceMesh load_mesh(const std::string& path, const MeshTransform& transform, int* n_polygons_split) {
-  if (!std::filesystem::exists(path)) throw InputError(fmt::format("{}: mesh file not found", path));
-  if (!std::filesystem::is_regular_file(path)) throw InputError(fmt::format("{}: not a regular file", path));
-  if (!(transform.scale > 0.0) || !std::isfinite(transform.scale))
-    throw InputError(fmt::format("{}: expected a positive finite mesh scale, got {}", path, transform.scale));
-  check_ply_header(path);
+// assimp 5.2.5's PLY importer read a header without `end_header` forever and crashed (SEGV) on a damaged
+// `property` line (both found by tests/fuzz, regress_ply_*); PLY is therefore read by parse_ply. A file is
+// PLY by its name or by its `ply` magic line. assimp picks an importer by the extension first; for one it does
+// not know it sniffs the content (its PLY importer claims any file with "ply" in its first 200 bytes), so an
+// unknown extension is refused instead of handed to that guess.
+void read_with_assimp(const std::string& path, MeshBuilder& b) {
   Assimp::Importer importer;
+  const std::string ext = lower_extension(path);
+  if (ext.empty() || !importer.IsExtensionSupported(ext))
+    throw InputError(fmt::format("{}: expected a mesh file assimp can read, named by its format (.obj, .stl, .ply, "
+                                 "...), got the extension '{}'", path, ext));
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
                               aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS | aiComponent_COLORS |
                                   aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
@@ -106,15 +138,44 @@ SurfaceMesh load_mesh(const std::string& path, const MeshTransform& transform, i
   if (!scene || !scene->mRootNode)
     throw InputError(fmt::format("{}: expected a mesh file assimp can read (OBJ, STL, PLY, ...), got: {}", path,
                                  importer.GetErrorString()));
-  SurfaceMesh out;
-  std::map<std::tuple<double, double, double>, int> weld;
-  int split = 0;
-  collect(scene, scene->mRootNode, aiMatrix4x4(), path, transform, weld, out, &split);
-  if (n_polygons_split) *n_polygons_split = split;
-  if (out.faces.empty())
+  collect(scene, scene->mRootNode, aiMatrix4x4(), b);
+}
+
+// Vertices enter the mesh at their first use by a face, as assimp's OBJ importer makes them: an unused vertex
+// makes no panel, and the same polygons give the same SurfaceMesh whichever reader had them.
+void read_ply(const std::string& path, const std::string& bytes, MeshBuilder& b) {
+  const PlyPolygons ply = parse_ply(bytes, path);
+  std::vector<int> index(ply.vertices.size(), -1);
+  std::vector<int> corners;
+  for (int f = 0; f < ply.n_faces(); ++f) {
+    corners.clear();
+    for (int k = ply.offset[f]; k < ply.offset[f + 1]; ++k) {
+      const int v = ply.corner[k];
+      if (index[v] < 0) index[v] = b.add_vertex(ply.vertices[v], fmt::format("vertex {}", v + 1));
+      corners.push_back(index[v]);
+    }
+    b.add_face(corners.data(), static_cast<int>(corners.size()));
+  }
+}
+
+}  // namespace
+
+SurfaceMesh load_mesh(const std::string& path, const MeshTransform& transform, int* n_polygons_split) {
+  if (!std::filesystem::exists(path)) throw InputError(fmt::format("{}: mesh file not found", path));
+  if (!std::filesystem::is_regular_file(path)) throw InputError(fmt::format("{}: not a regular file", path));
+  if (!(transform.scale > 0.0) || !std::isfinite(transform.scale))
+    throw InputError(fmt::format("{}: expected a positive finite mesh scale, got {}", path, transform.scale));
+  const std::string bytes = read_text_file(path, "mesh file", kMaxMeshFileBytes);
+  MeshBuilder b(path, transform);
+  if (lower_extension(path) == ".ply" || looks_like_ply(bytes))
+    read_ply(path, bytes, b);
+  else
+    read_with_assimp(path, b);
+  if (n_polygons_split) *n_polygons_split = b.n_split;
+  if (b.out.faces.empty())
     throw InputError(fmt::format("{}: expected a surface mesh with faces, got {} vertices and no faces", path,
-                                 out.vertices.size()));
-  return out;
+                                 b.out.vertices.size()));
+  return std::move(b.out);
 }
 
 void write_obj(const SurfaceMesh& mesh, const std::string& path, const std::vector<std::string>& comments) {

@@ -33,9 +33,15 @@ InjectorReport run_injector(const InjectorOptions& o, const std::atomic<bool>* s
   if (!(o.rate_Hz > 0.0 && o.rate_Hz <= 10000.0))
     throw InputError(fmt::format("--rate-Hz: expected a rate in (0, 10000] Hz, got {:g}", o.rate_Hz));
   lcm::LCM lc(o.url);
-  if (!lc.good())
+  // good() can be true without a usable descriptor (tcpq:// to a closed port), and LCM's select() on -1 then
+  // aborted the injector ("bit out of range 0 - FD_SETSIZE"); the bridge of `rotorsim run` checks the same.
+  if (!lc.good() || lc.getFileno() < 0) {
+    if (o.url.rfind("tcpq://", 0) == 0)
+      throw LcmUnavailable(fmt::format("LCM URL '{}': expected to connect to an LCM tcpq server, got no connection (is "
+                                       "the server running at that address?)", o.url));
     throw LcmUnavailable(fmt::format("LCM URL '{}': expected LCM to start, got a failure (most often no multicast "
                                      "route; enable loopback multicast with: {})", o.url, kMulticastRouteFix));
+  }
   InjectorReport rep;
   rep.base = o.base;
   if (o.base_from_state) {

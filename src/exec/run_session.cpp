@@ -63,6 +63,12 @@ RunSession::RunSession(const RunOptions& o)
     const std::string expected_model =
         ec.model == config::RunModel::Bo105 ? aircraft_.name : std::string(config::run_model_name(ec.model));
     check_log_model(*replay, o.replay_path, expected_model, o.config_path);
+    const double replay_s = static_cast<double>(replay->end_frame) * static_cast<double>(ec.frame_period_ns) * 1e-9;
+    if (!(replay_s <= o.max_replay_s))
+      throw InputError(fmt::format("{}: end: expected a recorded run of at most {:g} s simulated{}, got {} frames of "
+                                   "{} ns = {:g} s", o.replay_path, o.max_replay_s,
+                                   o.max_replay_s <= 86400.0 ? " (24 h; --allow-long for longer)" : "",
+                                   replay->end_frame, ec.frame_period_ns, replay_s));
     if (replay->end_reason == "incomplete")
       throw InputError(fmt::format("{}: expected a complete input log, got one that ends 'incomplete' (the recorder "
                                    "fell behind and dropped inputs: a replay would fly other controls)", o.replay_path));

@@ -6,3 +6,5 @@ rotorsim_gtest(config_rotor_tests LABEL unit SOURCES test_rotor_config.cpp)
 rotorsim_gtest(config_aircraft_options_tests LABEL unit SOURCES test_aircraft_options.cpp)
 # The panel-build size guard (issue 18, unbounded work): estimate vs hand counts and the measured 6.2 GB build.
 rotorsim_gtest(config_build_limits_tests LABEL unit SOURCES test_build_limits.cpp)
+# The strict PLY reader against assimp's OBJ reading of the same random meshes; damaged files located.
+rotorsim_gtest(config_ply_file_tests LABEL unit SOURCES test_ply_file.cpp)

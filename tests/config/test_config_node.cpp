@@ -6,8 +6,19 @@
 
 #include "input_error_of.hpp"
 
+#include "rotorsim/config/text_file.hpp"
+
 #include <Eigen/LU>
 #include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
 
 #include <cmath>
 #include <cstdio>
@@ -134,4 +145,35 @@ TEST(ConfigNode, LoadFileSaysADirectoryIsADirectoryAndStopsOnEndlessFiles) {
             ROTORSIM_SOURCE_DIR "/config: YAML file: is a directory, expected a file");
   EXPECT_EQ(error_of([] { ConfigNode::load_file("/dev/zero"); }),
             "/dev/zero: YAML file: expected a file of at most 16 MiB, got more (a device, a pipe or not one of our files?)");
+}
+
+// A named pipe nobody writes to held open() for ever (issue 18's "must not read forever"); one with a writer is
+// read as a file, so `config check <(...)` still works.
+TEST(ConfigNode, LoadFileRefusesANamedPipeWithNoWriterAndReadsOneWithAWriter) {
+  const std::string fifo = testing::TempDir() + "/rotorsim_config_fifo_" + std::to_string(::getpid());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(error_of([&] { ConfigNode::load_file(fifo); }),
+            fifo + ": YAML file: is a named pipe with nothing written to it (no writer), expected a file");
+  ::signal(SIGPIPE, SIG_IGN);  // a write after a reader gave up fails with EPIPE instead of ending the test
+  std::thread writer([&] {
+    const int w = ::open(fifo.c_str(), O_WRONLY);  // counts as a writer at once, then waits for a reader
+    if (w >= 0) {
+      EXPECT_EQ(::write(w, "a: 1\n", 5), 5);
+      ::close(w);
+    }
+  });
+  // Give the writer time to block in open(): the reader then finds a writer and waits for its data. Should the
+  // reader still come first, it reads nothing and is refused, and tries again.
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  std::string text;
+  for (int attempt = 0; attempt < 200 && text.empty(); ++attempt) {
+    try {
+      text = rotorsim::config::read_text_file(fifo, "YAML file");
+    } catch (const rotorsim::InputError&) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));  // opened before the writer: empty, try again
+    }
+  }
+  writer.join();
+  EXPECT_EQ(text, "a: 1\n");
+  ::unlink(fifo.c_str());
 }

@@ -34,7 +34,7 @@ if(ROTORSIM_FUZZ)
   endfunction()
   rotorsim_fuzz_target(airfoil_table SOURCES ${src}/config/airfoil_csv.cpp ${src}/config/text_file.cpp ${src}/aero/airfoil_table.cpp
                        LIBS fmt::fmt)
-  rotorsim_fuzz_target(mesh SOURCES ${src}/config/mesh_file.cpp ${src}/panel/mesh.cpp ${src}/panel/panel_geometry.cpp
+  rotorsim_fuzz_target(mesh SOURCES ${src}/config/mesh_file.cpp ${src}/config/ply_file.cpp ${src}/config/text_file.cpp ${src}/panel/mesh.cpp ${src}/panel/panel_geometry.cpp
                        LIBS fmt::fmt assimp::assimp Eigen3::Eigen)
   rotorsim_fuzz_target(input_log SOURCES ${src}/exec/input_log.cpp ${src}/config/text_file.cpp LIBS fmt::fmt lcmtypes)
   rotorsim_fuzz_target(controls_decoder SOURCES ${src}/exec/control_decoder.cpp LIBS lcmtypes)

@@ -1,5 +1,6 @@
-// Fuzz target: the fuselage mesh reader (config::load_mesh, assimp underneath). The first byte picks the
-// format by file extension (OBJ, STL, PLY; assimp also sniffs the content), the rest is the file. A mesh
+// Fuzz target: the fuselage mesh reader (config::load_mesh: config::parse_ply for PLY, assimp for OBJ and STL).
+// The first byte picks the format by file extension (OBJ, STL, PLY; a `ply` magic line is PLY whatever the
+// name), the rest is the file. A mesh
 // that loads has finite vertices and faces that index them; anything else is refused with InputError.
 // assimp itself is the system library, not instrumented: its own reads are checked only where they
 // reach an intercepted call (memcpy, malloc, ...), and its code adds no coverage feedback.

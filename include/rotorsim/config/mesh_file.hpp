@@ -1,5 +1,6 @@
-// Boundary code (config layer): reading a fuselage mesh file of any format assimp knows (OBJ, STL, PLY,
-// ...) with quads kept as quads into panel::SurfaceMesh, and writing OBJ. Throws located InputErrors.
+// Boundary code (config layer): reading a fuselage mesh file with quads kept as quads into panel::SurfaceMesh, and
+// writing OBJ. PLY is read by the strict reader of ply_file.hpp; any other format assimp knows by its extension
+// (OBJ, STL, ...) by assimp. Throws located InputErrors.
 #pragma once
 
 #include "rotorsim/panel/mesh.hpp"

@@ -39,6 +39,9 @@ struct RunOptions {
   std::optional<std::string> lcm_url; // explicit URL (failure is an error); absent: the config's (failure warns)
   bool lcm_none = false;
   std::string scenario_path, record_path, replay_path, out_path;
+  // The longest replay accepted, simulated s (the log's end frame times the frame period): rotorsim run gives
+  // 86400 (24 h), or 1e8 with --allow-long, the same bounds as --duration.
+  double max_replay_s = 86400.0;
   int rt_priority = 0;                // SCHED_FIFO priority, 0 = leave the scheduler alone
   bool lock_memory = false;
   std::FILE* messages = stderr;       // warnings and the summary
