@@ -3,6 +3,7 @@
 
 #include "rotorsim/core/errors.hpp"
 
+#include <Eigen/LU>
 #include <fmt/format.h>
 
 #include <atomic>
@@ -27,6 +28,24 @@ std::string describe(const PanelBuildSize& s) {
   return d;
 }
 }  // namespace
+
+double measured_lu_flop_rate() {
+  // A 384 x 384 LU (1/4 of a 1500-panel body, 3.8e7 flop, about 10 ms), best of three: the rate the large LU
+  // will see within a factor of about two (its blocked kernels run faster in cache-sized panels, the load of the
+  // machine slower); enough to say minutes or hours before they are spent.
+  const int n = 384;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Random(n, n);
+  A.diagonal().array() += static_cast<double>(n);
+  double best_s = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (lu.matrixLU()(0, 0) == 0.0) return 0.0;  // keeps the factorisation from being optimised away
+    if (k == 0 || s < best_s) best_s = s;
+  }
+  return best_s > 0.0 ? 2.0 / 3.0 * n * n * n / best_s : 0.0;
+}
 
 PanelBuildSize estimate_panel_build(std::size_t n_panels, bool neumann, std::size_t n_nodes, int n_skew) {
   PanelBuildSize s{n_panels, neumann, n_nodes, n_skew, 0.0, 0.0};
@@ -56,12 +75,21 @@ void guarded_panel_build(const std::string& what, const PanelBuildSize& size, co
   const bool report = size.bytes > kReportPanelBuildBytes;
   // The counts that set the time: N^2 kernel evaluations and the LU's flops (the 19 800-panel neumann build of
   // issue 18, 3.9e8 evaluations and 5.2e12 flop, took 8 min), and a kernel evaluation per node and panel.
-  if (report)
+  if (report) {
+    // The LU has no progress of its own to show (one Eigen call), so its time is estimated before it starts.
+    std::string lu;
+    if (size.neumann) {
+      const double rate = measured_lu_flop_rate();
+      lu = rate > 0.0 ? fmt::format(", LU {:.2g} flop: about {:.0f} s at the {:.1f} GFLOP/s of a small LU timed just now",
+                                    size.lu_flop, size.lu_flop / rate, rate / 1e9)
+                      : fmt::format(", LU {:.2g} flop", size.lu_flop);
+    }
     fmt::print(stderr, "{}: building {}: about {:.2f} GB, {:.2g} kernel evaluations{}...\n", what, describe(size),
                size.bytes / 1e9,
                (size.neumann ? static_cast<double>(size.n_panels) : 0.0) * static_cast<double>(size.n_panels) +
                    static_cast<double>(size.n_nodes) * static_cast<double>(size.n_panels),
-               size.neumann ? fmt::format(", LU {:.2g} flop", size.lu_flop) : std::string());
+               lu);
+  }
   const auto t0 = std::chrono::steady_clock::now();
   try {
     build();

@@ -5,7 +5,10 @@
 
 #include "input_error_of.hpp"
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
+
+#include <chrono>
 
 #include <cstdio>
 #include <new>
@@ -52,4 +55,34 @@ TEST(BuildLimits, RefusesAboveTheLimitUnlessAllowedAndNamesAnOutOfMemory) {
   ran = false;
   guarded_panel_build("small", estimate_panel_build(900, true, 0, 0), [&] { ran = true; });
   EXPECT_TRUE(ran);
+}
+
+// Issue 18: a long build says how long before it starts. The LU (one Eigen call, no progress of its own) is
+// estimated from a small LU timed at that moment; checked against a larger LU timed here (a second measurement
+// of the same machine at the same time: within a factor of 8 either way, the spread cache effects and load give).
+TEST(BuildLimits, ALargeNeumannBuildEstimatesItsLuTimeBeforeItStarts) {
+  const double rate = measured_lu_flop_rate();
+  const int n = 1024;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Random(n, n);
+  A.diagonal().array() += n;
+  const auto t0 = std::chrono::steady_clock::now();
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
+  const double measured_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double predicted_s = 2.0 / 3.0 * n * n * n / rate;
+  std::printf("small-LU rate %.2f GFLOP/s; a %d x %d LU: predicted %.3f s, measured %.3f s (ratio %.2f, tolerance 1/8..8)\n",
+              rate / 1e9, n, n, predicted_s, measured_s, predicted_s / measured_s);
+  EXPECT_GT(lu.matrixLU()(0, 0), 0.0);
+  EXPECT_GT(predicted_s / measured_s, 1.0 / 8.0);
+  EXPECT_LT(predicted_s / measured_s, 8.0);
+
+  testing::internal::CaptureStderr();
+  bool ran = false;
+  guarded_panel_build("big.obj", estimate_panel_build(3000, true, 0, 0), [&] { ran = true; });
+  const std::string said = testing::internal::GetCapturedStderr();
+  std::printf("%s", said.c_str());
+  EXPECT_TRUE(ran);
+  EXPECT_NE(said.find("big.obj: building 3000 panels, neumann: about 0.14 GB"), std::string::npos) << said;
+  EXPECT_NE(said.find(", LU 1.8e+10 flop: about "), std::string::npos) << said;
+  EXPECT_NE(said.find(" s at the "), std::string::npos) << said;
+  EXPECT_NE(said.find("big.obj: built in "), std::string::npos) << said;
 }

@@ -28,6 +28,9 @@ struct PanelBuildSize {
 
 PanelBuildSize estimate_panel_build(std::size_t n_panels, bool neumann, std::size_t n_nodes, int n_skew);
 
+// Flop per second of a small dense LU timed now (about 30 ms): the rate a large build's LU time is estimated from.
+double measured_lu_flop_rate();
+
 // Process-wide: the CLI's --allow-large (or ROTORSIM_ALLOW_LARGE=1 in the environment) lifts the limit.
 void set_allow_large_builds(bool allow);
 bool allow_large_builds();
