@@ -125,7 +125,16 @@ AircraftOutputs aircraft_loads_frame(const AircraftModel& m, const PilotControls
 
 AircraftOutputs aircraft_step(const AircraftModel& m, const PilotControls& controls, const Eigen::Vector3d& wind_earth_m_s,
                               double dt_s, AircraftState& st, AircraftWorkspace& ws) {
+  // 2. The rotor's body accelerations at t_n, extrapolated (see the option); last_rates is reset below.
+  const Eigen::Vector3d uvw_dot = st.last_rates.uvw_dot_m_s2, pqr_dot = st.last_rates.pqr_dot_rad_s2;
+  if (m.options_.extrapolate_body_acceleration && st.has_rates_before) {
+    st.last_rates.uvw_dot_m_s2 = 2.0 * uvw_dot - st.uvw_dot_before_m_s2;
+    st.last_rates.pqr_dot_rad_s2 = 2.0 * pqr_dot - st.pqr_dot_before_rad_s2;
+  }
   const AircraftOutputs out = aircraft_loads_frame(m, controls, wind_earth_m_s, dt_s, st, ws);  // body still at t_n
+  st.uvw_dot_before_m_s2 = uvw_dot;
+  st.pqr_dot_before_rad_s2 = pqr_dot;
+  st.has_rates_before = true;
   // 4. Rigid body: the loads of t_n held over the RK4 step.
   rigid_body_rk4_step(m.body, out.total, dt_s, st.body);
   st.last_rates = out.rates;

@@ -298,6 +298,7 @@ AircraftTrimResult trim_aircraft(const aircraft::AircraftModel& model, const Fli
   // rates; a Jacobian column never leaves it elsewhere (kinsol_newton.hpp).
   state.body = r.body;
   state.last_rates = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  state.has_rates_before = false;  // the flight from the trim starts from its zero accelerations, not extrapolated
   r.converged = o.have_last && r.residual.cwiseAbs().maxCoeff() < options.relative_tolerance && r.march.rotor.periodic &&
                 std::abs(r.flight_path_error_rad) < 1e-9;
   if (r.converged) return r;

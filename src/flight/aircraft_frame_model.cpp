@@ -121,7 +121,8 @@ AircraftFrameModel::AircraftFrameModel(std::unique_ptr<const aircraft::AircraftM
   off_lp_ = off_ph_ + (has_peters_he_ ? n_cos_ + n_sin_ + kPhScalars : 0);
   off_tail_ = off_lp_ + (has_peters_he_ ? r.size() + 1 : 0);
   off_pub_ = off_tail_ + 1;
-  size_ = off_pub_ + PublishedLoads::kSize;
+  off_before_ = off_pub_ + PublishedLoads::kSize;
+  size_ = off_before_ + 7;
 
   // The frame-0 outputs: the loads of the initial state, as the first step will compute them (on a copy).
   aircraft::AircraftState probe = initial_;
@@ -235,6 +236,10 @@ void AircraftFrameModel::do_save_state(std::span<double> x) const {
   }
   x[k++] = s.tail_rotor.lambda0;
   published_to(published_, &x[k]);
+  k += PublishedLoads::kSize;
+  for (const Eigen::Vector3d* v : {&s.uvw_dot_before_m_s2, &s.pqr_dot_before_rad_s2})
+    for (int i = 0; i < 3; ++i) x[k++] = (*v)(i);
+  x[k++] = s.has_rates_before ? 1.0 : 0.0;
 }
 
 void AircraftFrameModel::do_restore_state(std::span<const double> x) {
@@ -254,6 +259,7 @@ void AircraftFrameModel::do_restore_state(std::span<const double> x) {
       if (!(x[i] >= 0.0 && x[i] <= 9007199254740992.0 && x[i] == std::floor(x[i]))) refuse(i, "a whole count >= 0");
     flag(off_tail_ - 1);  // has_lambda_previous
   }
+  flag(size_ - 1);  // has_rates_before
 
   aircraft::AircraftState& s = state_;
   std::size_t k = 0;
@@ -287,6 +293,10 @@ void AircraftFrameModel::do_restore_state(std::span<const double> x) {
   }
   s.tail_rotor.lambda0 = x[k++];
   published_ = published_from(&x[k]);
+  k += PublishedLoads::kSize;
+  for (Eigen::Vector3d* v : {&s.uvw_dot_before_m_s2, &s.pqr_dot_before_rad_s2})
+    for (int i = 0; i < 3; ++i) (*v)(i) = x[k++];
+  s.has_rates_before = x[k++] == 1.0;
 }
 
 std::string AircraftFrameModel::state_label(std::size_t i) const {
@@ -330,7 +340,9 @@ std::string AircraftFrameModel::state_label(std::size_t i) const {
     return fmt::format("rotor.peters_he.{}", kPhScalarNames[j - n_cos_ - n_sin_]);
   }
   if (i == off_tail_) return "tail_rotor.lambda0";
-  return fmt::format("published.{}", kPublishedNames[i - off_pub_]);
+  if (i < off_before_) return fmt::format("published.{}", kPublishedNames[i - off_pub_]);
+  if (i + 1 == size_) return "has_rates_before";
+  return fmt::format("rates_before.{}[{}]", kRateNames[(i - off_before_) / 3], (i - off_before_) % 3);
 }
 
 }  // namespace rotorsim::flight

@@ -12,3 +12,6 @@ rotorsim_gtest(aircraft_held_loads_cvode_tests LABEL validation SOURCES test_hel
 # The blades as a rigid part of the airframe: mass properties in closed form, and the rotor's D'Alembert loads under a
 # held acceleration before and after the aircraft takes their rigid share out (aircraft/rotor_rigid_inertia.hpp).
 rotorsim_gtest(aircraft_rotor_rigid_inertia_tests LABEL validation SOURCES test_rotor_rigid_inertia.cpp TIMEOUT 120)
+# The body accelerations the rotor sees, extrapolated to t_n against the one-frame lag, with a 0.5 ms flight as the
+# reference (aircraft_model.hpp stage 2): the hover whirl of the rigid-share correction.
+rotorsim_gtest(aircraft_body_acceleration_feed_tests LABEL validation SOURCES test_body_acceleration_feed.cpp TIMEOUT 300)

@@ -46,7 +46,10 @@ TEST(AircraftStep, AFrameIsItsStagesInOrder) {
   rotor::RotorState rs = before.rotor;
   rotor::RotorWorkspace rw(*m.rotor);
   rotor::RotorInputs ri;
-  ri.body = {before.body.uvw_m_s, before.last_rates.uvw_dot_m_s2, before.body.pqr_rad_s, before.last_rates.pqr_dot_rad_s2};
+  // Stage 2's body accelerations: extrapolated from the last two frames (the 20 frames above give both).
+  ASSERT_TRUE(before.has_rates_before);
+  ri.body = {before.body.uvw_m_s, 2.0 * before.last_rates.uvw_dot_m_s2 - before.uvw_dot_before_m_s2, before.body.pqr_rad_s,
+             2.0 * before.last_rates.pqr_dot_rad_s2 - before.pqr_dot_before_rad_s2};
   ri.theta0_rad = 0.55 * 22.0 * kDeg;
   ri.theta1s_rad = 11.0 * kDeg - 0.40 * 22.0 * kDeg;  // 40 % of 11..-11 deg
   ri.theta1c_rad = 7.0 * kDeg - 0.52 * 14.0 * kDeg;   // 52 % of 7..-7 deg

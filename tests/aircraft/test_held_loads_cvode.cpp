@@ -2,7 +2,7 @@
 // that does not hold them (issue 15 item 6; docs/aircraft.md "Held loads vs a CVODE reference").
 //
 // aircraft_step evaluates every load once per frame at t_n and holds it over the four RK4 stages of the body; the
-// rotor gets the previous frame's body accelerations. The REFERENCE integrates the same rigid body (eqs 39-47,
+// rotor gets the body accelerations extrapolated from the two frames before, 2 a_{n-1} - a_{n-2} (aircraft_model.hpp). The REFERENCE integrates the same rigid body (eqs 39-47,
 // aircraft::rigid_body_rates) with CVODE (BDF, Newton with a dense solver, rtol 1e-10) frame by frame, and:
 //  - RE-EVALUATES at every right-hand-side call, from the current body state: the tail rotor's thrust and torque
 //    (aircraft::tail_rotor_loads) with its induced inflow lambda0 as a 13th CVODE state, d lambda0/dt = Omega_tail
@@ -16,8 +16,8 @@
 //    with the reference's body state there, so each frame is a fixed point (integrate [t_n, t_{n+1}] with the
 //    guessed end loads, run the rotor at the end state, repeat until the end loads change by < 1e-10 relative).
 //  - gives the rotor the body accelerations OF THE INSTANT (rigid_body_rates at t_{n+1} with the loads there: part
-//    of the same fixed point), not the previous frame's. A second reference ("lagged") keeps aircraft_step's
-//    one-frame lag, so the two effects are told apart.
+//    of the same fixed point), not the previous frame's. A second reference ("lagged") keeps a one-frame
+//    lag (aircraft_step's before the extrapolation), so the lag's share is seen.
 //  - at a control step (a frame instant), uses the rotor loads of the old controls as the left end of the interval
 //    before it and those of the new controls after it (the loads jump with the blade pitch; interpolating across
 //    the jump would anticipate the step).
@@ -265,7 +265,13 @@ class CvodeReference {
         TailRotorState ts{lambda0};
         tail_rotor_step(m_.tail_rotor, tail_inputs(m_, body, tail_collective), h, ts);
         lambda01 = ts.lambda0;
-        end = instant(rotor_next, body1, lambda01, cn1, rotor_next, at.rates, true);
+        // The rotor's input as aircraft_step's stage 2: a_n, or 2 a_n - a_{n-1} (the trim's zero before the first).
+        RigidBodyRates fed = at.rates;
+        if (m_.options().extrapolate_body_acceleration) {
+          fed.uvw_dot_m_s2 = 2.0 * at.rates.uvw_dot_m_s2 - previous_rates.uvw_dot_m_s2;
+          fed.pqr_dot_rad_s2 = 2.0 * at.rates.pqr_dot_rad_s2 - previous_rates.pqr_dot_rad_s2;
+        }
+        end = instant(rotor_next, body1, lambda01, cn1, rotor_next, fed, true);
       }
       for (; !held_ && it < 60 && change > 1e-10; ++it) {
         seg_.F1 = end.rotor_loads;
@@ -601,8 +607,11 @@ TEST(HeldLoadsCvode, AircraftStepAgainstTheCvodeReference) {
     }
     for (std::size_t k = 0; k < 9; ++k) EXPECT_LT(e_tol[k], 1e-2 * e2[k]) << kNames[k];
     // The held reference (aircraft_step's approximations in the reference's machinery) reproduces aircraft_step to
-    // below 1e-3 of the differences measured (RK4 against CVODE with the same held loads: both near 1e-10).
-    for (std::size_t k = 0; k < 9; ++k) EXPECT_LT(e_held[k], 1e-3 * e2[k]) << kNames[k];
+    // below 1e-2 of the differences measured: a plumbing mismatch (state layout, rotor inputs, wake, tail inputs)
+    // would show at the size of those differences. It was 1e-3 until the rotor got the extrapolated accelerations:
+    // v's difference in hover fell to 1.0e-4 m/s, where RK4 and CVODE on the same held loads still differ by 1.1e-7
+    // m/s (their own integrations, measured 2026-12-17).
+    for (std::size_t k = 0; k < 9; ++k) EXPECT_LT(e_held[k], 1e-2 * e2[k]) << kNames[k];
     // (2) The rates' coupling error at the 2 ms frame below 5 % of their response: a budget set here (not a figure
     // from a source): the coupling must be a small part of the model's error against flight test, for which the
     // paper gives only words ("very good" on-axis, "reasonable" off-axis correlation, Fig. 17). Measured 0.6-2.9 %.

@@ -87,9 +87,9 @@ TEST_F(AircraftFrameModelTest, StateLayoutIsTheDocumentedOne) {
   const std::size_t n_sin = static_cast<std::size_t>(s.rotor.peters_he.beta.size());
   ASSERT_EQ(nm, 18u);
   ASSERT_EQ(n_cos + n_sin, 33u);  // the 33-state preset
-  // The header's table: 1 + 12 + 12 + 1 + 2 nm nb + nm nb + 1 + 17 nb ne + n_cos + n_sin + 10 + ne nb + 1 + 1 + 20.
+  // The header's table: 1 + 12 + 12 + 1 + 2 nm nb + nm nb + 1 + 17 nb ne + n_cos + n_sin + 10 + ne nb + 1 + 1 + 20 + 7.
   const std::size_t expected =
-      1 + 12 + 12 + 1 + 2 * nm * nb + nm * nb + 1 + 17 * nb * ne + n_cos + n_sin + 10 + ne * nb + 1 + 1 + 20;
+      1 + 12 + 12 + 1 + 2 * nm * nb + nm * nb + 1 + 17 * nb * ne + n_cos + n_sin + 10 + ne * nb + 1 + 1 + 20 + 7;
   std::printf("state size %zu (18 modes x 4 blades, 80 elements x 17 L-B fields, 33 inflow states), expected %zu\n",
               m.state_size(), expected);
   ASSERT_EQ(m.state_size(), expected);
@@ -127,6 +127,9 @@ TEST_F(AircraftFrameModelTest, StateLayoutIsTheDocumentedOne) {
   at(tail, s.tail_rotor.lambda0, "tail_rotor.lambda0");
   at(tail + 1, m.published().thrust_N, "published.thrust_N");
   at(tail + 20, m.published().hub_moment_body_N_m[2], "published.hub_moment_body_N_m[2]");
+  at(tail + 21, s.uvw_dot_before_m_s2(0), "rates_before.uvw_dot_m_s2[0]");
+  at(tail + 26, s.pqr_dot_before_rad_s2(2), "rates_before.pqr_dot_rad_s2[2]");
+  at(tail + 27, s.has_rates_before ? 1.0 : 0.0, "has_rates_before");
   EXPECT_EQ(m.state_label(m.state_size()), "");
 }
 

@@ -6,8 +6,10 @@
 //
 // aircraft_step's stages, top to bottom, all at the state's instant t_n:
 //  1. controls: % of travel -> theta0, theta1s, theta1c (rotor/rotor_controls.hpp) and the tail collective;
-//  2. main rotor: one rotor_step (docs/rotor.md) with the body's motion at t_n. Its body accelerations are the
-//     rigid-body rates of the previous frame (the rates at t_n need the loads at t_n: a one-frame lag, 2 ms).
+//  2. main rotor: one rotor_step (docs/rotor.md) with the body's motion at t_n. Its body accelerations at t_n are
+//     not known yet (they need the loads at t_n): by default the rotor gets them extrapolated linearly from the
+//     two frames before, 2 a_{n-1} - a_{n-2} (second order); with extrapolate_body_acceleration off, a_{n-1}
+//     (first order: a one-frame lag, 2 ms).
 //     With subtract_blade_rigid_share, the D'Alembert load of the blades riding rigidly with the body is taken
 //     out of its loads (the mass properties are the whole helicopter's, blades included:
 //     aircraft/rotor_rigid_inertia.hpp);
@@ -42,11 +44,19 @@ struct AircraftOptions {
   double gravity_m_s2 = 9.80665;
   rotor::MainRotorRigging main_rigging;
   rotor::ControlRange pedal;  // tail-rotor collective against pedal %
-  // Take the blades' rigid D'Alembert share out of the rotor's loads (rotor_rigid_inertia.hpp). OFF by default
-  // (2026-12-17): it corrects a double count of the blades' mass (L_r -3.96 -> +0.29 /s at 80 kt), but with it the
-  // hover aircraft shows a growing rotor-body whirl near 3.6 Hz (p and q in quadrature; lag damping 1 % [E]) that
-  // the soak's safety pilot cannot hold (tests/exec/test_soak_aircraft.cpp). docs/aircraft.md, "open".
-  bool subtract_blade_rigid_share = false;
+  // Take the blades' rigid D'Alembert share out of the rotor's loads (rotor_rigid_inertia.hpp): the mass
+  // properties are the whole helicopter's, so without it the blades' mass is counted twice (L_r -3.96 -> +0.29 /s
+  // at 80 kt). It was off while it showed a growing rotor-body whirl near 3.5 Hz in hover; that whirl was the
+  // rotor's one-frame lag on the body accelerations (it is damped at 0.5 ms and with extrapolate_body_acceleration
+  // at 2 ms: tests/aircraft/test_body_acceleration_feed.cpp), so it is on.
+  bool subtract_blade_rigid_share = true;
+  // The body accelerations the rotor sees (stage 2): 2 a_{n-1} - a_{n-2} (true) or a_{n-1} (false). The rotor's
+  // loads depend on them at once (the blades' D'Alembert loads, the modes they drive), so a body-rotor mode
+  // sees the one-frame lag as a phase lag in its loop: with the blades' rigid share taken out, the hover aircraft's
+  // regressing-lag whirl near 3.5 Hz grew at 2 ms with the lag and is damped with the extrapolation, as it is at
+  // 0.5 ms either way (tests/aircraft/test_body_acceleration_feed.cpp). Trims and the derivatives' marches set
+  // the accelerations themselves (aircraft_loads_frame) and are not affected.
+  bool extrapolate_body_acceleration = true;
 };
 
 class AircraftModel {
@@ -77,6 +87,10 @@ struct AircraftState {
   TailRotorState tail_rotor;
   RigidBodyRates last_rates{};  // rigid-body rates of the previous frame (the rotor's body accelerations)
   double time_s = 0.0;
+  // The body accelerations of the frame before last_rates' (for the extrapolation of stage 2); absent after
+  // make_aircraft_state and a trim, so their first frame feeds last_rates as they are.
+  Eigen::Vector3d uvw_dot_before_m_s2 = Eigen::Vector3d::Zero(), pqr_dot_before_rad_s2 = Eigen::Vector3d::Zero();
+  bool has_rates_before = false;
 };
 AircraftState make_aircraft_state(const AircraftModel& model, const RigidBodyState& body);
 

@@ -40,6 +40,8 @@
 //   published: main-rotor thrust N, torque N m, power W; tail-rotor thrust N, torque N m; mean inflow ratio;
 //     flap MBC (collective, cos, sin, differential) rad; lag MBC rad; main-rotor force on the body N (body axes);
 //     its moment about the hub centre N m (body axes)                                   20
+//   rates_before: uvw_dot, pqr_dot of the frame before last_rates' (stage 2's extrapolation), has_rates_before
+//     (flag)                                                                            7
 // state_label(i) names each value. restore_state refuses (InputError, nothing changed) a wrong size, a non-finite
 // value, a flag other than 0 or 1 or a counter that is not a whole number >= 0, naming the index and its label.
 #pragma once
@@ -104,7 +106,7 @@ class AircraftFrameModel final : public exec::FrameModel {
   mutable rotor::BladeMoments moments_;  // scratch of outputs() (the frame thread's only)
   std::string name_;
   // Offsets of the state blocks (see the top).
-  std::size_t off_modal_ = 0, off_Q_ = 0, off_lb_ = 0, off_ph_ = 0, off_lp_ = 0, off_tail_ = 0, off_pub_ = 0, size_ = 0;
+  std::size_t off_modal_ = 0, off_Q_ = 0, off_lb_ = 0, off_ph_ = 0, off_lp_ = 0, off_tail_ = 0, off_pub_ = 0, off_before_ = 0, size_ = 0;
   std::size_t n_cos_ = 0, n_sin_ = 0;
   bool has_peters_he_ = false;
 };
