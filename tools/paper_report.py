@@ -598,11 +598,12 @@ Checks of the numbers themselves: {halftext}; {det}.
 - **Cross-coupling M_p, L_q**: {g4(D['direct']['Mp'])}, {g4(D['direct']['Lq'])}: {where('Mp')}, {where('Lq')}. The paper's L_q changes by
   −9.3 % with the fuselage (the fore-aft upwash gradient over the disc in pitch); ours by {rel('Lq')} (direct) and
   {rel('Lq', 'neumann')} (neumann). The wake-curvature gains [E] enter both.
-- **N_r, L_r, N_p**: L_r {g4(D['direct']['Lr'])}, {where('Lr')}. Its wrong sign comes from the blades
-  counted twice: the config's mass already holds them, and the rotor's loads hold their D'Alembert load in the turn
-  (docs/derivs_cli.md). With `AircraftOptions::subtract_blade_rigid_share` on, L_r is +0.29 /s and N′_r −1.10 /s; it
-  is off by default because the hovering aircraft then grows a 3.6 Hz rotor–body whirl (docs/aircraft.md). Through
-  I_xz L_r enters the primed N_r and N_p ({g4(D['direct']['Np'])}, {where('Np')}).
+- **N_r, L_r, N_p**: L_r {g4(D['direct']['Lr'])}, {where('Lr')}. Until 2026-12-17 its sign was wrong (−3.96 /s): the
+  blades were counted twice, the config's mass already holding them and the rotor's loads holding their D'Alembert
+  load in the turn (docs/derivs_cli.md). `AircraftOptions::subtract_blade_rigid_share` takes their rigid share out;
+  it is on by default since the hover whirl it showed was traced to the frame's one-frame lag on the body
+  accelerations, now extrapolated (docs/aircraft.md, "The body accelerations the rotor sees"). Through I_xz L_r
+  enters the primed N_r and N_p ({g4(D['direct']['Np'])}, {where('Np')}).
 - **Control derivatives**: ours are per % of the config's spans, set to the paper's ranges (§3.2) since
   2026-12-17 (the spans [P], their offsets [E]); where a span differs the table rescales to the paper's ranges (the
   paper's Table 1 is per % of full travel):
