@@ -359,6 +359,11 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
     ii.beta1c_rate_bar = out.flap_1c_rate_rad_s / W;  // beta1c > 0 raises the psi = 0 side
     ii.beta1s_rate_bar = out.flap_1s_rate_rad_s / W;  // beta1s > 0 raises the psi = 90 deg side
     out.lambda_mean = st.peters_he.lambda_m;
+    // The lift of t_n is held over the frame while the blades turn through [psi_i, psi_i + Omega dt]: its time
+    // average over the frame projects at the mid-frame azimuth (RotorOptions::inflow_forcing_mid_frame); by
+    // default at psi_i, the frame's start (see the option for why).
+    if (o.inflow_forcing_mid_frame)
+      for (int i = 0; i < nb; ++i) ws.azimuth_rad(i) = wrap_2pi(ws.psi_blade_rad[i] + 0.5 * W * dt_s);
     inflow::step(*m.peters_he, ii, ws.lift_N_m, ws.azimuth_rad, dt_s, st.peters_he, *ws.peters_he);
   } else {
     out.lambda_mean = o.prescribed_inflow_ratio;

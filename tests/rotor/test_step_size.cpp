@@ -40,16 +40,19 @@ std::array<double, 6> hub_loads(const RotorOutputs& r) {
 // force and moment in body axes are compared over the next revolution at the 2 ms run's instants (every 4th
 // 0.5 ms frame: the same times). Tolerance: the issue's 2 % of each component's range over the revolution (the
 // 0.5 ms run's), REPORTED, not asserted. RESULT (2026-12-17): NOT MET (default L-B options, with the hub's elastic
-// inertia: Fz 111 % of its 463 N range, i.e. 2.5 % of the thrust; Fy 14 %, Fx 10 %, My 13 %); not widened: the
-// criterion stands as the open gap (docs/rotor.md).
+// inertia: Fz 111 % of its 463 N range, i.e. 2.5 % of the thrust; Fy 14 %, Fx 10 %, My 13 %); with the inflow forcing
+// at the mid-frame azimuth (RotorOptions::inflow_forcing_mid_frame, not the default, printed rows): Fz 11 %, Fy 16 %,
+// Fx 9 %, Mx 4 %, My 4 %, Mz 2 %. Not widened: the criterion stands as the open gap (docs/rotor.md).
 // The same comparison on simpler rotors shows where the step size enters (printed rows):
 //  - rigid blades, quasi-steady aerofoil, uniform inflow: no memory anywhere, so the step size cannot matter:
 //    ASSERTED to 1e-9 of the range (the harness' check: same instants, same loads);
 //  - rigid, L-B attached flow, uniform inflow: the L-B impulsive (non-circulatory) recursions with T_I = c/a =
 //    0.8 ms are not converged at 2 ms (Fz 5 %, Fx 21 %);
 //  - rigid, quasi-steady aerofoil, Peters-He: the inflow forcing (blade lift) is held over the frame (one RK4
-//    step per frame on the lift at t_n), a lag of dt/2 on the 4/rev inflow harmonics (4 Omega dt/2 = 10 deg at
-//    2 ms): Fz 18 %;
+//    step per frame on the lift at t_n). Projected on the harmonics at the blades' azimuths of t_n, it lagged the
+//    m-th harmonic by m Omega dt / 2 (10 deg for the 4th at 2 ms): Fz 53 % (the default). At the mid-frame azimuth
+//    (inflow_forcing_mid_frame, the held lift's time average over the frame): Fz 1.8 %, ASSERTED below 5 % (it
+//    guards that option's projection);
 //  - the elastic rotor adds the modes (Fz 130 %).
 struct StepSizeResult {
   std::array<double, 6> range, worst;
@@ -99,10 +102,16 @@ TEST(RotorValidationStepSize, TwoMillisecondsAgainstHalfAMillisecondReportedAgai
     const char* what;
     RotorOptions o;
   };
+  const auto mid_frame = [](RotorOptions o) {
+    o.inflow_forcing_mid_frame = true;
+    return o;
+  };
   const Row rows[] = {{"rigid, quasi-steady, uniform inflow", rigid(aero::LbMode::QuasiSteady, false)},
                       {"rigid, L-B attached, uniform inflow", rigid(aero::LbMode::AttachedOnly, false)},
-                      {"rigid, quasi-steady, Peters-He", rigid(aero::LbMode::QuasiSteady, true)},
-                      {"Bo105 elastic, full L-B, Peters-He (the issue's case)", elastic}};
+                      {"rigid, quasi-steady, Peters-He, forcing at mid-frame", mid_frame(rigid(aero::LbMode::QuasiSteady, true))},
+                      {"Bo105 elastic, full L-B, Peters-He (the issue's case)", elastic},
+                      {"rigid, quasi-steady, Peters-He (forcing at t_n, the default)", rigid(aero::LbMode::QuasiSteady, true)},
+                      {"Bo105 elastic, full L-B, Peters-He, forcing at mid-frame", mid_frame(elastic)}};
   for (const Row& row : rows) {
     const StepSizeResult r = compare_step_sizes(row.o, in);
     std::printf("step size 2 ms vs 0.5 ms, mu 0.3, %s: |difference| max over a revolution in %% of the range:", row.what);
@@ -110,10 +119,13 @@ TEST(RotorValidationStepSize, TwoMillisecondsAgainstHalfAMillisecondReportedAgai
     bool met = true;
     for (std::size_t c = 0; c < 6; ++c) met = met && r.worst[c] < 0.02 * r.range[c];
     std::printf("%s\n", &row == &rows[3] ? (met ? " (issue: 2 %, met)" : " (issue: 2 %, NOT MET: reported)")
-                         : &row == &rows[0] ? " (tol 1e-7 %)" : " (reported)");
+                         : &row == &rows[0] ? " (tol 1e-7 %)" : &row == &rows[2] ? " (Fz tol 5 %)" : " (reported)");
     for (std::size_t c = 0; c < 6; ++c) {
       if (&row == &rows[0]) {
         EXPECT_LT(r.worst[c], 1e-9 * r.range[c]) << name[c];
+      }
+      if (&row == &rows[2] && c == 2) {
+        EXPECT_LT(r.worst[c], 0.05 * r.range[c]) << "the inflow forcing's projection azimuth (mid-frame)";
       }
     }
   }
