@@ -157,8 +157,10 @@ void deflections(const RotorModel& m, const ModalState& st, int i, Eigen::Matrix
     const int nk = mm.count[dof];
     const double* phi[kMaxModesPerDof];
     for (int k = 0; k < nk; ++k) phi[k] = table[dof]->value.col(k).data();
-    const double* q = &st.q(mm.first[dof], i);
-    const double* q_dot = &st.q_dot(mm.first[dof], i);
+    // Pointer arithmetic, not &q(first, i): a DOF without modes has first == rows (or the matrix no rows at all, rigid
+    // blades), where forming that reference is undefined behaviour (found by the full asan run) though nothing is read.
+    const double* q = nk ? st.q.col(i).data() + mm.first[dof] : nullptr;
+    const double* q_dot = nk ? st.q_dot.col(i).data() + mm.first[dof] : nullptr;
     int j = 0;
 #if defined(__SSE2__)
     for (; j + 8 <= ne; j += 8) deflection_lanes<v2d, 4>(phi, q, q_dot, nk, j, w, w_dot);
