@@ -99,6 +99,15 @@ TEST(ErrorsDoc, EveryDocumentedCaseGivesItsExitCodeAndMessage) {
   // The cases and more of the same kinds: fewer rows means the table was cut.
   EXPECT_GE(rows.size(), 40u) << "docs/errors.md: expected at least 40 case rows";
   for (const Row& row : rows) {
+#if defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer reserves terabytes of address space for its shadow memory at start-up, so a process under
+    // `ulimit -v` dies before main (asan's own "failed to allocate"): the out-of-memory case runs in the ordinary build.
+    if (row.command.rfind("(ulimit -v", 0) == 0) {
+      std::printf("docs/errors.md:%d: %s -> skipped under AddressSanitizer (ulimit -v leaves no room for its shadow)\n",
+                  row.line, row.command.c_str());
+      continue;
+    }
+#endif
     const Result r = run(row.command);
     const std::string first = r.output.substr(0, r.output.find('\n'));
     std::printf("docs/errors.md:%d: %s -> exit %d (expected %d): %s\n", row.line, row.command.c_str(), r.exit_code,
