@@ -86,7 +86,9 @@ void ModalForcing::generalised_forces(ElementVectorsIn f_A_N_m, ElementVectorsIn
       // in registers (the modes' sums are independent: no mode waits on another), the rest one by one.
       const std::size_t nk = n_modes_[d];
       double* q = Q + index(i, static_cast<blade::Dof>(d), 0);
-      const double* ws = &weighted_shape_[offset_[d] * ne];
+      // data() + offset, not &v[offset]: with no modes (rigid blades) the vector is empty and operator[] is undefined
+      // behaviour even when nothing is read (found by the full asan run).
+      const double* ws = weighted_shape_.data() + offset_[d] * ne;
       const double* g = drive[d];
       std::size_t k = 0;
 #if defined(__SSE2__)
