@@ -41,10 +41,11 @@ class MeshBuilder {
  public:
   MeshBuilder(const std::string& path, const MeshTransform& T) : path_(path), T_(T), R_(T.rotation_matrix()) {}
 
-  int add_vertex(const Eigen::Vector3d& p, const std::string& where) {
+  // `vertex` (1-based) and `mesh` (empty for PLY) only name it in a refusal, formatted then.
+  int add_vertex(const Eigen::Vector3d& p, std::size_t vertex, const char* mesh = "") {
     if (!p.allFinite())
-      throw InputError(fmt::format("{}: {}: expected finite coordinates, got ({}, {}, {})", path_, where, p.x(), p.y(),
-                                   p.z()));
+      throw InputError(fmt::format("{}: vertex {}{}{}{}: expected finite coordinates, got ({}, {}, {})", path_, vertex,
+                                   *mesh ? " of mesh '" : "", mesh, *mesh ? "'" : "", p.x(), p.y(), p.z()));
     const Eigen::Vector3d b = T_.translation_m + R_ * (T_.scale * p);
     const auto key = std::make_tuple(b.x(), b.y(), b.z());
     auto it = weld_.find(key);
@@ -95,7 +96,7 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     std::vector<int> index(mesh->mNumVertices);
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D a = M * mesh->mVertices[v];
-      index[v] = b.add_vertex({a.x, a.y, a.z}, fmt::format("vertex {} of mesh '{}'", v + 1, mesh->mName.C_Str()));
+      index[v] = b.add_vertex({a.x, a.y, a.z}, v + 1u, mesh->mName.C_Str());
     }
     std::vector<int> corners;
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
@@ -151,7 +152,7 @@ void read_ply(const std::string& path, const std::string& bytes, MeshBuilder& b)
     corners.clear();
     for (int k = ply.offset[f]; k < ply.offset[f + 1]; ++k) {
       const int v = ply.corner[k];
-      if (index[v] < 0) index[v] = b.add_vertex(ply.vertices[v], fmt::format("vertex {}", v + 1));
+      if (index[v] < 0) index[v] = b.add_vertex(ply.vertices[v], static_cast<std::size_t>(v) + 1);
       corners.push_back(index[v]);
     }
     b.add_face(corners.data(), static_cast<int>(corners.size()));
