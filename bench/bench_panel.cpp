@@ -7,6 +7,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace rotorsim::panel;
@@ -77,6 +78,44 @@ void BM_LookupPerBladeElement(benchmark::State& state) {
   state.counters["allocations"] = static_cast<double>(allocations);
 }
 BENCHMARK(BM_LookupPerBladeElement);
+
+// The rotor step's lookup: a blade's 20 stations at once (RotorPlaneOperator::induced_velocity_row); arg 0 the
+// portable SSE2 path, 1 the AVX2 path (skipped without AVX2).
+void BM_LookupRowPerBlade(benchmark::State& state) {
+  const bool want_avx2 = state.range(0) == 1;
+  if (want_avx2 && !RotorPlaneOperator::avx2_available()) {
+    state.SkipWithError("no AVX2 on this CPU");
+    return;
+  }
+  const RotorDiscGrid g = robin_grid();
+  static const RotorPlaneOperator op(SourceBody(panels_1600(), SourceMethod::Direct), g);
+  FuselageOnset o;
+  o.v_air_body = {-28.6, 0.5, 0.25};
+  o.omega_body = {0.05, -0.02, 0.01};
+  o.w_wake_m_s = 5.0;
+  o.wake_skew_rad = 0.7;
+  op.prepare(o);
+  const auto path = want_avx2 ? RotorPlaneOperator::RowPath::Avx2 : RotorPlaneOperator::RowPath::Portable;
+  const int n = std::min(20, op.n_radial());
+  double x[20], y[20], z[20];
+  double psi = 0.0;
+  std::size_t allocations = 0;
+  for (auto _ : state) {
+    rotorsim::test::AllocationCounter c;
+    for (int b = 0; b < 4; ++b) {  // one frame: 4 blades
+      op.induced_velocity_row(o, n, psi + b * M_PI / 2, x, y, z, path);
+      benchmark::DoNotOptimize(x);
+      benchmark::DoNotOptimize(y);
+      benchmark::DoNotOptimize(z);
+    }
+    psi += 0.0888;
+    allocations += c.count();
+  }
+  state.counters["ns_per_element"] = benchmark::Counter(static_cast<double>(state.iterations()) * 4 * n,
+                                                        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["allocations"] = static_cast<double>(allocations);
+}
+BENCHMARK(BM_LookupRowPerBlade)->Arg(0)->Arg(1);
 
 }  // namespace
 

@@ -10,6 +10,10 @@
 #include <limits>
 #include <stdexcept>
 
+// The row lookup's 32-byte vector instances are inlined into one target("avx2") function and never cross a call,
+// so GCC's note on the ABI of 32-byte vectors without AVX does not apply (as lb_batch.cpp).
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace rotorsim::panel {
 
 namespace {
@@ -132,15 +136,81 @@ inline void apply_node(const double* g, const double* w0, const double* w1, std:
   }
 }
 
-#if defined(__SSE2__)
-typedef double v2 __attribute__((vector_size(16)));
-inline v2 load2(const double* p) {
-  v2 x;
+// Station lanes of the row lookup: L is double, or a GCC vector of 2 or 4 doubles. Each lane performs the
+// per-element lookup's operations in its order (apply_node: node k0 then k1; no FMA: the build does not enable
+// it, and the AVX2 function below enables AVX2 only), so every width gives the same bits.
+template <class L>
+inline L load_lanes(const double* p) {
+  L x;
   std::memcpy(&x, p, sizeof x);
   return x;
 }
-inline void store2(double* p, v2 x) { std::memcpy(p, &x, sizeof x); }
+template <class L>
+inline void store_lanes(double* p, L x) {
+  std::memcpy(p, &x, sizeof x);
+}
+template <class L>
+inline L splat(double a) {
+  return L{} + a;  // every lane a (for L = double, 0 + a is a exactly)
+}
+
+struct RowRuns {  // one row of the bracketing nodes' runs over the stations, and the onset's weights
+  const double* g0;
+  const double* g1;
+  const double* a0;
+  const double* b0;
+  const double* a1;
+  const double* b1;
+  std::size_t nr;
+  const double* u;  // the onset's 8 inputs
+  double s0, t;
+};
+
+template <class L>
+inline void row_lanes(const RowRuns& q, std::size_t i, double* v) {
+  const std::size_t c1 = 3 * q.nr, c2 = 6 * q.nr, c3 = 9 * q.nr, c4 = 12 * q.nr, c5 = 15 * q.nr;
+  const L U0 = splat<L>(q.u[0]), U1 = splat<L>(q.u[1]), U2 = splat<L>(q.u[2]), U3 = splat<L>(q.u[3]),
+          U4 = splat<L>(q.u[4]), U5 = splat<L>(q.u[5]), U6 = splat<L>(q.u[6]), U7 = splat<L>(q.u[7]);
+  L acc0 = splat<L>(0.0);
+  acc0 += load_lanes<L>(q.g0 + i) * U0;
+  acc0 += load_lanes<L>(q.g0 + c1 + i) * U1;
+  acc0 += load_lanes<L>(q.g0 + c2 + i) * U2;
+  acc0 += load_lanes<L>(q.g0 + c3 + i) * U3;
+  acc0 += load_lanes<L>(q.g0 + c4 + i) * U4;
+  acc0 += load_lanes<L>(q.g0 + c5 + i) * U5;
+  acc0 += load_lanes<L>(q.a0 + i) * U6 + load_lanes<L>(q.b0 + i) * U7;
+  L acc1 = splat<L>(0.0);
+  acc1 += load_lanes<L>(q.g1 + i) * U0;
+  acc1 += load_lanes<L>(q.g1 + c1 + i) * U1;
+  acc1 += load_lanes<L>(q.g1 + c2 + i) * U2;
+  acc1 += load_lanes<L>(q.g1 + c3 + i) * U3;
+  acc1 += load_lanes<L>(q.g1 + c4 + i) * U4;
+  acc1 += load_lanes<L>(q.g1 + c5 + i) * U5;
+  acc1 += load_lanes<L>(q.a1 + i) * U6 + load_lanes<L>(q.b1 + i) * U7;
+  L w = splat<L>(0.0);  // as induced_velocity's Zero() and two accumulations (same bits)
+  w += splat<L>(q.s0) * acc0;
+  w += splat<L>(q.t) * acc1;
+  store_lanes<L>(v + i, w);
+}
+
+#if defined(__SSE2__)
+typedef double v2 __attribute__((vector_size(16)));
+typedef double v4 __attribute__((vector_size(32)));
+__attribute__((target("avx2"))) void row_avx2(const RowRuns& q, std::size_t n, double* v) {
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) row_lanes<v4>(q, i, v);
+  for (; i + 2 <= n; i += 2) row_lanes<v2>(q, i, v);
+  for (; i < n; ++i) row_lanes<double>(q, i, v);
+}
 #endif
+
+void row_portable(const RowRuns& q, std::size_t n, double* v) {
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  for (; i + 2 <= n; i += 2) row_lanes<v2>(q, i, v);
+#endif
+  for (; i < n; ++i) row_lanes<double>(q, i, v);
+}
 
 // The azimuth bracket of psi: nodes k0, k1 and the weight t of k1. floor and wrap without libm or integer division
 // on the usual path (0 <= psi < 2 pi).
@@ -179,78 +249,45 @@ Eigen::Vector3d RotorPlaneOperator::induced_velocity(const FuselageOnset& o, int
   return v;
 }
 
-void RotorPlaneOperator::induced_velocity_row(const FuselageOnset& o, int n, double psi, double* x, double* y,
-                                              double* z) const {
+bool RotorPlaneOperator::avx2_available() noexcept {
+#if defined(__SSE2__)
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+#else
+  return false;
+#endif
+}
+
+void RotorPlaneOperator::induced_velocity_row(const FuselageOnset& o, int n, double psi, double* x, double* y, double* z,
+                                              RowPath path) const {
   if (n < 0 || n > n_radial()) throw std::invalid_argument("RotorPlaneOperator::induced_velocity_row: n outside the stations");
+  if (path == RowPath::Avx2 && !avx2_available())
+    throw std::invalid_argument("RotorPlaneOperator::induced_velocity_row: the AVX2 path asked on a CPU without AVX2");
+  const bool avx2 = path == RowPath::Avx2 || (path == RowPath::Auto && avx2_available());
   int k0 = 0, k1 = 0;
   double t = 0.0;
   azimuth_bracket(psi, inv_dpsi_, grid_.n_azimuth, k0, k1, t);
-  const double s0 = 1.0 - t;
   const std::size_t nr = grid_.radial_stations_m.size();
-  const double* u = o.input.data();
-  const double u0 = u[0], u1 = u[1], u2 = u[2], u3 = u[3], u4 = u[4], u5 = u[5], u6 = u[6], u7 = u[7];
   double* out[3] = {x, y, z};
-  // Station i of row r: apply_node's operations in its order, node k0 then k1 (element-wise lanes, no reassociation).
   for (std::size_t r = 0; r < 3; ++r) {
-    const double* __restrict g0 = &main_[main_offset(0, k0)] + r * nr;
-    const double* __restrict g1 = &main_[main_offset(0, k1)] + r * nr;
-    const double* __restrict a0 = &wake_[wake_offset(o.skew_index, 0, k0)] + r * nr;
-    const double* __restrict b0 = &wake_[wake_offset(o.skew_index + 1, 0, k0)] + r * nr;
-    const double* __restrict a1 = &wake_[wake_offset(o.skew_index, 0, k1)] + r * nr;
-    const double* __restrict b1 = &wake_[wake_offset(o.skew_index + 1, 0, k1)] + r * nr;
-    double* __restrict v = out[r];
-    const std::size_t c1 = 3 * nr, c2 = 6 * nr, c3 = 9 * nr, c4 = 12 * nr, c5 = 15 * nr;
-    std::size_t i = 0;
+    const RowRuns q{&main_[main_offset(0, k0)] + r * nr,
+                    &main_[main_offset(0, k1)] + r * nr,
+                    &wake_[wake_offset(o.skew_index, 0, k0)] + r * nr,
+                    &wake_[wake_offset(o.skew_index + 1, 0, k0)] + r * nr,
+                    &wake_[wake_offset(o.skew_index, 0, k1)] + r * nr,
+                    &wake_[wake_offset(o.skew_index + 1, 0, k1)] + r * nr,
+                    nr,
+                    o.input.data(),
+                    1.0 - t,
+                    t};
 #if defined(__SSE2__)
-    // Two stations per operation (SSE2 lanes): each lane performs the scalar loop's operations in its order (no
-    // FMA in this build), so the bits are the same.
-    const v2 U0 = {u0, u0}, U1 = {u1, u1}, U2 = {u2, u2}, U3 = {u3, u3}, U4 = {u4, u4}, U5 = {u5, u5}, U6 = {u6, u6},
-             U7 = {u7, u7}, S0 = {s0, s0}, T = {t, t};
-    for (; i + 2 <= static_cast<std::size_t>(n); i += 2) {
-      v2 acc0 = {0.0, 0.0};
-      acc0 += load2(g0 + i) * U0;
-      acc0 += load2(g0 + c1 + i) * U1;
-      acc0 += load2(g0 + c2 + i) * U2;
-      acc0 += load2(g0 + c3 + i) * U3;
-      acc0 += load2(g0 + c4 + i) * U4;
-      acc0 += load2(g0 + c5 + i) * U5;
-      acc0 += load2(a0 + i) * U6 + load2(b0 + i) * U7;
-      v2 acc1 = {0.0, 0.0};
-      acc1 += load2(g1 + i) * U0;
-      acc1 += load2(g1 + c1 + i) * U1;
-      acc1 += load2(g1 + c2 + i) * U2;
-      acc1 += load2(g1 + c3 + i) * U3;
-      acc1 += load2(g1 + c4 + i) * U4;
-      acc1 += load2(g1 + c5 + i) * U5;
-      acc1 += load2(a1 + i) * U6 + load2(b1 + i) * U7;
-      v2 w = {0.0, 0.0};
-      w += S0 * acc0;
-      w += T * acc1;
-      store2(v + i, w);
+    if (avx2) {
+      row_avx2(q, static_cast<std::size_t>(n), out[r]);
+      continue;
     }
 #endif
-    for (; i < static_cast<std::size_t>(n); ++i) {
-      double acc0 = 0.0;
-      acc0 += g0[i] * u0;
-      acc0 += g0[c1 + i] * u1;
-      acc0 += g0[c2 + i] * u2;
-      acc0 += g0[c3 + i] * u3;
-      acc0 += g0[c4 + i] * u4;
-      acc0 += g0[c5 + i] * u5;
-      acc0 += a0[i] * u6 + b0[i] * u7;
-      double acc1 = 0.0;
-      acc1 += g1[i] * u0;
-      acc1 += g1[c1 + i] * u1;
-      acc1 += g1[c2 + i] * u2;
-      acc1 += g1[c3 + i] * u3;
-      acc1 += g1[c4 + i] * u4;
-      acc1 += g1[c5 + i] * u5;
-      acc1 += a1[i] * u6 + b1[i] * u7;
-      double w = 0.0;  // as induced_velocity's Zero() and two accumulations (same bits)
-      w += s0 * acc0;
-      w += t * acc1;
-      v[i] = w;
-    }
+    (void)avx2;
+    row_portable(q, static_cast<std::size_t>(n), out[r]);
   }
 }
 

@@ -173,8 +173,9 @@ TEST(RotorPlaneOperator, RowLookupEqualsTheElementLookupBitForBit) {
   const RotorDiscGrid g = disc();
   const RotorPlaneOperator op(SourceBody(body_panels(10, 12), SourceMethod::Neumann), g);
   const int nr = op.n_radial();
-  std::vector<double> x(static_cast<std::size_t>(nr)), y(x), z(x);
-  long compared = 0, differ = 0;
+  std::vector<double> x(static_cast<std::size_t>(nr)), y(x), z(x), xp(x), yp(x), zp(x);
+  long compared = 0, differ = 0, path_compared = 0, path_differ = 0;
+  const bool avx2 = RotorPlaneOperator::avx2_available();
   for (int s = 0; s <= 20; ++s) {
     FuselageOnset o;
     o.v_air_body = {-40.0 + s, 1.0 - 0.1 * s, 2.0};
@@ -190,6 +191,14 @@ TEST(RotorPlaneOperator, RowLookupEqualsTheElementLookupBitForBit) {
         op.induced_velocity_row(o, n, psi, x.data(), y.data(), z.data());
         ASSERT_EQ(c.count(), 0u);
       }
+      // The other path (portable SSE2 where the default is AVX2, and the reverse) gives the same bits.
+      op.induced_velocity_row(o, n, psi, xp.data(), yp.data(), zp.data(),
+                              avx2 ? RotorPlaneOperator::RowPath::Portable : RotorPlaneOperator::RowPath::Auto);
+      for (int e = 0; e < n; ++e) {
+        const std::size_t k = static_cast<std::size_t>(e);
+        path_differ += (xp[k] != x[k]) + (yp[k] != y[k]) + (zp[k] != z[k]);
+        path_compared += 3;
+      }
       for (int e = 0; e < n; ++e) {
         const Vector3d v = op.induced_velocity(o, e, psi);
         const std::size_t k = static_cast<std::size_t>(e);
@@ -200,6 +209,14 @@ TEST(RotorPlaneOperator, RowLookupEqualsTheElementLookupBitForBit) {
   }
   std::printf("row lookup vs station lookup: %ld components compared, %ld differ (expected 0)\n", compared, differ);
   EXPECT_EQ(differ, 0);
+  std::printf("row lookup, %s path vs portable path: %ld components compared, %ld differ (expected 0)\n",
+              avx2 ? "AVX2" : "portable (no AVX2 on this CPU)", path_compared, path_differ);
+  EXPECT_EQ(path_differ, 0);
+  if (!avx2) {
+    EXPECT_THROW(op.induced_velocity_row(FuselageOnset{}, nr, 0.0, x.data(), y.data(), z.data(),
+                                         RotorPlaneOperator::RowPath::Avx2),
+                 std::invalid_argument);
+  }
   FuselageOnset o;
   op.prepare(o);
   EXPECT_THROW(op.induced_velocity_row(o, nr + 1, 0.0, x.data(), y.data(), z.data()), std::invalid_argument);

@@ -77,7 +77,13 @@ class RotorPlaneOperator {
   // stations), into x, y, z [0..n): station i gets exactly induced_velocity(onset, i, psi_rad), bit for bit (the same
   // operations in the same order, done station-wise in vector lanes); the azimuth bracket is found once, no call per
   // element. No allocation. std::invalid_argument unless 0 <= n <= n_radial().
-  void induced_velocity_row(const FuselageOnset& onset, int n, double psi_rad, double* x, double* y, double* z) const;
+  // Four stations per operation where the CPU has AVX2 (chosen at run time; the build stays SSE2), two otherwise:
+  // the same lane-wise operations without FMA, so every path gives the same bits. `path` forces one (tests, benchmarks);
+  // std::invalid_argument for Avx2 on a CPU without it.
+  enum class RowPath { Auto, Portable, Avx2 };
+  void induced_velocity_row(const FuselageOnset& onset, int n, double psi_rad, double* x, double* y, double* z,
+                            RowPath path = RowPath::Auto) const;
+  static bool avx2_available() noexcept;
   // Same at any radius (linear between stations, held outside them) and azimuth.
   Eigen::Vector3d induced_velocity_at(const FuselageOnset& onset, double r_m, double psi_rad) const;
   // At a grid node, no interpolation.
