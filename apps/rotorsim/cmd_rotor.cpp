@@ -204,6 +204,8 @@ void write_points(const std::string& path, const PointsObserver& obs) {
 struct RunSummary {
   std::string config, name, mode, fuselage;
   int states = 0;
+  int steps_per_frame = 1;  // the rotor's own steps per frame (RotorOptions::steps_per_frame)
+  double dt_s = 0;          // the frame
   double mu = 0, speed_m_s = 0, shaft_alpha_rad = 0, omega_rad_s = 0, radius_m = 0, lambda_freestream = 0;
   analysis::RotorControls controls;
   analysis::MarchResult march;
@@ -223,7 +225,8 @@ Eigen::Vector3d body_from_O(const Eigen::Vector3d& v_O) { return {-v_O.x(), v_O.
 void print_summary(const RunSummary& r) {
   const analysis::RevolutionAverages& a = r.march.averages;
   const Eigen::Vector3d Fb = body_from_O(a.force_on_hub_O_N), Mb = body_from_O(a.moment_on_hub_O_N_m);
-  fmt::print("rotorsim rotor: {} ({}), {} states, fuselage {}\n", r.name, r.config, r.states, r.fuselage);
+  fmt::print("rotorsim rotor: {} ({}), {} states, fuselage {}, {} rotor step{} per {:g} ms frame\n", r.name, r.config, r.states,
+             r.fuselage, r.steps_per_frame, r.steps_per_frame == 1 ? "" : "s", 1e3 * r.dt_s);
   fmt::print("  tunnel: V = {:.4f} m/s, alpha_s = {:.3f} deg (nose-up +), mu = {:.5f}, lambda_freestream = {:.6f} "
              "(down +), Omega = {:.4f} rad/s, R = {:.4f} m\n",
              r.speed_m_s, rad_to_deg(r.shaft_alpha_rad), r.mu, r.lambda_freestream, r.omega_rad_s, r.radius_m);
@@ -268,6 +271,7 @@ void print_json(const RunSummary& r) {
   std::string s = "{\n";
   s += fmt::format("  \"config\": {}, \"name\": {}, \"mode\": {}, \"fuselage\": {}, \"states\": {},\n", json_string(r.config),
                    json_string(r.name), json_string(r.mode), json_string(r.fuselage), r.states);
+  s += fmt::format("  \"frame_s\": {}, \"rotor_steps_per_frame\": {},\n", json_number(r.dt_s), r.steps_per_frame);
   s += fmt::format("  \"condition\": {{\"speed_m_s\": {}, \"shaft_alpha_deg\": {}, \"mu\": {}, \"lambda_freestream\": {}, "
                    "\"omega_rad_s\": {}, \"radius_m\": {}}},\n",
                    json_number(r.speed_m_s), json_number(rad_to_deg(r.shaft_alpha_rad)), json_number(r.mu),
@@ -434,6 +438,8 @@ void run_rotor(const RotorCliOptions& o) {
   sum.name = cfg.name;
   sum.fuselage = o.fuselage;
   sum.states = model.peters_he ? model.peters_he->set.total() : 0;
+  sum.steps_per_frame = model.options().steps_per_frame;
+  sum.dt_s = model.options().dt_s;
   sum.speed_m_s = condition.speed_m_s;
   sum.shaft_alpha_rad = shaft_alpha_rad;
   sum.mu = analysis::advance_ratio(model, condition);

@@ -23,7 +23,7 @@
 namespace rotorsim::config {
 
 RotorModelConfig parse_rotor_model(const ConfigNode& n) {
-  n.expect_keys({"n_elements", "element_spacing", "modes_per_dof", "damping_ratio", "dt_s"});
+  n.expect_keys({"n_elements", "element_spacing", "modes_per_dof", "damping_ratio", "dt_s", "steps_per_frame"});
   RotorModelConfig c;
   if (n.has("n_elements")) c.n_elements = n.integer("n_elements", 1, 200);
   if (n.has("element_spacing"))
@@ -44,7 +44,15 @@ RotorModelConfig parse_rotor_model(const ConfigNode& n) {
       if (m.has(kDof[d])) c.damping_ratio[d] = m.number(kDof[d], Range::closed(0.0, 1.0));
   }
   if (n.has("dt_s")) c.dt_s = n.number("dt_s", Range::open_closed(0.0, 0.02));
+  if (n.has("steps_per_frame")) c.steps_per_frame = n.integer("steps_per_frame", 1, 16);
   return c;
+}
+
+int rotor_steps_needed_for_wake(int /*max_harmonic*/, int max_power) {
+  // Measured on config/bo105.yaml (docs/rotor.md, "96 states: the rotor's own step"): (8, 13) and (8, 14) diverge at
+  // 2 ms for mu 0.05-0.36, (8, 12) and below stay bounded; at 1 ms (8, 14) is bounded. P >= 13 errs on the safe side
+  // ((4, 14) was bounded at 2 ms too).
+  return max_power >= 13 ? 2 : 1;
 }
 
 RotorConfig load_rotor_config(const std::string& path, std::vector<ConfigNode::Resolved>* resolved) {
@@ -140,6 +148,9 @@ rotor::RotorOptions wind_tunnel_rotor_options(const RotorConfig& c, int peters_h
   o.density_kg_m3 = air.density_kg_m3;
   o.speed_of_sound_m_s = air.speed_of_sound_m_s;
   o.dt_s = c.rotor_model.dt_s;
+  o.steps_per_frame = c.rotor_model.steps_per_frame > 0
+                          ? c.rotor_model.steps_per_frame
+                          : rotor_steps_needed_for_wake(o.peters_he.max_harmonic, o.peters_he.max_power);
   return o;
 }
 

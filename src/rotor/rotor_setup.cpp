@@ -73,6 +73,8 @@ void check(const RotorOptions& o) {
   require(finite(o.speed_of_sound_m_s) && o.speed_of_sound_m_s > 0.0, "speed_of_sound_m_s must be finite and > 0",
           o.speed_of_sound_m_s);
   require(finite(o.dt_s) && o.dt_s > 0.0 && o.dt_s < 0.1, "dt_s must be in (0, 0.1)", o.dt_s);
+  require(o.steps_per_frame >= 1 && o.steps_per_frame <= 16, "steps_per_frame must be an integer in [1, 16]",
+          static_cast<double>(o.steps_per_frame));
 }
 
 std::vector<double> element_edges(const RotorOptions& o) {
@@ -151,7 +153,8 @@ RotorModel::RotorModel(const RotorOptions& options)
 
   ModalResponseOptions mo;
   mo.n_blades = o.n_blades;
-  mo.dt_s = o.dt_s;
+  const double h = o.dt_s / o.steps_per_frame;  // the rotor's own step (RotorOptions::steps_per_frame)
+  mo.dt_s = h;
   mo.modes_per_dof = o.modes_per_dof;
   mo.damping_ratio = o.damping_ratio;
   std::optional<blade::BladeModes> solved;
@@ -175,7 +178,7 @@ RotorModel::RotorModel(const RotorOptions& options)
     tip_flap = first_modes((*modes)[blade::Dof::Flap], o.modes_per_dof[0], tip).value.row(0);
     tip_lag = first_modes((*modes)[blade::Dof::Lag], o.modes_per_dof[1], tip).value.row(0);
   } else {
-    modal = make_modal_response_model(std::vector<ModalParameters>{}, o.n_blades, o.dt_s);
+    modal = make_modal_response_model(std::vector<ModalParameters>{}, o.n_blades, h);
     flap = lag = torsion = empty_table(r_m);
     tip_flap = tip_lag = Eigen::RowVectorXd::Zero(0);
   }
@@ -190,7 +193,7 @@ RotorModel::RotorModel(const RotorOptions& options)
   }
   end_load_extrapolation = Eigen::VectorXd::Zero(modal.n_modes());
   for (int k = 0; k < modal.n_modes(); ++k)
-    end_load_extrapolation(k) = modal.modes[static_cast<std::size_t>(k)].omega_rad_s * o.dt_s <= 1.0 ? 1.0 : 0.0;
+    end_load_extrapolation(k) = modal.modes[static_cast<std::size_t>(k)].omega_rad_s * h <= 1.0 ? 1.0 : 0.0;
   {
     const int nm = modal.n_modes();
     root_force_per_qddot = root_moment_per_qddot = root_moment_per_q = Eigen::VectorXd::Zero(nm);

@@ -177,10 +177,9 @@ double wrap_2pi(double a) {
 
 }  // namespace
 
-RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s, RotorState& st, RotorWorkspace& ws) {
+// One step of the rotor's own length dt_s (the frame over RotorOptions::steps_per_frame).
+static RotorOutputs rotor_own_step(const RotorModel& m, const RotorInputs& in, double dt_s, RotorState& st, RotorWorkspace& ws) {
   const RotorOptions& o = m.options_;
-  if (!(std::abs(dt_s - o.dt_s) <= 1e-12 * o.dt_s))
-    throw InputError("rotor_step: dt_s must equal the model's dt_s (the modal transitions are built for it)");
   const int nb = o.n_blades, ne = o.n_elements;
   const double W = o.omega_rad_s, WR = W * o.radius_m;
   const double inv_span = 1.0 / (o.radius_m - o.root_offset_m);
@@ -394,6 +393,23 @@ RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s,
 
   st.psi_rad = wrap_2pi(st.psi_rad + W * dt_s);
   return out;
+}
+
+RotorOutputs rotor_step(const RotorModel& m, const RotorInputs& in, double dt_s, RotorState& st, RotorWorkspace& ws) {
+  const RotorOptions& o = m.options_;
+  if (!(std::abs(dt_s - o.dt_s) <= 1e-12 * o.dt_s))
+    throw InputError("rotor_step: dt_s must equal the model's dt_s (the modal transitions are built for it)");
+  const int k = o.steps_per_frame;
+  if (k == 1) return rotor_own_step(m, in, dt_s, st, ws);
+  const double h = dt_s / k;
+  const RotorOutputs first = rotor_own_step(m, in, h, st, ws);
+  RotorInputs later = in;
+  for (int i = 1; i < k; ++i) {  // the body moves on along the frame's accelerations
+    later.body.uvw_body_m_s = in.body.uvw_body_m_s + (i * h) * in.body.uvw_dot_body_m_s2;
+    later.body.pqr_body_rad_s = in.body.pqr_body_rad_s + (i * h) * in.body.pqr_dot_body_rad_s2;
+    rotor_own_step(m, later, h, st, ws);
+  }
+  return first;
 }
 
 }  // namespace rotorsim::rotor

@@ -27,20 +27,21 @@ std::vector<std::string> split(const std::string& s) {
   return cells;
 }
 
-std::string fmt_args(int states, int panels, const std::string& out) {
-  return "bench --states " + std::to_string(states) + " --panels " + std::to_string(panels) +
-         " --speeds-kt 0 --seconds 2 --out '" + out + "'";
+std::string fmt_args(int states, int panels, int speed_kt, const std::string& out) {
+  return "bench --states " + std::to_string(states) + " --panels " + std::to_string(panels) + " --speeds-kt " +
+         std::to_string(speed_kt) + " --seconds 2 --out '" + out + "'";
 }
 
+// The three in hover, and 96 / 1600 at 80 kt as well (its wake needs two rotor steps per frame there: docs/rotor.md).
 TEST(BenchTiming, TimeRatiosOfTheIssuesThreeConfigurationsInHover) {
   struct Case {
-    int states, panels;
+    int states, panels, speed_kt;
     double target;
   };
-  const Case cases[] = {{33, 625, 0.02}, {62, 900, 0.04}, {96, 1600, 0.08}};
+  const Case cases[] = {{33, 625, 0, 0.02}, {62, 900, 0, 0.04}, {96, 1600, 0, 0.08}, {96, 1600, 80, 0.08}};
   for (const Case& k : cases) {
     const std::string out = std::string(ROTORSIM_BINARY_DIR) + "/bench_timing_" + std::to_string(::getpid()) + ".csv";
-    const auto r = rotorsim::test::run_cli(fmt_args(k.states, k.panels, out));
+    const auto r = rotorsim::test::run_cli(fmt_args(k.states, k.panels, k.speed_kt, out));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     std::ifstream in(out);
     std::string header, row;
@@ -52,9 +53,9 @@ TEST(BenchTiming, TimeRatiosOfTheIssuesThreeConfigurationsInHover) {
     std::map<std::string, double> m;
     for (std::size_t i = 0; i < h.size(); ++i)
       if (h[i] != "status" && h[i] != "fuselage") m[h[i]] = std::stod(v[i]);
-    std::printf("%d states, %d panels asked, hover, 2 s: time ratio CPU %.4f, wall %.4f, frame p50 %.1f us, start-up %.2f s "
+    std::printf("%d states, %d panels asked, %d kt, 2 s: time ratio CPU %.4f, wall %.4f, frame p50 %.1f us, start-up %.2f s "
                 "(target %.2f; asserted <= %.2f, CPU)%s\n",
-                k.states, k.panels, m["cpu_time_ratio"], m["time_ratio"], m["frame_p50_us"], m["startup_s"], k.target,
+                k.states, k.panels, k.speed_kt, m["cpu_time_ratio"], m["time_ratio"], m["frame_p50_us"], m["startup_s"], k.target,
                 2.0 * k.target, m["cpu_time_ratio"] <= k.target ? "" : "  (target NOT MET)");
     EXPECT_LE(m["cpu_time_ratio"], 2.0 * k.target);
   }

@@ -114,6 +114,18 @@ TEST(RotorConfig, Bo105AircraftFileIsAcceptedAsARotorFile) {
   EXPECT_LT(x_max, 4.0);
   EXPECT_EQ(o.n_elements, 20);                   // no rotor_model section: the defaults
   EXPECT_EQ(o.dt_s, 0.002);
+  // rotor_model.steps_per_frame absent: what the wake needs (rotor_steps_needed_for_wake): 1 for the file's 62
+  // states and every preset up to 62, 2 for the 96-state (8, 14) wake.
+  EXPECT_EQ(o.steps_per_frame, 1);
+  for (const int states : {15, 33, 47, 62}) EXPECT_EQ(wind_tunnel_rotor_options(c, states).steps_per_frame, 1) << states;
+  EXPECT_EQ(wind_tunnel_rotor_options(c, 96).steps_per_frame, 2);
+  EXPECT_EQ(rotor_steps_needed_for_wake(8, 12), 1);
+  EXPECT_EQ(rotor_steps_needed_for_wake(8, 13), 2);
+  // Given in the file, it is kept whatever the wake.
+  RotorConfig given = c;
+  given.rotor_model.steps_per_frame = 3;
+  EXPECT_EQ(wind_tunnel_rotor_options(given, 96).steps_per_frame, 3);
+  EXPECT_EQ(wind_tunnel_rotor_options(given, 33).steps_per_frame, 3);
 }
 
 // ISA at 5000 m geopotential (U.S. Standard Atmosphere 1976 = ISO 2533 table by geopotential altitude):
@@ -154,6 +166,7 @@ TEST(RotorConfig, BadValuesAreLocatedErrors) {
       {"{flap: 0.01, lag: 0.01, torsion: 0.01}", "{flap: 0.01, lag: .nan, torsion: 0.01}",
        "rotor_model.damping_ratio.lag: expected a number in [0, 1], got nan"},
       {"  dt_s: 0.0004 ", "  dt_s: 0.5 ", "rotor_model.dt_s: expected a number in (0, 0.02], got 0.5"},
+      {"  dt_s: 0.0004 ", "  dt_s: 0.0004\n  steps_per_frame: 0\n ", "rotor_model.steps_per_frame: expected an integer in [1, 16], got 0"},
       {"  root_cutout_m: 0.1893 ", "  root_cutout_m: 0.05 ",
        "blade.root_offset_m: expected a root offset not beyond main_rotor.root_cutout_m = 0.05 m"},
       {"  radius_m: 0.8606                 # [R]", "  radius_m: 0.86                 # [R]",

@@ -189,6 +189,56 @@ TEST(RotorStepContract, NoAllocationBitIdenticalRerunsAndStateCopies) {
   EXPECT_TRUE(replay);
 }
 
+// The rotor's own step (RotorOptions::steps_per_frame): a 2 ms frame in 2 steps is exactly a 1 ms rotor stepped
+// twice, the second step's body advanced by 1 ms along the frame's accelerations, and the frame returns the first
+// step's outputs. Bit for bit (the same operations), elastic blades, full L-B, Peters-He, body rates and
+// accelerations; no allocation.
+TEST(RotorStepContract, StepsPerFrameIsTheRotorAtTheShorterStepBitForBit) {
+  RotorOptions one = peters_he_options();
+  test::use_bo105_blade(one);
+  one.modes_per_dof = {4, 3, 3};
+  one.airfoil = aero::flat_plate_airfoil(aero::IndicialForm::Compressible);
+  RotorOptions framed = one;
+  one.dt_s = 0.001;
+  framed.dt_s = 0.002;
+  framed.steps_per_frame = 2;
+  const RotorModel m1(one), m2(framed);
+  RotorInputs in;
+  in.theta0_rad = math::deg_to_rad(8.0);
+  in.theta1s_rad = math::deg_to_rad(-2.0);
+  in.wind_body_m_s = {-20.0, 3.0, 1.0};
+  in.body.uvw_body_m_s = {1.0, -0.5, 0.3};
+  in.body.uvw_dot_body_m_s2 = {0.4, -0.2, 1.5};
+  in.body.pqr_body_rad_s = {0.05, -0.1, 0.02};
+  in.body.pqr_dot_body_rad_s2 = {0.3, 0.2, -0.1};
+  RotorInputs second = in;
+  second.body.uvw_body_m_s = in.body.uvw_body_m_s + 0.001 * in.body.uvw_dot_body_m_s2;
+  second.body.pqr_body_rad_s = in.body.pqr_body_rad_s + 0.001 * in.body.pqr_dot_body_rad_s2;
+  RotorState a = make_rotor_state(m1), b = make_rotor_state(m2);
+  RotorWorkspace wa(m1), wb(m2);
+  bool identical = true;
+  std::size_t allocations = 0;
+  for (int n = 0; n < 300; ++n) {
+    const RotorOutputs oa = rotor_step(m1, in, 0.001, a, wa);
+    rotor_step(m1, second, 0.001, a, wa);
+    test::AllocationCounter c;
+    const RotorOutputs ob = rotor_step(m2, in, 0.002, b, wb);
+    allocations += c.count();
+    identical = identical && same_bits(oa, ob) && a.psi_rad == b.psi_rad &&
+                std::memcmp(a.modal.q.data(), b.modal.q.data(), sizeof(double) * a.modal.q.size()) == 0 &&
+                std::memcmp(a.peters_he.alpha.data(), b.peters_he.alpha.data(), sizeof(double) * a.peters_he.alpha.size()) == 0;
+  }
+  std::printf("2 ms frame in 2 rotor steps vs a 1 ms rotor stepped twice, 300 frames: outputs, azimuth, modes and wake "
+              "bit-identical: %s; %zu allocations (expected 0)\n", identical ? "yes" : "NO", allocations);
+  EXPECT_TRUE(identical);
+  EXPECT_EQ(allocations, 0u);
+  RotorOptions bad = framed;
+  bad.steps_per_frame = 0;
+  EXPECT_THROW(RotorModel{bad}, InputError);
+  bad.steps_per_frame = 17;
+  EXPECT_THROW(RotorModel{bad}, InputError);
+}
+
 // 3. Peters-He in the loop, hover, stiff blades: the converged mean inflow lambda_m against momentum theory
 // sqrt(C_T / 2) (issue 14's validation list) with C_T the step's mean thrust over the last revolution.
 // Tolerance: the issue's 1 %. Also printed: the disc-average of the element inflow (equal annuli: the plain

@@ -275,5 +275,70 @@ TEST(RotorValidationImpulsiveLoads, HighOrderWakesStayBoundedWhenTheWakesInflowC
   }
 }
 
+
+// The rotor's own step (RotorOptions::steps_per_frame, config rotor_model.steps_per_frame). The rotor of
+// config/bo105.yaml with the 96-state wake, (M, P) = (8, 14), in forward flight (alpha_s -3 deg, theta0 8 deg, no
+// cyclic) from rest for 10 s: with the steps the config resolves for that wake (2 per 2 ms frame) it stays bounded
+// and its revolution-mean thrust settles (last two revolutions within 0.1 %); with one step per frame (printed,
+// the alternative) it diverged at every mu tried when this was written (2-4 s: the blade loads drive the wake one
+// step late and that loop grows at 2 ms; docs/rotor.md "96 states: the rotor's own step").
+struct ForwardRun {
+  double diverged_at_s = -1.0;
+  double last_thrust_N = 0.0, last_change = 1.0;
+};
+ForwardRun forward_from_rest(double mu, int steps_per_frame, double seconds) {
+  RotorOptions o = config::wind_tunnel_rotor_options(
+      config::load_rotor_config(std::string(ROTORSIM_SOURCE_DIR) + "/config/bo105.yaml"), 96);
+  if (steps_per_frame > 0) o.steps_per_frame = steps_per_frame;
+  const RotorModel model(o);
+  RotorState st = make_rotor_state(model);
+  RotorWorkspace ws(model);
+  const double V = mu * o.omega_rad_s * o.radius_m / std::cos(deg_to_rad(-3.0));
+  RotorInputs in;
+  in.theta0_rad = deg_to_rad(8.0);
+  in.wind_body_m_s = V * Eigen::Vector3d(-std::cos(deg_to_rad(-3.0)), 0.0, -std::sin(deg_to_rad(-3.0)));
+  const long frames = std::lround(seconds / o.dt_s);
+  const long per_rev = std::lround(2.0 * kPi / (o.omega_rad_s * o.dt_s));
+  ForwardRun run;
+  double sum = 0.0, before = 0.0;
+  for (long n = 0; n < frames; ++n) {
+    try {
+      const RotorOutputs out = rotor_step(model, in, o.dt_s, st, ws);
+      if (!std::isfinite(out.performance.thrust_N) || !st.modal.q.allFinite()) throw DivergenceError("non-finite");
+      sum += out.performance.thrust_N;
+    } catch (const DivergenceError&) {
+      run.diverged_at_s = n * o.dt_s;
+      return run;
+    }
+    if ((n + 1) % per_rev == 0) {
+      const double mean = sum / static_cast<double>(per_rev);
+      run.last_change = before > 0.0 ? std::abs(mean - before) / mean : 1.0;
+      run.last_thrust_N = before = mean;
+      sum = 0.0;
+    }
+  }
+  return run;
+}
+
+TEST(RotorValidationOwnStep, NinetySixStateWakeInForwardFlightIsBoundedWithTheStepsItsTruncationNeeds) {
+  const RotorOptions resolved = config::wind_tunnel_rotor_options(
+      config::load_rotor_config(std::string(ROTORSIM_SOURCE_DIR) + "/config/bo105.yaml"), 96);
+  std::printf("96 states: the config resolves %d rotor steps per %.0f ms frame\n", resolved.steps_per_frame,
+              1e3 * resolved.dt_s);
+  for (const double mu : {0.05, 0.2, 0.36}) {
+    const ForwardRun chosen = forward_from_rest(mu, 0, 10.0);
+    ASSERT_LT(chosen.diverged_at_s, 0.0) << "mu " << mu << ": diverged at " << chosen.diverged_at_s << " s";
+    std::printf("mu %.2f, %d rotor steps per frame: bounded for 10 s, thrust %.1f N, last revolution change %.2e "
+                "(tolerance 1e-3)\n", mu, resolved.steps_per_frame, chosen.last_thrust_N, chosen.last_change);
+    EXPECT_LT(chosen.last_change, 1e-3);
+    const ForwardRun alternative = forward_from_rest(mu, 1, 10.0);
+    if (alternative.diverged_at_s >= 0.0)
+      std::printf("mu %.2f, 1 rotor step per frame (the alternative): diverged at %.3f s\n", mu, alternative.diverged_at_s);
+    else
+      std::printf("mu %.2f, 1 rotor step per frame (the alternative): bounded for 10 s, thrust %.1f N\n", mu,
+                  alternative.last_thrust_N);
+  }
+}
+
 }  // namespace
 }  // namespace rotorsim::rotor

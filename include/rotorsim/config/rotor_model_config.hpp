@@ -15,7 +15,13 @@ struct RotorModelConfig {
   std::array<int, 3> modes_per_dof = {6, 6, 6};               // flap, lag, torsion (paper: 6 each)
   std::array<double, 3> damping_ratio = {0.01, 0.01, 0.01};   // structural, of critical, per DOF
   double dt_s = 0.002;                                        // the 2 ms frame
+  // The rotor's own steps per frame (rotor::RotorOptions::steps_per_frame), 1 to 16; 0 (the key absent) = what the
+  // wake truncation needs: 2 when its highest power P is 13 or more (the 96-state preset, whose loads-inflow loop
+  // diverges at 2 ms in forward flight: docs/rotor.md), else 1 (wind_tunnel_rotor_options resolves it).
+  int steps_per_frame = 0;
 };
+// The rotor steps per frame a Peters-He truncation needs at a 2 ms frame (see steps_per_frame above): 2 for P >= 13.
+int rotor_steps_needed_for_wake(int max_harmonic, int max_power);
 RotorModelConfig parse_rotor_model(const ConfigNode& section);
 
 }  // namespace rotorsim::config

@@ -148,6 +148,13 @@ struct RotorOptions {
   double density_kg_m3 = 1.225;
   double speed_of_sound_m_s = 340.3;
   double dt_s = 0.002;
+  // The rotor's own steps per frame (1 to 16): rotor_step advances dt_s in this many equal steps, the modes' exact
+  // transitions, L-B and Peters-He all built for and run at dt_s / steps_per_frame, and returns the loads of the
+  // first (at t_n), as with one step. The body motion of step k is the frame's advanced by k h along its given
+  // accelerations. Why more than one: the blade loads drive Peters-He explicitly, one step late, and with the
+  // (M, P) = (8, 14) wake (96 states) that loop diverges at 2 ms in forward flight (mu 0.05-0.3, in 2-4 s; bounded
+  // for 10 s at 1 ms; docs/rotor.md, "96 states: the rotor's own step"). 1 keeps the frame's arithmetic exactly.
+  int steps_per_frame = 1;
 };
 
 // Constant data of the rotor, built once (allocates; throws InputError naming a bad number).
