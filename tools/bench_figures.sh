@@ -6,7 +6,7 @@ set -e
 bin=${ROTORSIM_BIN:-build/release/bin/rotorsim}
 py=${ROTORSIM_PYTHON:-/usr/bin/python3}
 mkdir -p docs/bench
-# exit 1 = some combination failed to trim or diverged (its row says so; 96 states at 80 kt today): still plotted
+# exit 1 = some combination failed to trim or diverged (its row says so): still plotted
 taskset -c 0 "$bin" bench --out docs/bench/fig18.csv --plot docs/bench/fig18.png || [ $? -eq 1 ]
 "$py" tools/plot_bench.py docs/bench/fig18.csv docs/bench/fig18_cpu.png cpu_time_ratio
 # the 33/62-state table, with the load-robust panel comparison (the flights of each state count and speed in
