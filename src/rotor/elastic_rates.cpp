@@ -13,7 +13,12 @@ void modal_acceleration(const ModalResponseModel& model, const Eigen::Ref<const 
     for (int j = 0; j < n; ++j) {
       const ModalParameters& m = model.modes[static_cast<std::size_t>(j)];
       const double w = m.omega_rad_s;
-      // The modal equation q'' + 2 zeta w q' + w^2 q = Q/M solved for q''.
+      // The modal equation q'' + 2 zeta w q' + w^2 q = Q/M solved for q''; a quasi-static mode has none (its inertia
+      // is what the quasi-static response leaves out).
+      if (model.quasi_static.size() == model.modes.size() && model.quasi_static[static_cast<std::size_t>(j)]) {
+        q_ddot(j, b) = 0.0;
+        continue;
+      }
       q_ddot(j, b) = Q(j, b) / m.generalised_mass - 2.0 * m.damping_ratio * w * state.q_dot(j, b) - w * w * state.q(j, b);
     }
   }

@@ -120,7 +120,22 @@ ModeTransition exact_transition(const ModalParameters& mode, double dt_s) {
   return t;
 }
 
-ModalResponseModel make_modal_response_model(std::vector<ModalParameters> modes, int n_blades, double dt_s) {
+ModeTransition quasi_static_transition(const ModalParameters& mode, double dt_s) {
+  check_mode(mode, "quasi_static_transition");
+  if (!finite(dt_s) || dt_s <= 0.0)
+    throw InputError("quasi_static_transition: step must be finite and > 0 s, got " + std::to_string(dt_s));
+  const double k = mode.generalised_mass * mode.omega_rad_s * mode.omega_rad_s;
+  if (!(k > 0.0)) throw InputError("quasi_static_transition: a mode without stiffness (w = 0) has no static response");
+  ModeTransition t{};
+  // q(t_n + h) = Q(t_n + h) / k; q' the rate of the static response over the step, (Q(t_n + h) - Q(t_n)) / (k h).
+  t.q_from_Q1 = 1.0 / k;
+  t.qdot_from_Q0 = -1.0 / (k * dt_s);
+  t.qdot_from_Q1 = 1.0 / (k * dt_s);
+  return t;
+}
+
+ModalResponseModel make_modal_response_model(std::vector<ModalParameters> modes, int n_blades, double dt_s,
+                                             bool quasi_static_beyond_nyquist) {
   if (n_blades < 1) throw InputError("modal response: n_blades must be >= 1, got " + std::to_string(n_blades));
   if (!finite(dt_s) || dt_s <= 0.0) throw InputError("modal response: step must be finite and > 0 s, got " + std::to_string(dt_s));
   ModalResponseModel model;
@@ -135,7 +150,12 @@ ModalResponseModel make_modal_response_model(std::vector<ModalParameters> modes,
         static_cast<int>(model.modes.size()) - model.first[static_cast<std::size_t>(d)];
   }
   model.transition.reserve(model.modes.size());
-  for (const ModalParameters& m : model.modes) model.transition.push_back(exact_transition(m, dt_s));
+  model.quasi_static.reserve(model.modes.size());
+  for (const ModalParameters& m : model.modes) {
+    const bool qs = quasi_static_beyond_nyquist && m.omega_rad_s * dt_s > M_PI;
+    model.quasi_static.push_back(qs ? 1 : 0);
+    model.transition.push_back(qs ? quasi_static_transition(m, dt_s) : exact_transition(m, dt_s));
+  }
   return model;
 }
 
@@ -154,7 +174,7 @@ ModalResponseModel make_modal_response_model(const blade::BladeModes& blade_mode
                        bm.generalised_mass});
     }
   }
-  return make_modal_response_model(std::move(modes), options.n_blades, options.dt_s);
+  return make_modal_response_model(std::move(modes), options.n_blades, options.dt_s, options.quasi_static_beyond_nyquist);
 }
 
 ModalState make_modal_state(const ModalResponseModel& model) {

@@ -157,6 +157,7 @@ RotorModel::RotorModel(const RotorOptions& options)
   mo.dt_s = h;
   mo.modes_per_dof = o.modes_per_dof;
   mo.damping_ratio = o.damping_ratio;
+  mo.quasi_static_beyond_nyquist = o.quasi_static_beyond_nyquist;
   std::optional<blade::BladeModes> solved;
   if (o.blade_description) {
     const int most = std::max({o.modes_per_dof[0], o.modes_per_dof[1], o.modes_per_dof[2], 1});

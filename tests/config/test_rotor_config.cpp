@@ -126,6 +126,9 @@ TEST(RotorConfig, Bo105AircraftFileIsAcceptedAsARotorFile) {
   given.rotor_model.steps_per_frame = 3;
   EXPECT_EQ(wind_tunnel_rotor_options(given, 96).steps_per_frame, 3);
   EXPECT_EQ(wind_tunnel_rotor_options(given, 33).steps_per_frame, 3);
+  EXPECT_FALSE(o.quasi_static_beyond_nyquist);  // the exact propagator for every mode unless the file asks
+  given.rotor_model.quasi_static_beyond_nyquist = true;
+  EXPECT_TRUE(wind_tunnel_rotor_options(given, 33).quasi_static_beyond_nyquist);
 }
 
 // ISA at 5000 m geopotential (U.S. Standard Atmosphere 1976 = ISO 2533 table by geopotential altitude):
@@ -167,6 +170,8 @@ TEST(RotorConfig, BadValuesAreLocatedErrors) {
        "rotor_model.damping_ratio.lag: expected a number in [0, 1], got nan"},
       {"  dt_s: 0.0004 ", "  dt_s: 0.5 ", "rotor_model.dt_s: expected a number in (0, 0.02], got 0.5"},
       {"  dt_s: 0.0004 ", "  dt_s: 0.0004\n  steps_per_frame: 0\n ", "rotor_model.steps_per_frame: expected an integer in [1, 16], got 0"},
+      {"  dt_s: 0.0004 ", "  dt_s: 0.0004\n  quasi_static_beyond_nyquist: maybe\n ",
+       "rotor_model.quasi_static_beyond_nyquist: expected true or false, got 'maybe'"},
       {"  root_cutout_m: 0.1893 ", "  root_cutout_m: 0.05 ",
        "blade.root_offset_m: expected a root offset not beyond main_rotor.root_cutout_m = 0.05 m"},
       {"  radius_m: 0.8606                 # [R]", "  radius_m: 0.86                 # [R]",

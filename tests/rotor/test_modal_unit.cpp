@@ -223,3 +223,65 @@ TEST(ModalFrame, RerunsAndCopiedStatesAreBitIdentical) {
   std::printf("  700 frames twice and from a copy at frame 300: q, q_dot and history bit-identical: %s\n",
               same(a.q, c.q) ? "yes" : "no");
 }
+
+// ModalResponseOptions::quasi_static_beyond_nyquist. (a) Which modes: exactly those with w h > pi (the Bo105
+// modes at 2 ms: lag 5-6 and torsion 6; at a 20 deg step every mode above 9P), none when off. (b) The response:
+// a stiff mode (w = 1000 rad/s, 1 % damping, h = 7.86 ms: w h = 7.9) driven by Q = Q_a sin(nu t), nu = 44.4 rad/s,
+// with exact end loads: q is Q/(M w^2) at every step, bit for bit up to one rounding, q' the static response's
+// rate over the step, q'' = 0. Against the closed-form steady forced response of the mode, the static one is
+// within (nu/w)^2 = 0.2 % (printed): what the quasi-static treatment leaves out.
+TEST(ModalQuasiStatic, ModesBeyondNyquistFollowTheirStaticResponse) {
+  for (const double h : {0.002, (20.0 / 360.0) * 2.0 * M_PI / 44.4}) {
+    ModalResponseOptions opt;
+    opt.dt_s = h;
+    const ModalResponseModel exact = make_modal_response_model(bo105_modes(), opt);
+    opt.quasi_static_beyond_nyquist = true;
+    const ModalResponseModel qs = make_modal_response_model(bo105_modes(), opt);
+    std::string flagged;
+    int count = 0;
+    for (int j = 0; j < qs.n_modes(); ++j) {
+      const bool beyond = qs.modes[static_cast<std::size_t>(j)].omega_rad_s * h > M_PI;
+      EXPECT_EQ(qs.quasi_static[static_cast<std::size_t>(j)] != 0, beyond) << j;
+      EXPECT_EQ(exact.quasi_static[static_cast<std::size_t>(j)], 0) << j;
+      if (beyond) {
+        ++count;
+        flagged += std::string(" ") + rotorsim::blade::to_string(qs.modes[static_cast<std::size_t>(j)].dof) + " " +
+                   std::to_string(qs.modes[static_cast<std::size_t>(j)].number);
+      }
+    }
+    std::printf("step %.3f ms: %d of %d Bo105 modes beyond Nyquist (w h > pi):%s\n", 1e3 * h, count, qs.n_modes(),
+                flagged.c_str());
+    EXPECT_GT(count, 0);
+    EXPECT_LT(count, qs.n_modes());
+  }
+  const double h = (20.0 / 360.0) * 2.0 * M_PI / 44.4, w = 1000.0, M = 2.5, nu = 44.4, Qa = 300.0;
+  const ModalResponseModel m = make_modal_response_model({mode(w, 0.01, M)}, 1, h, true);
+  ASSERT_EQ(m.quasi_static[0], 1);
+  ModalState st = make_modal_state(m);
+  Eigen::MatrixXd Q0(1, 1), Q1(1, 1), qdd(1, 1);
+  const double k = M * w * w;
+  double worst_q = 0.0, worst_rate = 0.0, worst_qdd = 0.0, peak = 0.0;
+  for (int n = 0; n < 400; ++n) {
+    Q0(0, 0) = Qa * std::sin(nu * n * h);
+    Q1(0, 0) = Qa * std::sin(nu * (n + 1) * h);
+    advance_modes(m, Q0, Q1, st);
+    worst_q = std::max(worst_q, std::abs(st.q(0, 0) - Q1(0, 0) / k) / (Qa / k));
+    worst_rate = std::max(worst_rate, std::abs(st.q_dot(0, 0) - (Q1(0, 0) - Q0(0, 0)) / (k * h)) / (nu * Qa / k));
+    modal_acceleration(m, Q1, st, qdd);
+    worst_qdd = std::max(worst_qdd, std::abs(qdd(0, 0)));
+    peak = std::max(peak, std::abs(st.q(0, 0)));
+  }
+  const double steady = (Qa / k) / std::hypot(1.0 - (nu / w) * (nu / w), 2.0 * 0.01 * nu / w);
+  std::printf("quasi-static mode (w %.0f rad/s, w h %.2f) under %.1f rad/s forcing: |q - Q/k| max %.1e of Q_a/k, rate "
+              "%.1e of nu Q_a/k (tol 1e-14), q'' max %.1e (expected 0); peak q %.6e m against the steady forced "
+              "response %.6e m: %.3f %% (the (nu/w)^2 = %.3f %% the quasi-static response leaves out; the sampled peak "
+              "can sit below the true one by 1 - cos(nu h / 2) = %.3f %%)\n",
+              w, w * h, nu, worst_q, worst_rate, worst_qdd, peak, steady, 100.0 * (1.0 - peak / steady),
+              100.0 * (nu / w) * (nu / w), 100.0 * (1.0 - std::cos(0.5 * nu * h)));
+  EXPECT_LT(worst_q, 1e-14);
+  EXPECT_LT(worst_rate, 1e-12);
+  EXPECT_EQ(worst_qdd, 0.0);
+  EXPECT_LT(std::abs(1.0 - peak / steady), 2.0 * (nu / w) * (nu / w) + (1.0 - std::cos(0.5 * nu * h)));
+  EXPECT_GT(1.0 - peak / steady, 0.0);  // the static response is the smaller: the resonance's amplification is missing
+  EXPECT_THROW(quasi_static_transition(mode(0.0, 0.01, 1.0), h), rotorsim::InputError);
+}

@@ -141,11 +141,18 @@ TEST(RotorValidationStepSize, TwoMillisecondsAgainstHalfAMillisecondReportedAgai
 // Reported, not asserted (the claim is not met). RESULT (2026-12-17): NOT MET. Default: lag mode 2 (5.2 P, omega h = 1.81, end load held) grows x21 in 8 steps, the
 // rotor diverges at 0.06 s (hover) and 0.14 s (mu 0.3). With the L-B lags on: torsion mode 2 (10.5 P, omega h =
 // 3.66, held) grows at about 3 /s from 0.4 s, NaN at 1.6 s. The open gap: docs/rotor.md.
+//
+// Runs 4-7 add ModalResponseOptions::quasi_static_beyond_nyquist (the modes above the step's Nyquist frequency, 9P
+// here, respond quasi-statically). With the L-B lags on as well (runs 4-5) the claim holds, and that is ASSERTED:
+// bounded for 10 s in hover and at mu 0.3. With the default lags off (runs 6-7, printed) it still diverges: the
+// loads drive the wake and the lag mode 2 / flap mode 3 pair (5.2 P, omega h 1.81) one step late (docs/rotor.md).
 TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepReported) {
-  for (const int run : {0, 1, 2, 3}) {
-    const bool hover = run % 2 == 0, lags_on = run >= 2;  // runs 2-3: L-B shed-wake lags on (printed only)
+  for (const int run : {0, 1, 2, 3, 4, 5, 6, 7}) {
+    const bool hover = run % 2 == 0, quasi_static = run >= 4;
+    const bool lags_on = run == 2 || run == 3 || run == 4 || run == 5;  // runs 2-3 printed only; 4-5 asserted
     RotorOptions o = test::bo105_elastic_options();
     o.lb.shed_wake_lag = lags_on;
+    o.quasi_static_beyond_nyquist = quasi_static;
     o.dt_s = (20.0 / 360.0) * 2.0 * kPi / o.omega_rad_s;
     const RotorModel m(o);
     RotorState st = make_rotor_state(m);
@@ -193,10 +200,11 @@ TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepReported) {
       for (int k = 0; k < nm; ++k)
         if (q_early(k) > 0.0 && q_last(k) > 1e-3 && q_last(k) / q_early(k) > first_growth)
           first_growth = q_last(k) / q_early(k), first_mode = k, first_growth_t = t_end;
-    std::printf("20 deg azimuth step (dt %.3f ms), Bo105 elastic, %s, L-B shed-wake lags %s: bounded for 10 s: %s (stopped at %.2f s); max tip "
+    std::printf("20 deg azimuth step (dt %.3f ms), Bo105 elastic, %s, L-B shed-wake lags %s, modes beyond Nyquist %s: bounded for 10 s: %s (stopped at %.2f s); max tip "
                 "flap %.2f deg (tol 10), tip lag %.2f deg (tol 5), torsion coordinate %.2f deg (tol 5); growth max|q| "
                 "8-10 s / 6-8 s %.3f (tol 1.5)\n",
-                1e3 * o.dt_s, hover ? "hover" : "mu 0.3", lags_on ? "on (printed only)" : "off (the default)", bounded ? "yes" : "NO", t_end, math::rad_to_deg(max_flap),
+                1e3 * o.dt_s, hover ? "hover" : "mu 0.3", lags_on ? "on" : "off (the default)",
+                quasi_static ? "quasi-static" : "exact (the default)", bounded ? "yes" : "NO", t_end, math::rad_to_deg(max_flap),
                 math::rad_to_deg(max_lag), math::rad_to_deg(max_twist), growth);
     if (first_mode >= 0) {
       const ModalParameters& wm = m.modal.modes[static_cast<std::size_t>(first_mode)];
@@ -209,6 +217,13 @@ TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepReported) {
     // Asserted: the run's bookkeeping holds, i.e. a run that is not bounded named the mode that grew.
     std::printf("  issue: bounded for 10 s at 20 deg per step: %s\n", bounded ? "met" : "NOT MET (reported)");
     EXPECT_TRUE(bounded || first_mode >= 0);
+    if (quasi_static && lags_on) {  // runs 4-5: asserted
+      EXPECT_TRUE(bounded);
+      EXPECT_LT(max_flap, deg_to_rad(10.0));
+      EXPECT_LT(max_lag, deg_to_rad(5.0));
+      EXPECT_LT(max_twist, deg_to_rad(5.0));
+      EXPECT_LT(growth, 1.5);
+    }
   }
 }
 

@@ -73,6 +73,13 @@ struct ModalResponseOptions {
   // The defaults are an estimate [E] of typical hingeless-blade structural damping (about 1 % of
   // critical), not measured Bo105 values; a blade config sets its own.
   std::array<double, 3> damping_ratio = {0.01, 0.01, 0.01};
+  // Modes beyond the step's Nyquist frequency (w h > pi) respond quasi-statically: q = Q/(M w^2) at the end of the
+  // step (Q the end load the step is given) and q' = (Q_end - Q_start)/(M w^2 h), q'' = 0. No sampled scheme can
+  // follow such a mode (the exact propagator's free vibration aliases below Nyquist), and its response to the
+  // loads the frame resolves (below Nyquist, nu << w) is the static one within (nu/w)^2. Off by default (the
+  // exact propagator for every mode); at 2 ms it would concern the Bo105 lag modes 5-6 and torsion 6 only, at a
+  // 20 deg step every mode above 9P (docs/rotor.md, "The 20 deg step").
+  bool quasi_static_beyond_nyquist = false;
 };
 
 // One retained mode, as the propagator sees it.
@@ -102,13 +109,17 @@ struct ModalResponseModel {
   double dt_s = 0.0;
   std::vector<ModalParameters> modes;
   std::vector<ModeTransition> transition;  // one per mode, for dt_s
+  std::vector<char> quasi_static;          // per mode: 1 = beyond Nyquist, responds quasi-statically (options)
   std::array<int, 3> first = {0, 0, 0};    // index of the first mode of each DOF
   std::array<int, 3> count = {0, 0, 0};    // modes of each DOF
   int n_modes() const { return static_cast<int>(modes.size()); }
 };
 
 // From an explicit mode list (tests, tools). Throws rotorsim::InputError on n_blades < 1 or a bad mode.
-ModalResponseModel make_modal_response_model(std::vector<ModalParameters> modes, int n_blades, double dt_s);
+ModalResponseModel make_modal_response_model(std::vector<ModalParameters> modes, int n_blades, double dt_s,
+                                             bool quasi_static_beyond_nyquist = false);
+// The quasi-static transition of a mode (ModalResponseOptions::quasi_static_beyond_nyquist).
+ModeTransition quasi_static_transition(const ModalParameters& mode, double dt_s);
 // From the blade modal analysis at the rotor speed (frequencies and generalised masses of its lowest
 // modes_per_dof modes). Throws rotorsim::InputError when a DOF has fewer modes than asked for.
 ModalResponseModel make_modal_response_model(const blade::BladeModes& blade_modes,

@@ -155,6 +155,11 @@ struct RotorOptions {
   // (M, P) = (8, 14) wake (96 states) that loop diverges at 2 ms in forward flight (mu 0.05-0.3, in 2-4 s; bounded
   // for 10 s at 1 ms; docs/rotor.md, "96 states: the rotor's own step"). 1 keeps the frame's arithmetic exactly.
   int steps_per_frame = 1;
+  // Modes beyond the rotor step's Nyquist frequency respond quasi-statically (ModalResponseOptions::
+  // quasi_static_beyond_nyquist; off by default). The step holds such a mode's end load (w h > 1), so it gets the
+  // static response to the loads of t_n, with a zero rate. With the L-B lags on, this makes the 20 deg step bounded
+  // (docs/rotor.md, "The 20 deg step").
+  bool quasi_static_beyond_nyquist = false;
 };
 
 // Constant data of the rotor, built once (allocates; throws InputError naming a bad number).
