@@ -53,15 +53,21 @@ void BM_OperatorPrecompute(benchmark::State& state) {
 }
 BENCHMARK(BM_OperatorPrecompute)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2);
 
-void BM_LookupPerBladeElement(benchmark::State& state) {
-  const RotorDiscGrid g = robin_grid();
-  static const RotorPlaneOperator op(SourceBody(panels_1600(), SourceMethod::Direct), g);
+// An 80 kt-like onset (body axes), prepared for the operator.
+FuselageOnset cruise_onset(const RotorPlaneOperator& op) {
   FuselageOnset o;
   o.v_air_body = {-28.6, 0.5, 0.25};
   o.omega_body = {0.05, -0.02, 0.01};
   o.w_wake_m_s = 5.0;
   o.wake_skew_rad = 0.7;
   op.prepare(o);
+  return o;
+}
+
+void BM_LookupPerBladeElement(benchmark::State& state) {
+  const RotorDiscGrid g = robin_grid();
+  static const RotorPlaneOperator op(SourceBody(panels_1600(), SourceMethod::Direct), g);
+  const FuselageOnset o = cruise_onset(op);
   double psi = 0.0;
   std::size_t allocations = 0;
   for (auto _ : state) {
@@ -89,12 +95,7 @@ void BM_LookupRowPerBlade(benchmark::State& state) {
   }
   const RotorDiscGrid g = robin_grid();
   static const RotorPlaneOperator op(SourceBody(panels_1600(), SourceMethod::Direct), g);
-  FuselageOnset o;
-  o.v_air_body = {-28.6, 0.5, 0.25};
-  o.omega_body = {0.05, -0.02, 0.01};
-  o.w_wake_m_s = 5.0;
-  o.wake_skew_rad = 0.7;
-  op.prepare(o);
+  const FuselageOnset o = cruise_onset(op);
   const auto path = want_avx2 ? RotorPlaneOperator::RowPath::Avx2 : RotorPlaneOperator::RowPath::Portable;
   const int n = std::min(20, op.n_radial());
   double x[20], y[20], z[20];

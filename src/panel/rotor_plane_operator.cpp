@@ -166,27 +166,29 @@ struct RowRuns {  // one row of the bracketing nodes' runs over the stations, an
   double s0, t;
 };
 
+// One node's sum at stations i..: the map's six columns, then the two skew columns (apply_node's order). The inputs
+// are passed as values, not an array: the 4-lane instance then keeps them in registers.
+// always_inline: the 4-lane instance must be compiled inside the target("avx2") caller, never as an SSE2 function.
 template <class L>
-inline void row_lanes(const RowRuns& q, std::size_t i, double* v) {
-  const std::size_t c1 = 3 * q.nr, c2 = 6 * q.nr, c3 = 9 * q.nr, c4 = 12 * q.nr, c5 = 15 * q.nr;
+__attribute__((always_inline)) inline L node_lanes(const double* g, const double* a, const double* b, std::size_t nr,
+                                                   std::size_t i, L U0, L U1, L U2, L U3, L U4, L U5, L U6, L U7) {
+  L acc = splat<L>(0.0);
+  acc += load_lanes<L>(g + i) * U0;
+  acc += load_lanes<L>(g + 3 * nr + i) * U1;
+  acc += load_lanes<L>(g + 6 * nr + i) * U2;
+  acc += load_lanes<L>(g + 9 * nr + i) * U3;
+  acc += load_lanes<L>(g + 12 * nr + i) * U4;
+  acc += load_lanes<L>(g + 15 * nr + i) * U5;
+  acc += load_lanes<L>(a + i) * U6 + load_lanes<L>(b + i) * U7;
+  return acc;
+}
+
+template <class L>
+__attribute__((always_inline)) inline void row_lanes(const RowRuns& q, std::size_t i, double* v) {
   const L U0 = splat<L>(q.u[0]), U1 = splat<L>(q.u[1]), U2 = splat<L>(q.u[2]), U3 = splat<L>(q.u[3]),
           U4 = splat<L>(q.u[4]), U5 = splat<L>(q.u[5]), U6 = splat<L>(q.u[6]), U7 = splat<L>(q.u[7]);
-  L acc0 = splat<L>(0.0);
-  acc0 += load_lanes<L>(q.g0 + i) * U0;
-  acc0 += load_lanes<L>(q.g0 + c1 + i) * U1;
-  acc0 += load_lanes<L>(q.g0 + c2 + i) * U2;
-  acc0 += load_lanes<L>(q.g0 + c3 + i) * U3;
-  acc0 += load_lanes<L>(q.g0 + c4 + i) * U4;
-  acc0 += load_lanes<L>(q.g0 + c5 + i) * U5;
-  acc0 += load_lanes<L>(q.a0 + i) * U6 + load_lanes<L>(q.b0 + i) * U7;
-  L acc1 = splat<L>(0.0);
-  acc1 += load_lanes<L>(q.g1 + i) * U0;
-  acc1 += load_lanes<L>(q.g1 + c1 + i) * U1;
-  acc1 += load_lanes<L>(q.g1 + c2 + i) * U2;
-  acc1 += load_lanes<L>(q.g1 + c3 + i) * U3;
-  acc1 += load_lanes<L>(q.g1 + c4 + i) * U4;
-  acc1 += load_lanes<L>(q.g1 + c5 + i) * U5;
-  acc1 += load_lanes<L>(q.a1 + i) * U6 + load_lanes<L>(q.b1 + i) * U7;
+  const L acc0 = node_lanes<L>(q.g0, q.a0, q.b0, q.nr, i, U0, U1, U2, U3, U4, U5, U6, U7);
+  const L acc1 = node_lanes<L>(q.g1, q.a1, q.b1, q.nr, i, U0, U1, U2, U3, U4, U5, U6, U7);
   L w = splat<L>(0.0);  // as induced_velocity's Zero() and two accumulations (same bits)
   w += splat<L>(q.s0) * acc0;
   w += splat<L>(q.t) * acc1;
