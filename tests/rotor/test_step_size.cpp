@@ -3,6 +3,8 @@
 // revolution within 2 % of their range; a step of 20 deg of azimuth stays bounded for 10 s.
 #include "rotor_test_support.hpp"
 
+#include "rotorsim/analysis/wind_tunnel.hpp"
+#include "rotorsim/config/rotor_config.hpp"
 #include "rotorsim/math/units.hpp"
 #include "rotorsim/rotor/rotor_model.hpp"
 
@@ -39,10 +41,10 @@ std::array<double, 6> hub_loads(const RotorOutputs& r) {
 // theta0 8, theta1c 1.5, theta1s -5 deg (untrimmed). Both runs start from the same state and fly 3 s; then the hub
 // force and moment in body axes are compared over the next revolution at the 2 ms run's instants (every 4th
 // 0.5 ms frame: the same times). Tolerance: the 2 % of each component's range over the revolution (the
-// 0.5 ms run's), REPORTED, not asserted. RESULT (2026-12-17): NOT MET (default L-B options, with the hub's elastic
-// inertia: Fz 111 % of its 463 N range, i.e. 2.5 % of the thrust; Fy 14 %, Fx 10 %, My 13 %); with the inflow forcing
-// at the mid-frame azimuth (RotorOptions::inflow_forcing_mid_frame, not the default, printed rows): Fz 11 %, Fy 16 %,
-// Fx 9 %, Mx 4 %, My 4 %, Mz 2 %. Not widened: the criterion stands as the open gap (docs/rotor.md).
+// 0.5 ms run's), REPORTED, not asserted. RESULT (2026-12-17): NOT MET. With the inflow forcing projected at the
+// mid-frame azimuth (RotorOptions::inflow_forcing_mid_frame, the default since the seventh session): Fz 11 %, Fy 16 %,
+// Fx 9 %, Mx 4 %, My 4 %, Mz 2 %. With it at t_n (the default before, printed row): Fz 95 % of its range, Fy 16 %,
+// Fx 9 %, My 15 %, Mx 9 %, Mz 6 %. Not widened: the criterion stands as the open gap (docs/rotor.md).
 // The same comparison on simpler rotors shows where the step size enters (printed rows):
 //  - rigid blades, quasi-steady aerofoil, uniform inflow: no memory anywhere, so the step size cannot matter:
 //    ASSERTED to 1e-9 of the range (the harness' check: same instants, same loads);
@@ -50,7 +52,7 @@ std::array<double, 6> hub_loads(const RotorOutputs& r) {
 //    0.8 ms are not converged at 2 ms (Fz 5 %, Fx 21 %);
 //  - rigid, quasi-steady aerofoil, Peters-He: the inflow forcing (blade lift) is held over the frame (one RK4
 //    step per frame on the lift at t_n). Projected on the harmonics at the blades' azimuths of t_n, it lagged the
-//    m-th harmonic by m Omega dt / 2 (10 deg for the 4th at 2 ms): Fz 53 % (the default). At the mid-frame azimuth
+//    m-th harmonic by m Omega dt / 2 (10 deg for the 4th at 2 ms): Fz 53 % (printed). At the mid-frame azimuth
 //    (inflow_forcing_mid_frame, the held lift's time average over the frame): Fz 1.8 %, ASSERTED below 5 % (it
 //    guards that option's projection);
 //  - the elastic rotor adds the modes (Fz 130 %).
@@ -106,12 +108,17 @@ TEST(RotorValidationStepSize, TwoMillisecondsAgainstHalfAMillisecondReportedAgai
     o.inflow_forcing_mid_frame = true;
     return o;
   };
+  const auto frame_start = [](RotorOptions o) {
+    o.inflow_forcing_mid_frame = false;
+    return o;
+  };
   const Row rows[] = {{"rigid, quasi-steady, uniform inflow", rigid(aero::LbMode::QuasiSteady, false)},
                       {"rigid, L-B attached, uniform inflow", rigid(aero::LbMode::AttachedOnly, false)},
                       {"rigid, quasi-steady, Peters-He, forcing at mid-frame", mid_frame(rigid(aero::LbMode::QuasiSteady, true))},
-                      {"Bo105 elastic, full L-B, Peters-He (the issue's case)", elastic},
-                      {"rigid, quasi-steady, Peters-He (forcing at t_n, the default)", rigid(aero::LbMode::QuasiSteady, true)},
-                      {"Bo105 elastic, full L-B, Peters-He, forcing at mid-frame", mid_frame(elastic)}};
+                      {"Bo105 elastic, full L-B, Peters-He (the issue's case; forcing at mid-frame, the default)", elastic},
+                      {"rigid, quasi-steady, Peters-He, forcing at t_n (the default until 2026-12-17)",
+                       frame_start(rigid(aero::LbMode::QuasiSteady, true))},
+                      {"Bo105 elastic, full L-B, Peters-He, forcing at t_n (the default until 2026-12-17)", frame_start(elastic)}};
   for (const Row& row : rows) {
     const StepSizeResult r = compare_step_sizes(row.o, in);
     std::printf("step size 2 ms vs 0.5 ms, mu 0.3, %s: |difference| max over a revolution in %% of the range:", row.what);
@@ -130,6 +137,68 @@ TEST(RotorValidationStepSize, TwoMillisecondsAgainstHalfAMillisecondReportedAgai
     }
   }
 }
+
+// 1d. The mean hub loads, 2 ms against 0.5 ms: the rotor of config/bo105.yaml (its elastic blade, NACA 23012, full
+// L-B, Peters-He 33 states) in the tunnel at mu 0.2 and 0.3 (alpha_s -4 deg, theta0 8, theta1s -4, theta1c 1 deg),
+// 4 s from rest, thrust, torque and the hub moment averaged over the last 4 revolutions. With the inflow forcing at
+// mid-frame (the default): ASSERTED within 0.5 % (thrust, torque) and within the step-size band, 2 %, of
+// the hub moment's magnitude (roll, pitch; a first try at 1 % failed at mu 0.3's pitch, 1.06 %, so the band is the
+// issue's, not a tighter one of ours). Measured 2026-12-17 (mu 0.2 / 0.3): thrust 0.08 / 0.17 %, torque 0.12 / 0.11 %,
+// roll 0.24 / 0.37 %, pitch 0.01 / 1.06 % of |M|. With the forcing at t_n (printed; the default until then): thrust
+// 2.8 / 2.8 %, torque 1.4 / 1.1 %, roll 2.5 / 5.5 %, pitch 2.3 / 7.0 %: it fails every one of these bounds.
+struct MeanLoads {
+  double thrust_N = 0, torque_N_m = 0, roll_N_m = 0, pitch_N_m = 0;
+};
+MeanLoads mean_loads(double dt_s, bool mid_frame, double mu) {
+  RotorOptions o = config::wind_tunnel_rotor_options(
+      config::load_rotor_config(std::string(ROTORSIM_SOURCE_DIR) + "/config/bo105.yaml"), 33);
+  o.dt_s = dt_s;
+  o.inflow_forcing_mid_frame = mid_frame;
+  const RotorModel m(o);
+  RotorState st = make_rotor_state(m);
+  RotorWorkspace ws(m);
+  analysis::RotorControls c;
+  c.theta0_rad = deg_to_rad(8.0);
+  c.theta1s_rad = deg_to_rad(-4.0);
+  c.theta1c_rad = deg_to_rad(1.0);
+  const RotorInputs in = analysis::wind_tunnel_inputs(analysis::condition_for_advance_ratio(m, mu, deg_to_rad(-4.0)), c);
+  const long n = std::lround(4.0 / dt_s), window = 4 * std::lround(2.0 * kPi / (o.omega_rad_s * dt_s));
+  MeanLoads r;
+  for (long i = 0; i < n; ++i) {
+    const RotorOutputs out = rotor_step(m, in, dt_s, st, ws);
+    if (i < n - window) continue;
+    r.thrust_N += out.performance.thrust_N / window;
+    r.torque_N_m += out.performance.torque_N_m / window;
+    r.roll_N_m += out.body.moment_about_cg_N_m.x() / window;
+    r.pitch_N_m += out.body.moment_about_cg_N_m.y() / window;
+  }
+  return r;
+}
+
+TEST(RotorValidationStepSize, MeanHubLoadsAtTwoMillisecondsMatchHalfAMillisecond) {
+  for (const double mu : {0.2, 0.3}) {
+    const MeanLoads ref = mean_loads(0.0005, true, mu);
+    const double moment = std::hypot(ref.roll_N_m, ref.pitch_N_m);
+    for (const bool mid : {true, false}) {
+      const MeanLoads a = mean_loads(0.002, mid, mu);
+      const double dT = std::abs(a.thrust_N - ref.thrust_N) / ref.thrust_N;
+      const double dQ = std::abs(a.torque_N_m - ref.torque_N_m) / ref.torque_N_m;
+      const double dL = std::abs(a.roll_N_m - ref.roll_N_m) / moment, dM = std::abs(a.pitch_N_m - ref.pitch_N_m) / moment;
+      std::printf("mean hub loads, mu %.1f, 2 ms (forcing %s) vs 0.5 ms: thrust %.1f vs %.1f N (%.2f %%), torque %.1f vs "
+                  "%.1f N m (%.2f %%), roll %.1f vs %.1f, pitch %.1f vs %.1f N m (%.2f %%, %.2f %% of |M| %.0f N m)%s\n",
+                  mu, mid ? "at mid-frame, the default" : "at t_n, printed", a.thrust_N, ref.thrust_N, 100 * dT,
+                  a.torque_N_m, ref.torque_N_m, 100 * dQ, a.roll_N_m, ref.roll_N_m, a.pitch_N_m, ref.pitch_N_m, 100 * dL,
+                  100 * dM, moment, mid ? " (tol 0.5 %, 0.5 %, 2 %, 2 %)" : "");
+      if (mid) {
+        EXPECT_LT(dT, 0.005);
+        EXPECT_LT(dQ, 0.005);
+        EXPECT_LT(dL, 0.02);
+        EXPECT_LT(dM, 0.02);
+      }
+    }
+  }
+}
+
 
 // 1b. A step of 20 deg of azimuth, dt = (20/360) 2 pi / Omega = 7.86 ms, the same rotor in hover (theta0 8 deg) and
 // in the mu = 0.3 flight, for 10 s. "Bounded" numerically: every output and modal coordinate finite; tip flap

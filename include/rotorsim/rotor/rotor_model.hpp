@@ -132,15 +132,16 @@ struct RotorOptions {
   // the impulsive lift.
   bool impulsive_excludes_wake_rate = true;
   double prescribed_inflow_ratio = 0.0;  // positive down through the disc, over Omega R
-  // Where the frame's held blade lift is projected on the Peters-He harmonics: at the blades' azimuths of t_n
-  // (false, the default) or at the mid-frame azimuths psi_i + Omega dt / 2 (true), which is the held lift's time
-  // average over the frame while the blades turn (up to sinc(m Omega dt / 2)). At t_n the m-th harmonic lags by
+  // Where the frame's held blade lift is projected on the Peters-He harmonics: at the mid-frame azimuths
+  // psi_i + Omega dt / 2 (true, the default), which is the held lift's time average over the frame while the blades
+  // turn (up to sinc(m Omega dt / 2)), or at the blades' azimuths of t_n (false), where the m-th harmonic lags by
   // m Omega dt / 2 (10 deg for the 4th at 2 ms). Measured 2026-12-17 (tests/rotor/test_step_size.cpp), 2 ms against
   // 0.5 ms over a revolution at mu 0.3: rigid, quasi-steady, Peters-He Fz 53 -> 1.8 % of its range; the elastic
-  // Bo105 Fz 95 -> 11 %, My 15 -> 4 %, Mx 9 -> 4 %. Not the default yet: with it the 96-state wake in hover
-  // diverges at 3.4 s (rotor_validation_tests' HighOrderWakes case), and the derivative and divergence tests were not
-  // re-established with it. docs/rotor.md, "Step size: where it enters".
-  bool inflow_forcing_mid_frame = false;
+  // Bo105 Fz 95 -> 11 %, My 15 -> 4 %, Mx 9 -> 4 %, Mz 6 -> 2 %. The default since the seventh session, once its
+  // three blockers were cleared: the 96-state wake takes two rotor steps per frame (steps_per_frame), the derivatives'
+  // u, v step is 0.5 m/s (analysis/derivatives.hpp: u leaves its line between 0.5 and 1 m/s with it), and the
+  // divergence tests' tumble is +37 % (the 150 kt trim's stick moved to 62.2 %). docs/rotor.md, "Step size".
+  bool inflow_forcing_mid_frame = true;
   // Fuselage: the rotor-plane operator of the body under the rotor (null: an isolated rotor). Its grid must
   // be this rotor's (radius, hub position, shaft tilt, rotation direction; checked at set-up).
   std::shared_ptr<const panel::RotorPlaneOperator> fuselage;
