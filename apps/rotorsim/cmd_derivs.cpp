@@ -62,8 +62,9 @@ struct DerivsCliOptions {
 };
 
 using Aircraft = WholeFrameAircraft;
+// The wake's skew refreshed every frame (DerivativeOptions in analysis/derivatives.hpp says why).
 Aircraft make_aircraft(const config::AircraftConfig& cfg, const config::AircraftSwitches& switches) {
-  return make_whole_frame_aircraft(cfg, switches);
+  return make_whole_frame_aircraft(cfg, switches, true);
 }
 
 // Progress on stderr: one line per perturbation march (a bar redrawn in place on a terminal).
@@ -401,7 +402,8 @@ void run_derivs(const DerivsCliOptions& o, const AircraftSwitchArgs& sw) {
   fmt::print(stderr, "rotorsim derivs: building the aircraft model ({})...\n", o.config);
   const auto t_build = std::chrono::steady_clock::now();
   const Aircraft aircraft = make_aircraft(cfg, switches);
-  fmt::print(stderr, "rotorsim derivs: model built in {:.2f} s ({} inflow states, fuselage {}{})\n",
+  fmt::print(stderr, "rotorsim derivs: model built in {:.2f} s ({} inflow states, fuselage {}{}; the wake's skew matrix "
+             "refreshed every frame)\n",
              std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count(), aircraft.build.inflow_states,
              aircraft.build.fuselage_method,
              aircraft.build.fuselage_panels ? fmt::format(", {} panels", aircraft.build.fuselage_panels) : std::string());

@@ -20,11 +20,15 @@ struct WholeFrameAircraft {
   double omega_R_m_s = 0, frames_per_revolution = 0;
 };
 
+// wake_skew_every_frame: Peters-He refreshes its L(X) whenever the skew moves (skew_refresh_tolerance 0) instead of
+// past the real-time tolerance, so that a small perturbation's skew change reaches the wake (rotorsim derivs).
 inline WholeFrameAircraft make_whole_frame_aircraft(const config::AircraftConfig& cfg,
-                                                    const config::AircraftSwitches& switches) {
+                                                    const config::AircraftSwitches& switches,
+                                                    bool wake_skew_every_frame = false) {
   WholeFrameAircraft a;
   a.build = config::build_aircraft_options(cfg, switches);
   rotor::RotorOptions& mr = a.build.options.main_rotor;
+  if (wake_skew_every_frame) mr.peters_he.skew_refresh_tolerance = 0.0;
   const double n = std::round(2.0 * math::kPi / (mr.omega_rad_s * mr.dt_s));
   mr.dt_s = 2.0 * math::kPi / (mr.omega_rad_s * n);
   a.frames_per_revolution = n;

@@ -53,6 +53,7 @@ Bo105 trimmed(const std::string& fuselage) {
   cfg.environment.altitude_m = 914.0;
   aircraft::AircraftOptions o = config::build_aircraft_options(cfg, s).options;
   o.main_rotor.dt_s = 2.0 * math::kPi / (71.0 * o.main_rotor.omega_rad_s);
+  o.main_rotor.peters_he.skew_refresh_tolerance = 0.0;  // as rotorsim derivs (analysis/derivatives.hpp says why)
   Bo105 b;
   b.model = std::make_unique<aircraft::AircraftModel>(o);
   FlightCondition c;

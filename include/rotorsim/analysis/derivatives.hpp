@@ -65,11 +65,13 @@ struct DerivativeOptions {
   // fuselage off): 1e-6 rad moved X_p by 0.66 % and X_v by 2.4 % between the default steps and half of them, 1e-7
   // by 0.03 % and 0.09 %, for 4.0 s instead of 3.3 s. 120 revolutions bound a march (5.4 s of flight).
   MarchOptions march{4, 120, 1e-7, 2};
-  // u, v: +-0.5 m/s (1.2 % of 80 kt). With the inflow forcing at mid-frame (rotor_model.hpp) the u dependence leaves
-  // its line between 0.5 and 1 m/s: measured at 80 kt (33 states, fuselage off) M_u -0.00201, -0.00395, -0.00394,
-  // -0.00395 rad/(m s) and L_u -0.0942, -0.1030, -0.1030, -0.1030 at steps 1, 0.5, 0.25, 0.125 m/s; 0.5 and its half
-  // agree within 0.2 % (it was 1 m/s while the forcing was projected at the frame's start).
-  double velocity_step_m_s = 0.5;
+  // u, v: +-1 m/s (2.4 % of 80 kt). The model should refresh the wake's skew matrix every frame
+  // (inflow::PetersHeOptions::skew_refresh_tolerance = 0, as rotorsim derivs builds it). With the real-time tolerance
+  // (5e-3 in X), a perturbation that moves X by less keeps the trim's L(X), and one that moves it by more does not:
+  // the derivative then depends on the step and misses the skew's effect. Measured at 80 kt (33 states, fuselage
+  // off), steps 1 and 0.5 m/s: with the tolerance, M_u -0.0020 and -0.0039 rad/(m s), L_u -0.094 and -0.103; with 0,
+  // M_u -0.00140 and -0.00139, L_u -0.0914 and -0.0914 (and L_w 0.154 where the tolerance gave 0.098-0.132).
+  double velocity_step_m_s = 1.0;
   // w: +-0.1 m/s. The w dependence is not smooth at a larger scale: measured at 80 kt (33 states, fuselage off,
   // periodicity 1e-7) M_w = -0.025, +0.010, +0.156, +0.1480, +0.1480, +0.1480 rad/(m s) at w steps 1, 0.5, 0.25, 0.125,
   // 0.0625, 0.025 m/s (L_w 0.150, 0.140, 0.141, 0.1038, 0.1037, 0.1039): the main rotor's moments leave their

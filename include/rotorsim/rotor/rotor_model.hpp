@@ -138,9 +138,10 @@ struct RotorOptions {
   // m Omega dt / 2 (10 deg for the 4th at 2 ms). Measured 2026-12-17 (tests/rotor/test_step_size.cpp), 2 ms against
   // 0.5 ms over a revolution at mu 0.3: rigid, quasi-steady, Peters-He Fz 53 -> 1.8 % of its range; the elastic
   // Bo105 Fz 95 -> 11 %, My 15 -> 4 %, Mx 9 -> 4 %, Mz 6 -> 2 %. The default since the seventh session, once its
-  // three blockers were cleared: the 96-state wake takes two rotor steps per frame (steps_per_frame), the derivatives'
-  // u, v step is 0.5 m/s (analysis/derivatives.hpp: u leaves its line between 0.5 and 1 m/s with it), and the
-  // divergence tests' tumble is +37 % (the 150 kt trim's stick moved to 62.2 %). docs/rotor.md, "Step size".
+  // three blockers were cleared: the 96-state wake takes two rotor steps per frame (steps_per_frame), the derivatives
+  // refresh the wake's skew matrix every frame (analysis/derivatives.hpp: the moved trim put a u march across the
+  // skew refresh tolerance), and the divergence tests' tumble is +37 % (the 150 kt trim's stick moved to 62.2 %).
+  // docs/rotor.md, "Step size".
   bool inflow_forcing_mid_frame = true;
   // Fuselage: the rotor-plane operator of the body under the rotor (null: an isolated rotor). Its grid must
   // be this rotor's (radius, hub position, shaft tilt, rotation direction; checked at set-up).
