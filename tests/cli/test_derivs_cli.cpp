@@ -5,6 +5,11 @@
 // rigging whose + % is nose-down), the modes' times against ln 2 / |Re|, --threads 2 giving the same numbers as 1,
 // the CSV, --table1 with the paper's numbers, and every bad option refused with exit code 2 naming it.
 #include "cli_runner.hpp"
+#include "rotorsim/analysis/aircraft_trim.hpp"
+#include "rotorsim/analysis/derivatives.hpp"
+#include "rotorsim/config/aircraft_config.hpp"
+#include "rotorsim/config/aircraft_options.hpp"
+#include "rotorsim/math/units.hpp"
 
 #include <gtest/gtest.h>
 
@@ -150,6 +155,48 @@ TEST(DerivsCli, CsvAndTable1) {
   EXPECT_NE(r.out.find("-0.0301"), std::string::npos);
   EXPECT_NE(r.out.find("-0.0380"), std::string::npos);
   EXPECT_NE(r.out.find("inside the AFDD-DLR-NAE range"), std::string::npos);
+}
+
+// rotorsim derivs refreshes the wake's skew matrix every frame (analysis/derivatives.hpp says why). Second method:
+// the library's derivatives of the same fast model (the CLI's switches, whole frames per revolution, 80 kt at sea
+// level), trimmed and differenced here with skew_refresh_tolerance 0: the CLI's JSON matches them to its printed
+// digits (1e-7 relative). Printed beside them, the real-time tolerance's numbers (the config's 5e-3), which differ by
+// far more: L_w 0.108 against 0.171 /(m s) when this was written, so the test fails if the CLI stops refreshing.
+TEST(DerivsCli, TheWakesSkewMatrixIsRefreshedEveryFrame) {
+  const auto& r = fast_json();
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("the wake's skew matrix refreshed every frame"), std::string::npos) << r.err;
+  const auto cli = json_values(r.out, "d['derivatives']['Lw'], d['derivatives']['Mu'], d['derivatives']['Lu']");
+  ASSERT_EQ(cli.size(), 3u);
+  const auto library = [](double tolerance) {
+    rotorsim::config::AircraftSwitches s;
+    s.fuselage = "off";
+    s.inflow_states = 15;
+    s.modes_per_dof = std::array<int, 3>{2, 1, 1};
+    rotorsim::aircraft::AircraftOptions o =
+        rotorsim::config::build_aircraft_options(rotorsim::config::load_aircraft_config(std::string(ROTORSIM_SOURCE_DIR) + "/config/bo105.yaml"), s)
+            .options;
+    rotorsim::rotor::RotorOptions& mr = o.main_rotor;
+    mr.dt_s = 2.0 * kPi / (mr.omega_rad_s * std::round(2.0 * kPi / (mr.omega_rad_s * mr.dt_s)));
+    if (tolerance >= 0.0) mr.peters_he.skew_refresh_tolerance = tolerance;
+    const rotorsim::aircraft::AircraftModel model(o);
+    rotorsim::analysis::FlightCondition c;
+    c.airspeed_m_s = 80.0 * 0.514444;
+    rotorsim::aircraft::AircraftState st =
+        rotorsim::aircraft::make_aircraft_state(model, rotorsim::analysis::trim_body_state(c, 0.0, 0.0));
+    rotorsim::aircraft::AircraftWorkspace ws(model);
+    const rotorsim::analysis::AircraftTrimResult trim = rotorsim::analysis::trim_aircraft(model, c, {}, {}, st, ws);
+    const rotorsim::analysis::FlightDerivatives d = rotorsim::analysis::aircraft_derivatives(model, trim, st, {});
+    return std::array<double, 3>{d.stability(3, 2), d.stability(4, 0), d.stability(3, 0)};  // L'w, M_u, L'u
+  };
+  const std::array<double, 3> every = library(0.0), real_time = library(-1.0);
+  const char* names[3] = {"L_w", "M_u", "L_u"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    std::printf("%s: CLI %.7g, library with the skew refreshed every frame %.7g (tol 1e-7 relative), with the real-time "
+                "tolerance %.7g\n", names[k], cli[k], every[k], real_time[k]);
+    EXPECT_NEAR(cli[k], every[k], 1e-7 * std::abs(every[k]) + 1e-12) << names[k];
+  }
+  EXPECT_GT(std::abs(every[0] - real_time[0]), 0.1 * std::abs(every[0])) << "L_w: the refresh no longer matters here";
 }
 
 TEST(DerivsCli, BadOptionsExit2NamingThem) {
