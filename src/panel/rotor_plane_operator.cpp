@@ -122,20 +122,6 @@ void RotorPlaneOperator::prepare(FuselageOnset& o) const {
 }
 
 namespace {
-// [G_V G_omega] (3 x 6, column-major) times (v_air, omega), plus the two bracketing skew columns of G_w
-// weighted by the downwash.
-// Entry e of the node's [G_V G_omega] at g[e * stride], its wake columns' row r at w0[r * stride], w1[r * stride].
-inline void apply_node(const double* g, const double* w0, const double* w1, std::size_t stride, const FuselageOnset& o,
-                       double scale, double* out) {
-  const double* u = o.input.data();
-  for (std::size_t r = 0; r < 3; ++r) {
-    double acc = 0.0;
-    for (std::size_t c = 0; c < 6; ++c) acc += g[(3 * c + r) * stride] * u[c];
-    acc += w0[r * stride] * u[6] + w1[r * stride] * u[7];
-    out[r] += scale * acc;
-  }
-}
-
 // Station lanes of the row lookup: L is double, or a GCC vector of 2 or 4 doubles. Each lane performs the
 // per-element lookup's operations in its order (apply_node: node k0 then k1; no FMA: the build does not enable
 // it, and the AVX2 function below enables AVX2 only), so every width gives the same bits.
@@ -181,6 +167,17 @@ __attribute__((always_inline)) inline L node_lanes(const double* g, const double
   acc += load_lanes<L>(g + 15 * nr + i) * U5;
   acc += load_lanes<L>(a + i) * U6 + load_lanes<L>(b + i) * U7;
   return acc;
+}
+
+// [G_V G_omega] (3 x 6, column-major) times (v_air, omega), plus the two bracketing skew columns of G_w
+// weighted by the downwash, added to out scaled: the element lookup's node (node_lanes with one lane).
+// Entry e of the node's [G_V G_omega] at g[e * stride], its wake columns' row r at w0[r * stride], w1[r * stride].
+inline void apply_node(const double* g, const double* w0, const double* w1, std::size_t stride, const FuselageOnset& o,
+                       double scale, double* out) {
+  const double* u = o.input.data();
+  for (std::size_t r = 0; r < 3; ++r)
+    out[r] += scale * node_lanes<double>(g + r * stride, w0 + r * stride, w1 + r * stride, stride, 0, u[0], u[1], u[2],
+                                         u[3], u[4], u[5], u[6], u[7]);
 }
 
 template <class L>
