@@ -18,6 +18,7 @@
 
 #include "rotorsim/analysis/aircraft_trim.hpp"
 #include "rotorsim/analysis/derivatives.hpp"
+#include "rotorsim/analysis/oscillation_derivatives.hpp"
 #include "rotorsim/config/aircraft_config.hpp"
 #include "rotorsim/config/aircraft_options.hpp"
 #include "rotorsim/config/text_file.hpp"
@@ -34,6 +35,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -57,7 +59,7 @@ double parse_number(const std::string& option, const std::string& text, const In
 }
 
 struct DerivsCliOptions {
-  std::string config, speed_kt, altitude_m, step_scale, threads, out, table1_file, periodicity_rad;
+  std::string config, speed_kt, altitude_m, step_scale, threads, out, table1_file, periodicity_rad, oscillation_rad_s;
   bool json = false, table1 = false;
 };
 
@@ -96,9 +98,11 @@ struct Run {
   analysis::FlightDerivatives d;
   double trim_s = 0, derivs_s = 0;
   std::array<double, 4> sense{1, 1, 1, 1};  // Table 1's control senses per + % of PilotControls (top)
+  std::optional<analysis::OscillationDerivatives> oscillation;  // --oscillation-rad-s
+  double oscillation_s = 0;
 };
 
-Run run_once(const Aircraft& a, double speed_m_s, const analysis::DerivativeOptions& options) {
+Run run_once(const Aircraft& a, double speed_m_s, const analysis::DerivativeOptions& options, double oscillation_rad_s = 0.0) {
   using Clock = std::chrono::steady_clock;
   Run run;
   run.fuselage = a.build.fuselage_method;
@@ -117,6 +121,18 @@ Run run_once(const Aircraft& a, double speed_m_s, const analysis::DerivativeOpti
   const Clock::time_point t1 = Clock::now();
   run.d = analysis::aircraft_derivatives(*a.model, run.trim, state, options, &progress);
   run.derivs_s = std::chrono::duration<double>(Clock::now() - t1).count();
+  if (oscillation_rad_s > 0.0) {
+    analysis::OscillationOptions oo;
+    oo.frequency_rad_s = oscillation_rad_s;
+    oo.steps = options;
+    fmt::print(stderr, "rotorsim derivs: fuselage {}: forced oscillation at {:g} rad/s (ten oscillations)...\n", run.fuselage,
+               oscillation_rad_s);
+    const Clock::time_point t2 = Clock::now();
+    run.oscillation = analysis::oscillation_derivatives(*a.model, run.trim, state, oo);
+    run.oscillation_s = std::chrono::duration<double>(Clock::now() - t2).count();
+    fmt::print(stderr, "rotorsim derivs: fuselage {}: forced oscillation done in {:.2f} s ({} frames)\n", run.fuselage,
+               run.oscillation_s, run.oscillation->frames);
+  }
   const rotor::MainRotorRigging& rig = a.build.options.main_rigging;
   run.sense = {1.0, rig.longitudinal_cyclic.at_100_pct_rad > rig.longitudinal_cyclic.at_0_pct_rad ? 1.0 : -1.0,
                rig.lateral_cyclic.at_100_pct_rad < rig.lateral_cyclic.at_0_pct_rad ? 1.0 : -1.0, 1.0};
@@ -157,6 +173,24 @@ std::vector<Named> named(const Run& run) {
     }
   return v;
 }
+
+// The forced oscillation's in-phase (quadrature = false) or quadrature parts, named and signed as `named`.
+std::vector<std::pair<std::string, double>> named_oscillation(const Run& run, bool quadrature) {
+  std::vector<std::pair<std::string, double>> v;
+  const analysis::OscillationDerivatives& d = *run.oscillation;
+  const analysis::Matrix6d& a = quadrature ? d.stability_quadrature : d.stability_in_phase;
+  const analysis::Matrix64d& b = quadrature ? d.control_quadrature : d.control_in_phase;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) v.emplace_back(fmt::format("{}{}", kRows[i], kCols[j]), a(i, j));
+  for (int k = 0; k < 4; ++k)
+    for (int i = 0; i < 6; ++i)
+      v.emplace_back(fmt::format("{}_{}", kRows[i], kControls[k]), run.sense[static_cast<std::size_t>(k)] * b(i, k));
+  return v;
+}
+
+// Table 1's 19 derivatives, in its order.
+const char* const kTable1Names[19] = {"Xu", "Yv", "Zw", "Mu", "Mw", "Lv", "Lw", "Mq", "Lp", "Mp", "Lq", "Nr", "Lr", "Np",
+                                      "Z_theta0", "M_theta1s", "L_theta1c", "M_theta1c", "L_theta1s"};
 
 double lookup(const std::vector<Named>& v, const std::string& name) {
   for (const Named& n : v)
@@ -225,6 +259,23 @@ void print_table1(std::FILE* f, const std::vector<Table1Row>& t, const Run& nf, 
   }
   fmt::print(f, "  sign of the identification majority: {}/19 (nf), {}/19 (wf); inside the AFDD-DLR-NAE range: {}/19 (nf), "
              "{}/19 (wf)  [paper: 8/19 nf, 7/19 wf]\n", sign_nf, sign_wf, in_range_nf, in_range_wf);
+  for (const Run* run : {&nf, &wf}) {
+    if (!run->oscillation) continue;
+    const auto osc = named_oscillation(*run, false);
+    int sign = 0, in = 0;
+    for (const Table1Row& r : t) {
+      double v = NAN, lo = INFINITY, hi = -INFINITY;
+      for (const auto& [name, value] : osc)
+        if (name == r.name) v = value;
+      int pos = 0, neg = 0;
+      for (double id : {r.afdd, r.dlr, r.nae})
+        if (std::isfinite(id)) { lo = std::min(lo, id); hi = std::max(hi, id); (id > 0 ? pos : neg)++; }
+      sign += pos == neg || (v > 0) == (pos > neg);
+      in += v >= lo && v <= hi;
+    }
+    fmt::print(f, "  forced oscillation at {:g} rad/s, fuselage {} (in-phase parts; not Table 1's quasi-static method): sign "
+               "{}/19, inside the range {}/19\n", run->oscillation->frequency_rad_s, run->fuselage, sign, in);
+  }
 }
 
 // ---- outputs ---------------------------------------------------------------------------------------------------
@@ -266,6 +317,21 @@ void print_text(const Run& run, const Aircraft& a, double speed_m_s, const Deriv
     fmt::print("  {:>3}", kRows[i]);
     for (int k = 0; k < 4; ++k) fmt::print(" {:11.6f}", run.sense[static_cast<std::size_t>(k)] * d.control(i, k));
     fmt::print("\n");
+  }
+  if (run.oscillation) {
+    const std::vector<Named> qs = named(run);
+    const auto in = named_oscillation(run, false), quad = named_oscillation(run, true);
+    fmt::print("\n  forced oscillation at {:g} rad/s ({:.2f} s, {} frames): Table 1's derivatives in phase with the motion and in "
+               "quadrature (90 deg ahead), beside the quasi-static\n", run.oscillation->frequency_rad_s, run.oscillation_s,
+               run.oscillation->frames);
+    fmt::print("  {:<10} {:>12} {:>12} {:>12} {:>7}\n", "deriv", "in_phase", "quadrature", "quasi_static", "ratio");
+    for (const char* name : kTable1Names) {
+      double p = NAN, q = NAN;
+      for (std::size_t i = 0; i < in.size(); ++i)
+        if (in[i].first == name) p = in[i].second, q = quad[i].second;
+      const double quasi = lookup(qs, name);
+      fmt::print("  {:<10} {:12.5f} {:12.5f} {:12.5f} {:7.3f}\n", name, p, q, quasi, p / quasi);
+    }
   }
   fmt::print("\n  A8 (states u v w p q r Phi Theta; the derivatives plus the rigid-body kinematics and gravity)\n");
   for (int i = 0; i < 8; ++i) {
@@ -345,7 +411,20 @@ std::string json_run(const Run& run, const Aircraft& a, double speed_m_s, const 
                      m.time_to_double_s > 0 ? json_number(m.time_to_double_s) : "null", m.dominant,
                      json_matrix(m.share.transpose()).substr(1, json_matrix(m.share.transpose()).size() - 2));
   }
-  s += "\n" + indent + "  ]\n" + indent + "}";
+  s += "\n" + indent + "  ]";
+  if (run.oscillation) {
+    s += fmt::format(",\n{}  \"oscillation\": {{\"frequency_rad_s\": {}, \"seconds\": {}, \"frames\": {}", indent,
+                     json_number(run.oscillation->frequency_rad_s), json_number(run.oscillation_s), run.oscillation->frames);
+    for (const bool quadrature : {false, true}) {
+      s += fmt::format(", \"{}\": {{", quadrature ? "quadrature" : "in_phase");
+      const auto parts = named_oscillation(run, quadrature);
+      for (std::size_t i = 0; i < parts.size(); ++i)
+        s += fmt::format("{}\"{}\": {}", i ? ", " : "", parts[i].first, json_number(parts[i].second));
+      s += "}";
+    }
+    s += "}";
+  }
+  s += "\n" + indent + "}";
   return s;
 }
 
@@ -387,6 +466,8 @@ void run_derivs(const DerivsCliOptions& o, const AircraftSwitchArgs& sw) {
   }
   if (o.json && !o.out.empty())
     throw InputError("rotorsim derivs: --json and --out: expected at most one of them (JSON on stdout or a CSV file), got both");
+  const double oscillation_rad_s =
+      o.oscillation_rad_s.empty() ? 0.0 : parse_number("--oscillation-rad-s", o.oscillation_rad_s, {0.05, 20.0}, "rad/s");
   const config::AircraftSwitches switches = sw.switches();
   if (!o.out.empty()) {
     std::FILE* f = std::fopen(o.out.c_str(), "a");
@@ -408,7 +489,7 @@ void run_derivs(const DerivsCliOptions& o, const AircraftSwitchArgs& sw) {
              aircraft.build.fuselage_method,
              aircraft.build.fuselage_panels ? fmt::format(", {} panels", aircraft.build.fuselage_panels) : std::string());
   const double speed_m_s = speed_kt * kKnot_m_s;
-  const Run run = run_once(aircraft, speed_m_s, options);
+  const Run run = run_once(aircraft, speed_m_s, options, oscillation_rad_s);
 
   // --table1: the other fuselage setting (off if this one had the interaction, else direct, the paper's).
   std::unique_ptr<Aircraft> other;
@@ -465,6 +546,9 @@ const CommandRegistration kDerivs{"derivs", 48, [](CLI::App& app) {
   c->add_flag("--table1", o->table1, "Also run the other fuselage setting (off / direct) and print Table 1 beside ours "
                                      "(on stderr with --json)");
   c->add_option("--table1-file", o->table1_file, "Table 1 CSV (default tests/data/table1_bo105.csv)");
+  c->add_option("--oscillation-rad-s", o->oscillation_rad_s,
+                "Also the derivatives by forced oscillation at W rad/s, [0.05, 20]: each state or control oscillated alone at "
+                "the steps' amplitudes, the loads' parts in phase and in quadrature (docs/derivs_cli.md)");
   c->callback([o, sw] { run_derivs(*o, *sw); });
 }};
 

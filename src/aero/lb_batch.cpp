@@ -12,6 +12,7 @@
 
 #include "rotorsim/aero/fast_math.hpp"
 
+#include "rotorsim/math/lanes.hpp"
 #include "rotorsim/math/units.hpp"
 
 #include <algorithm>
@@ -88,13 +89,11 @@ LB_INLINE I splat_i(std::int64_t x) {
 }
 template <class V>
 LB_INLINE V load(const double* p) {
-  V v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
+  return math::load_lanes<V>(p);
 }
 template <class V>
 LB_INLINE void store(double* p, V v) {
-  std::memcpy(p, &v, sizeof v);
+  math::store_lanes<V>(p, v);
 }
 // m ? a : b lane by lane (m all ones or all zeros).
 template <class V, class I>

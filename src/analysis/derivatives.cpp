@@ -27,7 +27,9 @@ std::string number(double v) {
   return s.str();
 }
 
-void check_options(const DerivativeOptions& o) {
+}  // namespace
+
+void check_derivative_options(const DerivativeOptions& o) {
   const auto need = [](bool ok, const std::string& field, double value, const std::string& range) {
     if (!ok) throw InputError("derivatives: " + field + ": expected " + range + ", got " + number(value));
   };
@@ -51,8 +53,6 @@ double& control_of(aircraft::PilotControls& c, int k) {
     default: return c.pedal_pct;
   }
 }
-
-}  // namespace
 
 Eigen::Matrix<double, 6, 8> rigid_body_jacobian(const aircraft::RigidBodyModel& b, const aircraft::RigidBodyState& s) {
   const double u = s.uvw_m_s.x(), v = s.uvw_m_s.y(), w = s.uvw_m_s.z();
@@ -161,7 +161,7 @@ std::vector<FlightMode> modes_of(const Matrix8d& A8, double reference_speed_m_s)
 FlightDerivatives derivatives_from_loads(const aircraft::RigidBodyModel& body, const aircraft::RigidBodyState& trim_body,
                                          const aircraft::PilotControls& trim_controls, const DerivativeOptions& o,
                                          const LoadFunction& loads, DerivativeProgress* progress) {
-  check_options(o);
+  check_derivative_options(o);
   FlightDerivatives d;
   for (int k = 0; k < 10; ++k) d.steps[k] = k < 2 ? o.velocity_step_m_s : k < 3 ? o.vertical_velocity_step_m_s : k < 6 ? o.rate_step_rad_s : o.control_step_pct;
   // The perturbed inputs, checked before any march.
@@ -261,7 +261,7 @@ FlightDerivatives derivatives_from_loads(const aircraft::RigidBodyModel& body, c
 FlightDerivatives aircraft_derivatives(const aircraft::AircraftModel& model, const AircraftTrimResult& trim,
                                        const aircraft::AircraftState& trimmed, const DerivativeOptions& options,
                                        DerivativeProgress* progress) {
-  check_options(options);
+  check_derivative_options(options);
   std::vector<aircraft::AircraftWorkspace> workspaces;
   workspaces.reserve(static_cast<std::size_t>(options.threads));
   for (int t = 0; t < options.threads; ++t) workspaces.emplace_back(model);

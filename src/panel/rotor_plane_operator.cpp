@@ -1,6 +1,7 @@
 // Build and run-time lookup of the rotor-plane operator (see rotor_plane_operator.hpp).
 #include "rotorsim/panel/rotor_plane_operator.hpp"
 
+#include "rotorsim/math/lanes.hpp"
 #include "rotorsim/math/rotations.hpp"
 
 #include <Eigen/Geometry>
@@ -125,16 +126,8 @@ namespace {
 // Station lanes of the row lookup: L is double, or a GCC vector of 2 or 4 doubles. Each lane performs the
 // per-element lookup's operations in its order (apply_node: node k0 then k1; no FMA: the build does not enable
 // it, and the AVX2 function below enables AVX2 only), so every width gives the same bits.
-template <class L>
-inline L load_lanes(const double* p) {
-  L x;
-  std::memcpy(&x, p, sizeof x);
-  return x;
-}
-template <class L>
-inline void store_lanes(double* p, L x) {
-  std::memcpy(p, &x, sizeof x);
-}
+using math::load_lanes;
+using math::store_lanes;
 template <class L>
 inline L splat(double a) {
   return L{} + a;  // every lane a (for L = double, 0 + a is a exactly)

@@ -5,6 +5,7 @@
 
 #include "rotorsim/aero/fast_math.hpp"  // branch-free sin/cos (fdlibm kernels), scalar and lane-wise alike
 #include "rotorsim/core/errors.hpp"
+#include "rotorsim/math/lanes.hpp"
 #include "rotorsim/math/rotations.hpp"
 
 #include <Eigen/Geometry>  // cross products
@@ -219,12 +220,8 @@ typedef std::int64_t v2i __attribute__((vector_size(16)));
 template <>
 struct Lanes<v2d> {
   static constexpr int n = 2;
-  static v2d load(const double* p) {
-    v2d v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-  }
-  static void store(double* p, v2d v) { std::memcpy(p, &v, sizeof v); }
+  static v2d load(const double* p) { return math::load_lanes<v2d>(p); }
+  static void store(double* p, v2d v) { math::store_lanes(p, v); }
   static v2d gather(const ElementStation* s, double ElementStation::*f) { return v2d{s[0].*f, s[1].*f}; }
   static v2d sqrt(v2d x) { return (v2d)_mm_sqrt_pd((__m128d)x); }  // correctly rounded, as std::sqrt
   static void sin_cos(v2d x, v2d& s, v2d& c) { aero::detail::sin_cos_any<v2d, v2i>(x, s, c); }
@@ -238,12 +235,8 @@ typedef std::int64_t v4i __attribute__((vector_size(32)));
 template <>
 struct Lanes<v4d> {
   static constexpr int n = 4;
-  __attribute__((always_inline)) static v4d load(const double* p) {
-    v4d v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-  }
-  __attribute__((always_inline)) static void store(double* p, v4d v) { std::memcpy(p, &v, sizeof v); }
+  __attribute__((always_inline)) static v4d load(const double* p) { return math::load_lanes<v4d>(p); }
+  __attribute__((always_inline)) static void store(double* p, v4d v) { math::store_lanes(p, v); }
   __attribute__((always_inline)) static v4d gather(const ElementStation* s, double ElementStation::*f) {
     return v4d{s[0].*f, s[1].*f, s[2].*f, s[3].*f};
   }

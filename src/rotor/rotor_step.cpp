@@ -7,6 +7,7 @@
 #include "rotorsim/aero/table_grid.hpp"
 #include "rotorsim/rotor/elastic_rates.hpp"
 #include "rotorsim/rotor/flow_angle.hpp"
+#include "rotorsim/math/lanes.hpp"
 
 #include <Eigen/Geometry>
 
@@ -61,12 +62,8 @@ struct Lanes<double> {
 typedef double v2d __attribute__((vector_size(16)));
 template <>
 struct Lanes<v2d> {
-  static v2d load(const double* p) {
-    v2d v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-  }
-  static void store(double* p, v2d v) { std::memcpy(p, &v, sizeof v); }
+  static v2d load(const double* p) { return math::load_lanes<v2d>(p); }
+  static void store(double* p, v2d v) { math::store_lanes(p, v); }
   static double lane(v2d v, int l) { return v[l]; }
   static constexpr int n = 2;
 };

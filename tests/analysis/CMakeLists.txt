@@ -18,3 +18,8 @@ rotorsim_gtest(analysis_derivatives_validation LABEL validation SOURCES test_der
 # The trim of `rotorsim bench` (the Jacobian re-formed every 10 iterations) against the full Newton at 80 kt on
 # config/bo105.yaml: both converge, the bench's in fewer frames, its point a trim by a second, independent march.
 rotorsim_gtest(analysis_trim_jacobian_reuse_tests LABEL unit SOURCES test_trim_jacobian_reuse.cpp TIMEOUT 120)
+# Derivatives by forced oscillation (analysis/oscillation_derivatives.hpp): the fundamental's fit against closed forms
+# (unit), and on the Bo105 at Table 1's condition the in-phase parts at 0.5 rad/s against the quasi-static derivatives
+# (a second method, 2 %), the 2 and 4 rad/s values printed and the damping moments' lag.
+rotorsim_gtest(analysis_fundamental_fit_tests LABEL unit SOURCES test_fundamental_fit.cpp TIMEOUT 60)
+rotorsim_gtest(analysis_oscillation_validation LABEL validation SOURCES test_oscillation_derivatives_validation.cpp TIMEOUT 300)

@@ -199,6 +199,32 @@ TEST(DerivsCli, TheWakesSkewMatrixIsRefreshedEveryFrame) {
   EXPECT_GT(std::abs(every[0] - real_time[0]), 0.1 * std::abs(every[0])) << "L_w: the refresh no longer matters here";
 }
 
+// --oscillation-rad-s: the JSON's "oscillation" object holds all 60 derivatives in phase and in quadrature, named and
+// signed as "derivatives"; at 0.25 rad/s the in-phase parts are the quasi-static ones (the library's second-method
+// validation, tests/analysis/test_oscillation_derivatives_validation.cpp, on this fast model: within 2 % of the
+// largest of each row), and the text output prints the table.
+TEST(DerivsCli, ForcedOscillationInPhaseAndQuadratureByName) {
+  const auto r = run_cli(kFast + "--oscillation-rad-s 0.25 --threads 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("forced oscillation at 0.25 rad/s"), std::string::npos) << r.err;
+  const auto v = json_values(r.out, "len(d['oscillation']['in_phase']), len(d['oscillation']['quadrature']), "
+                                    "d['oscillation']['frequency_rad_s'], "
+                                    "max(abs(d['oscillation']['in_phase'][k] - d['derivatives'][k]) / max(abs(d['derivatives'][j]) "
+                                    "for j in d['derivatives'] if j[0] == k[0] and (('_' in j) == ('_' in k))) "
+                                    "for k in d['derivatives'])");
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_EQ(v[0], 60.0);
+  EXPECT_EQ(v[1], 60.0);
+  EXPECT_EQ(v[2], 0.25);
+  std::printf("forced oscillation at 0.25 rad/s vs the quasi-static derivatives (fast model): largest difference %.2e of its "
+              "row's largest (tol 2e-2)\n", v[3]);
+  EXPECT_LT(v[3], 2e-2);
+  const auto text = run_cli(kFast + "--oscillation-rad-s 2 --threads 2");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("forced oscillation at 2 rad/s"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("L_theta1s"), std::string::npos) << text.out;
+}
+
 TEST(DerivsCli, BadOptionsExit2NamingThem) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"derivs --config config/bo105.yaml --speed-kt abc", "--speed-kt"},
@@ -213,6 +239,9 @@ TEST(DerivsCli, BadOptionsExit2NamingThem) {
       {kFast + "--table1-file x.csv", "--table1-file"},
       {kFast + "--table1 --table1-file /nonexistent/t1.csv", "--table1-file"},
       {kFast + "--out /nonexistent/dir/d.csv", "--out"},
+      {kFast + "--oscillation-rad-s 0", "--oscillation-rad-s"},
+      {kFast + "--oscillation-rad-s 25", "--oscillation-rad-s"},
+      {kFast + "--oscillation-rad-s inf", "--oscillation-rad-s"},
       {"derivs --config config/bo105.yaml --speed-kt 80 --fuselage bogus", "fuselage"},
   };
   for (const auto& [args, needle] : cases) {

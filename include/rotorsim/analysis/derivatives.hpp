@@ -83,6 +83,9 @@ struct DerivativeOptions {
   int threads = 1;                 // perturbations marched at once, [1, 20]
 };
 
+// InputError naming the first bad field (steps, threads, the march's options).
+void check_derivative_options(const DerivativeOptions& options);
+
 // The 20 perturbations in order: u+, u-, v+, v-, ..., r-, collective+, collective-, ..., pedal-.
 constexpr int kPerturbationCount = 20;
 extern const std::array<const char*, 10> kPerturbedNames;  // "u", "v", "w", "p", "q", "r", "collective", ...
@@ -133,6 +136,9 @@ struct FlightDerivatives {
   long frames = 0;
   bool all_periodic = true;
 };
+
+// Control k of derivatives.hpp's order (0 collective, 1 longitudinal, 2 lateral, 3 pedal), % of travel.
+double& control_of(aircraft::PilotControls& controls, int k);
 
 // The loads about the CG at a perturbed body state and controls; `worker` in [0, threads) tells which thread
 // asks (one workspace each). Must not depend on anything but its arguments (the determinism above).
