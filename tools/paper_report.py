@@ -645,7 +645,40 @@ the Bo105's fuselage) and the missing wake-on-body download, not in the panel me
 `direct`) is the configuration owner's decision; it is not changed here.
 
 """
+    if not ctx.quick:
+        text += section_table1_oscillation(ctx, t1, D["off"])
     return text
+
+
+def section_table1_oscillation(ctx, t1, quasi_static):
+    """Table 1's derivatives by forced oscillation at the identification's frequencies (fuselage off)."""
+    names = ["Lp", "Mq", "Lq", "Mp", "Mw", "L_theta1c", "M_theta1s", "L_theta1s", "M_theta1c"]
+    rows = []
+    for w in (2.0, 3.0, 4.0):
+        d = derivs_run(ctx, f"derivs_off_oscillation_{w:g}", "off", extra=["--oscillation-rad-s", f"{w:g}", "--threads", "2"],
+                       table1=False)
+        inph = d["oscillation"]["in_phase"]
+        sign, inside = counts(inph, t1)
+        rows.append([f"{w:g}"] + [f"{inph[n] / quasi_static[n]:.2f}" for n in names] + [f"{sign}/19", f"{inside}/19"])
+    sign0, inside0 = counts(quasi_static, t1)
+    rows.insert(0, ["0 (Table 1 above)"] + ["1"] * len(names) + [f"{sign0}/19", f"{inside0}/19"])
+    table = md_table(["ω rad/s"] + names + ["signs", "in range"], rows)
+    return f"""### Table 1's derivatives at the identification's frequencies (forced oscillation)
+
+`rotorsim derivs --fuselage off --oscillation-rad-s W` (docs/derivs_cli.md, "Forced oscillation"): each state or
+control oscillated alone about the trim, the loads' part in phase with the motion (as a fraction of the quasi-static
+derivative above) and the counts against the identifications. The identified 6-DOF models are fitted to manoeuvres
+whose content lies at these frequencies; the quasi-static derivatives are the ω → 0 limit (checked to 0.4 % at 0.25
+rad/s by `analysis_oscillation_validation`).
+
+{table}
+The roll derivatives that are too large (L_p, L_θ1c) keep their size to 4 rad/s: the rotor's response lag (the roll
+moment lags the roll rate by about 35 ms) does not explain the gap to the identifications, which lies in the model's
+roll-moment effectiveness (hub stiffness, roll inertia: data we lack). The cross-coupling and pitch derivatives fall
+with frequency (L_q and M_p by about a quarter at 4 rad/s). These counts are reported beside Table 1, not in its place:
+the issue's comparison is the quasi-static one.
+
+"""
 
 
 def hi_mu(ctx):

@@ -2,7 +2,9 @@
 //  Validation (Bo105 of config/bo105.yaml at Table 1's condition, 80 kt, 914 m, 33 states, fuselage off): at a low
 //  frequency (0.25 rad/s) the in-phase parts are a second method for the quasi-static derivatives of derivatives.hpp (the 19 of
 //  Table 1 within 2 %); at 2 and 4 rad/s, the band of the identification's manoeuvres, they are printed beside Table 1
-//  (docs/derivs_cli.md, "Forced oscillation").
+//  (docs/derivs_cli.md, "Forced oscillation"). Not guarded: the sign of the body acceleration told to the rotor (its
+//  effect, the flapping's response to the hub's angular acceleration once the blades' rigid share is out, is below
+//  what the lag check resolves: a mutation reversing it passed, tools/mutate 2026-12-18).
 #include "rotorsim/analysis/oscillation_derivatives.hpp"
 
 #include "rotorsim/analysis/aircraft_trim.hpp"

@@ -213,9 +213,7 @@ TEST(DerivsCli, ForcedOscillationInPhaseAndQuadratureByName) {
                                     "for j in d['derivatives'] if j[0] == k[0] and (('_' in j) == ('_' in k))) "
                                     "for k in d['derivatives'])");
   ASSERT_EQ(v.size(), 4u);
-  EXPECT_EQ(v[0], 60.0);
-  EXPECT_EQ(v[1], 60.0);
-  EXPECT_EQ(v[2], 0.25);
+  EXPECT_EQ(std::vector<double>(v.begin(), v.begin() + 3), (std::vector<double>{60.0, 60.0, 0.25}));  // names, frequency
   std::printf("forced oscillation at 0.25 rad/s vs the quasi-static derivatives (fast model): largest difference %.2e of its "
               "row's largest (tol 2e-2)\n", v[3]);
   EXPECT_LT(v[3], 2e-2);
