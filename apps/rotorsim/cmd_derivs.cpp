@@ -443,6 +443,15 @@ void write_csv(const std::string& path, const Run& run) {
     std::fprintf(f, "mode_%zu_re,%.10g,1/s,,%s\nmode_%zu_im,%.10g,1/s,,%s\n", i, m.eigenvalue.real(), run.fuselage.c_str(), i,
                  m.eigenvalue.imag(), run.fuselage.c_str());
   }
+  if (run.oscillation) {  // --oscillation-rad-s: the in-phase and quadrature parts, the units of the named derivatives
+    const std::vector<Named> units = named(run);
+    for (const bool quadrature : {false, true}) {
+      const auto parts = named_oscillation(run, quadrature);
+      for (std::size_t i = 0; i < parts.size(); ++i)
+        std::fprintf(f, "%s_%s_at_%g_rad_s,%.10g,%s,,%s\n", quadrature ? "quadrature" : "in_phase", parts[i].first.c_str(),
+                     run.oscillation->frequency_rad_s, parts[i].second, units[i].unit.c_str(), run.fuselage.c_str());
+    }
+  }
   std::fclose(f);
 }
 

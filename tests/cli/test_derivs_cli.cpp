@@ -217,10 +217,16 @@ TEST(DerivsCli, ForcedOscillationInPhaseAndQuadratureByName) {
   std::printf("forced oscillation at 0.25 rad/s vs the quasi-static derivatives (fast model): largest difference %.2e of its "
               "row's largest (tol 2e-2)\n", v[3]);
   EXPECT_LT(v[3], 2e-2);
-  const auto text = run_cli(kFast + "--oscillation-rad-s 2 --threads 2");
+  const std::string csv = tmp("oscillation.csv");
+  const auto text = run_cli(kFast + "--oscillation-rad-s 2 --threads 2 --out " + csv);
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("forced oscillation at 2 rad/s"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("L_theta1s"), std::string::npos) << text.out;
+  std::ifstream in(csv);
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) rows += line.rfind("in_phase_", 0) == 0 || line.rfind("quadrature_", 0) == 0;
+  EXPECT_EQ(rows, 120) << "60 in phase and 60 in quadrature";
+  std::remove(csv.c_str());
 }
 
 TEST(DerivsCli, BadOptionsExit2NamingThem) {
