@@ -133,13 +133,13 @@ inline L splat(double a) {
   return L{} + a;  // every lane a (for L = double, 0 + a is a exactly)
 }
 
-struct RowRuns {  // one row of the bracketing nodes' runs over the stations, and the onset's weights
-  const double* g0;
-  const double* g1;
-  const double* a0;
-  const double* b0;
-  const double* a1;
-  const double* b1;
+struct NodeRuns {  // one azimuth node's runs of one row over the stations
+  const double* map;      // [G_V G_omega]'s first entry (the others at strides of 3 nr)
+  const double* wake_lo;  // G_w at the skew bracket's lower entry
+  const double* wake_hi;  // and at its upper one
+};
+struct RowRuns {  // the bracketing nodes' runs and the onset's weights
+  NodeRuns node[2];
   std::size_t nr;
   const double* u;  // the onset's 8 inputs
   double s0, t;
@@ -177,8 +177,9 @@ template <class L>
 __attribute__((always_inline)) inline void row_lanes(const RowRuns& q, std::size_t i, double* v) {
   const L U0 = splat<L>(q.u[0]), U1 = splat<L>(q.u[1]), U2 = splat<L>(q.u[2]), U3 = splat<L>(q.u[3]),
           U4 = splat<L>(q.u[4]), U5 = splat<L>(q.u[5]), U6 = splat<L>(q.u[6]), U7 = splat<L>(q.u[7]);
-  const L acc0 = node_lanes<L>(q.g0, q.a0, q.b0, q.nr, i, U0, U1, U2, U3, U4, U5, U6, U7);
-  const L acc1 = node_lanes<L>(q.g1, q.a1, q.b1, q.nr, i, U0, U1, U2, U3, U4, U5, U6, U7);
+  const NodeRuns &n0 = q.node[0], &n1 = q.node[1];
+  const L acc0 = node_lanes<L>(n0.map, n0.wake_lo, n0.wake_hi, q.nr, i, U0, U1, U2, U3, U4, U5, U6, U7);
+  const L acc1 = node_lanes<L>(n1.map, n1.wake_lo, n1.wake_hi, q.nr, i, U0, U1, U2, U3, U4, U5, U6, U7);
   L w = splat<L>(0.0);  // as induced_velocity's Zero() and two accumulations (same bits)
   w += splat<L>(q.s0) * acc0;
   w += splat<L>(q.t) * acc1;
@@ -262,16 +263,11 @@ void RotorPlaneOperator::induced_velocity_row(const FuselageOnset& o, int n, dou
   const std::size_t nr = grid_.radial_stations_m.size();
   double* out[3] = {x, y, z};
   for (std::size_t r = 0; r < 3; ++r) {
-    const RowRuns q{&main_[main_offset(0, k0)] + r * nr,
-                    &main_[main_offset(0, k1)] + r * nr,
-                    &wake_[wake_offset(o.skew_index, 0, k0)] + r * nr,
-                    &wake_[wake_offset(o.skew_index + 1, 0, k0)] + r * nr,
-                    &wake_[wake_offset(o.skew_index, 0, k1)] + r * nr,
-                    &wake_[wake_offset(o.skew_index + 1, 0, k1)] + r * nr,
-                    nr,
-                    o.input.data(),
-                    1.0 - t,
-                    t};
+    const auto node = [&](int k) -> NodeRuns {
+      return {&main_[main_offset(0, k)] + r * nr, &wake_[wake_offset(o.skew_index, 0, k)] + r * nr,
+              &wake_[wake_offset(o.skew_index + 1, 0, k)] + r * nr};
+    };
+    const RowRuns q{{node(k0), node(k1)}, nr, o.input.data(), 1.0 - t, t};
 #if defined(__SSE2__)
     if (avx2) {
       row_avx2(q, static_cast<std::size_t>(n), out[r]);
