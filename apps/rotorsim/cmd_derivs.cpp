@@ -324,13 +324,16 @@ void print_text(const Run& run, const Aircraft& a, double speed_m_s, const Deriv
     fmt::print("\n  forced oscillation at {:g} rad/s ({:.2f} s, {} frames): Table 1's derivatives in phase with the motion and in "
                "quadrature (90 deg ahead), beside the quasi-static\n", run.oscillation->frequency_rad_s, run.oscillation_s,
                run.oscillation->frames);
-    fmt::print("  {:<10} {:>12} {:>12} {:>12} {:>7}\n", "deriv", "in_phase", "quadrature", "quasi_static", "ratio");
+    // lag_ms: the delay tau of a load D x(t - tau) with these parts, atan(-Q/P) / w (positive: the load lags the motion)
+    fmt::print("  {:<10} {:>12} {:>12} {:>12} {:>7} {:>8}\n", "deriv", "in_phase", "quadrature", "quasi_static", "ratio",
+               "lag_ms");
     for (const char* name : kTable1Names) {
       double p = NAN, q = NAN;
       for (std::size_t i = 0; i < in.size(); ++i)
         if (in[i].first == name) p = in[i].second, q = quad[i].second;
       const double quasi = lookup(qs, name);
-      fmt::print("  {:<10} {:12.5f} {:12.5f} {:12.5f} {:7.3f}\n", name, p, q, quasi, p / quasi);
+      fmt::print("  {:<10} {:12.5f} {:12.5f} {:12.5f} {:7.3f} {:8.1f}\n", name, p, q, quasi, p / quasi,
+                 1e3 * std::atan(-q / p) / run.oscillation->frequency_rad_s);
     }
   }
   fmt::print("\n  A8 (states u v w p q r Phi Theta; the derivatives plus the rigid-body kinematics and gravity)\n");

@@ -222,6 +222,7 @@ TEST(DerivsCli, ForcedOscillationInPhaseAndQuadratureByName) {
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("forced oscillation at 2 rad/s"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("L_theta1s"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("lag_ms"), std::string::npos) << text.out;
   std::ifstream in(csv);
   int rows = 0;
   for (std::string line; std::getline(in, line);) rows += line.rfind("in_phase_", 0) == 0 || line.rfind("quadrature_", 0) == 0;
