@@ -37,7 +37,7 @@ function(rotorsim_benchmark name)
   rotorsim_warnings(${name})
 endfunction()
 
-foreach(module layers math config blade aero inflow panel rotor fuselage aircraft analysis exec flight cli install fuzz)
+foreach(module layers tools math config blade aero inflow panel rotor fuselage aircraft analysis exec flight cli install fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
