@@ -157,20 +157,30 @@ struct Named {
   double value, unprimed;  // unprimed: the (1/Ixx) dL, (1/Izz) dN value for L, N rows (else = value)
 };
 
+// The 60 derivatives in their order, f(name, row, column): the stability ones (column 0..5: u v w p q r), then the
+// control ones (column 6 + k: collective, longitudinal, lateral, pedal).
+template <class F>
+void for_each_derivative(F&& f) {
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) f(fmt::format("{}{}", kRows[i], kCols[j]), i, j);
+  for (int k = 0; k < 4; ++k)
+    for (int i = 0; i < 6; ++i) f(fmt::format("{}_{}", kRows[i], kControls[k]), i, 6 + k);
+}
+
 std::vector<Named> named(const Run& run) {
   std::vector<Named> v;
   const analysis::FlightDerivatives& d = run.d;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) {
-      const double un = i == 3 ? d.unprimed_stability(0, j) : i == 5 ? d.unprimed_stability(1, j) : d.stability(i, j);
-      v.push_back({fmt::format("{}{}", kRows[i], kCols[j]), stability_unit(i, j), d.stability(i, j), un});
-    }
-  for (int k = 0; k < 4; ++k)
-    for (int i = 0; i < 6; ++i) {
+  for_each_derivative([&](std::string name, int i, int c) {
+    if (c < 6) {
+      const double un = i == 3 ? d.unprimed_stability(0, c) : i == 5 ? d.unprimed_stability(1, c) : d.stability(i, c);
+      v.push_back({std::move(name), stability_unit(i, c), d.stability(i, c), un});
+    } else {
+      const int k = c - 6;
       const double s = run.sense[static_cast<std::size_t>(k)];
       const double un = i == 3 ? d.unprimed_control(0, k) : i == 5 ? d.unprimed_control(1, k) : d.control(i, k);
-      v.push_back({fmt::format("{}_{}", kRows[i], kControls[k]), control_unit(i), s * d.control(i, k), s * un});
+      v.push_back({std::move(name), control_unit(i), s * d.control(i, k), s * un});
     }
+  });
   return v;
 }
 
@@ -180,11 +190,9 @@ std::vector<std::pair<std::string, double>> named_oscillation(const Run& run, bo
   const analysis::OscillationDerivatives& d = *run.oscillation;
   const analysis::Matrix6d& a = quadrature ? d.stability_quadrature : d.stability_in_phase;
   const analysis::Matrix64d& b = quadrature ? d.control_quadrature : d.control_in_phase;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) v.emplace_back(fmt::format("{}{}", kRows[i], kCols[j]), a(i, j));
-  for (int k = 0; k < 4; ++k)
-    for (int i = 0; i < 6; ++i)
-      v.emplace_back(fmt::format("{}_{}", kRows[i], kControls[k]), run.sense[static_cast<std::size_t>(k)] * b(i, k));
+  for_each_derivative([&](std::string name, int i, int c) {
+    v.emplace_back(std::move(name), c < 6 ? a(i, c) : run.sense[static_cast<std::size_t>(c - 6)] * b(i, c - 6));
+  });
   return v;
 }
 
@@ -236,6 +244,22 @@ std::vector<Table1Row> read_table1(const std::string& path) {
 
 std::string cellf(double v, const char* f = "{:9.4f}") { return std::isfinite(v) ? fmt::format(fmt::runtime(f), v) : fmt::format("{:>9}", "-"); }
 
+// What AFDD, DLR and NAE identified for one derivative: the range they span and the sign of their majority (0: a tie).
+struct IdentificationBand {
+  double lo = INFINITY, hi = -INFINITY;
+  int majority = 0;
+  bool sign_ok(double v) const { return majority == 0 || (v > 0) == (majority > 0); }
+  bool inside(double v) const { return v >= lo && v <= hi; }
+};
+IdentificationBand band_of(const Table1Row& r) {
+  IdentificationBand b;
+  int pos = 0, neg = 0;
+  for (double id : {r.afdd, r.dlr, r.nae})
+    if (std::isfinite(id)) { b.lo = std::min(b.lo, id); b.hi = std::max(b.hi, id); (id > 0 ? pos : neg)++; }
+  b.majority = pos > neg ? 1 : neg > pos ? -1 : 0;
+  return b;
+}
+
 void print_table1(std::FILE* f, const std::vector<Table1Row>& t, const Run& nf, const Run& wf) {
   const std::vector<Named> a = named(nf), b = named(wf);
   fmt::print(f, "\nTable 1 (paper, tests/data/table1_bo105.csv) beside ours: nf = fuselage off, wf = fuselage {}; rel = (wf - nf) / nf\n",
@@ -245,13 +269,9 @@ void print_table1(std::FILE* f, const std::vector<Table1Row>& t, const Run& nf, 
   int in_range_nf = 0, in_range_wf = 0, sign_nf = 0, sign_wf = 0;
   for (const Table1Row& r : t) {
     const double x = lookup(a, r.name), y = lookup(b, r.name);
-    double lo = INFINITY, hi = -INFINITY;
-    int pos = 0, neg = 0;
-    for (double id : {r.afdd, r.dlr, r.nae})
-      if (std::isfinite(id)) { lo = std::min(lo, id); hi = std::max(hi, id); (id > 0 ? pos : neg)++; }
-    const int majority = pos > neg ? 1 : neg > pos ? -1 : 0;
-    const auto sign_ok = [&](double v) { return majority == 0 || (v > 0) == (majority > 0); };
-    const auto inside = [&](double v) { return v >= lo && v <= hi; };
+    const IdentificationBand band = band_of(r);
+    const auto sign_ok = [&band](double v) { return band.sign_ok(v); };
+    const auto inside = [&band](double v) { return band.inside(v); };
     in_range_nf += inside(x); in_range_wf += inside(y); sign_nf += sign_ok(x); sign_wf += sign_ok(y);
     fmt::print(f, "  {:<10} {:<12} {} {} {:8.2f} | {} {} {:8.3f} | {} {} {} {:>3}/{:<2} {:>2}/{:<2}\n", r.name, r.unit, cellf(x), cellf(y),
                100.0 * (y - x) / x, cellf(r.nf), cellf(r.wf), r.rel, cellf(r.afdd), cellf(r.dlr), cellf(r.nae),
@@ -264,14 +284,12 @@ void print_table1(std::FILE* f, const std::vector<Table1Row>& t, const Run& nf, 
     const auto osc = named_oscillation(*run, false);
     int sign = 0, in = 0;
     for (const Table1Row& r : t) {
-      double v = NAN, lo = INFINITY, hi = -INFINITY;
+      double v = NAN;
       for (const auto& [name, value] : osc)
         if (name == r.name) v = value;
-      int pos = 0, neg = 0;
-      for (double id : {r.afdd, r.dlr, r.nae})
-        if (std::isfinite(id)) { lo = std::min(lo, id); hi = std::max(hi, id); (id > 0 ? pos : neg)++; }
-      sign += pos == neg || (v > 0) == (pos > neg);
-      in += v >= lo && v <= hi;
+      const IdentificationBand band = band_of(r);
+      sign += band.sign_ok(v);
+      in += band.inside(v);
     }
     fmt::print(f, "  forced oscillation at {:g} rad/s, fuselage {} (in-phase parts; not Table 1's quasi-static method): sign "
                "{}/19, inside the range {}/19\n", run->oscillation->frequency_rad_s, run->fuselage, sign, in);

@@ -45,6 +45,10 @@ void check_derivative_options(const DerivativeOptions& o) {
   need(o.threads >= 1 && o.threads <= kPerturbationCount, "threads", o.threads, "an integer in [1, 20]");
 }
 
+double derivative_step(const DerivativeOptions& o, int k) {
+  return k < 2 ? o.velocity_step_m_s : k < 3 ? o.vertical_velocity_step_m_s : k < 6 ? o.rate_step_rad_s : o.control_step_pct;
+}
+
 double& control_of(aircraft::PilotControls& c, int k) {
   switch (k) {
     case 0: return c.collective_pct;
@@ -163,7 +167,7 @@ FlightDerivatives derivatives_from_loads(const aircraft::RigidBodyModel& body, c
                                          const LoadFunction& loads, DerivativeProgress* progress) {
   check_derivative_options(o);
   FlightDerivatives d;
-  for (int k = 0; k < 10; ++k) d.steps[k] = k < 2 ? o.velocity_step_m_s : k < 3 ? o.vertical_velocity_step_m_s : k < 6 ? o.rate_step_rad_s : o.control_step_pct;
+  for (int k = 0; k < 10; ++k) d.steps[k] = derivative_step(o, k);
   // The perturbed inputs, checked before any march.
   std::array<aircraft::RigidBodyState, kPerturbationCount> bodies;
   std::array<aircraft::PilotControls, kPerturbationCount> controls;

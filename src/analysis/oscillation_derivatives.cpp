@@ -47,10 +47,6 @@ void check(const OscillationOptions& o) {
   check_derivative_options(o.steps);
 }
 
-double amplitude_of(const DerivativeOptions& s, int k) {
-  return k < 2 ? s.velocity_step_m_s : k < 3 ? s.vertical_velocity_step_m_s : k < 6 ? s.rate_step_rad_s : s.control_step_pct;
-}
-
 }  // namespace
 
 OscillationDerivatives oscillation_derivatives(const aircraft::AircraftModel& model, const AircraftTrimResult& trim,
@@ -61,7 +57,7 @@ OscillationDerivatives oscillation_derivatives(const aircraft::AircraftModel& mo
   const long n_settle = std::lround(settle_cycles * period / dt), n_fit = std::lround(o.integrate_cycles * period / dt);
   for (int k = 6; k < 10; ++k) {  // a control's oscillation must stay on its travel
     aircraft::PilotControls c = trim.point.controls;
-    const double x = control_of(c, k - 6), a = amplitude_of(o.steps, k);
+    const double x = control_of(c, k - 6), a = derivative_step(o.steps, k);
     if (!(x - a >= 0.0 && x + a <= 100.0))
       throw InputError("forced oscillation: the " + std::string(kPerturbedNames[k]) + " oscillation, trim " +
                        std::to_string(x) + " % +- " + std::to_string(a) + " %, leaves the travel [0, 100] %");
@@ -76,7 +72,7 @@ OscillationDerivatives oscillation_derivatives(const aircraft::AircraftModel& mo
     for (int k = next++; k < 10; k = next++) {
       try {
         aircraft::AircraftState s = trimmed;
-        const double a = amplitude_of(o.steps, k);
+        const double a = derivative_step(o.steps, k);
         FundamentalFit fit(w);
         for (long n = 0; n < n_settle + n_fit; ++n) {
           const double t = static_cast<double>(n) * dt, sn = std::sin(w * t), cs = std::cos(w * t);

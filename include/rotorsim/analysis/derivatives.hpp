@@ -137,6 +137,9 @@ struct FlightDerivatives {
   bool all_periodic = true;
 };
 
+// The step of perturbed quantity k (kPerturbedNames' order): m/s for u, v, w, rad/s for p, q, r, % for the controls.
+double derivative_step(const DerivativeOptions& options, int k);
+
 // Control k of derivatives.hpp's order (0 collective, 1 longitudinal, 2 lateral, 3 pedal), % of travel.
 double& control_of(aircraft::PilotControls& controls, int k);
 
