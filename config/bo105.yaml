@@ -149,6 +149,7 @@ rotor_model:                       # the assembled rotor's discretisation (src/r
   damping_ratio: {flap: 0.01, lag: 0.01, torsion: 0.01}   # [E] structural, fraction of critical (no public Bo105 figure)
   dt_s: 0.002                      # the rotor's step for trims and `rotorsim rotor` (`rotorsim run` uses executive.frame_period_s)
   # steps_per_frame: 2            # the rotor's own steps per frame, 1..16; absent = what the wake needs (2 for 96 states, else 1)
+  root_inertia_points: 4           # inertia-only points between the blade root and root_cutout_m (0..50; 0 = their mass in no load): eq 80 from eR
 
 inflow:                            # Peters–He dynamic wake + Zhao–Prasad wake distortion (src/inflow, paper §2.4)
   states: 62                       # paper: 62 states in most results = (M, P) = (8, 10) (peters_he_inflow.md §3); or give max_harmonic + max_power

@@ -23,6 +23,12 @@ RotorRigidInertia rotor_rigid_inertia(const rotor::RotorModel& rotor) {
     m += dm;
     mz += dm * (rotor.r_m[j] - o.root_offset_m) * std::sin(o.precone_rad);
   }
+  const rotor::RootInertiaPoints& rp = rotor.root_inertia;  // the blade inboard of the cut-out, in eq 80 too
+  for (std::size_t j = 0; j < rp.r_m.size(); ++j) {
+    const double dm = rp.width_m[j] * rp.sections->mass_per_length_kg_m()[j];
+    m += dm;
+    mz += dm * (rp.r_m[j] - o.root_offset_m) * std::sin(o.precone_rad);
+  }
   RotorRigidInertia r;
   r.mass_kg = o.n_blades * m;
   const double zc = m > 0.0 ? mz / m : 0.0;

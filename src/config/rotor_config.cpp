@@ -24,7 +24,7 @@ namespace rotorsim::config {
 
 RotorModelConfig parse_rotor_model(const ConfigNode& n) {
   n.expect_keys({"n_elements", "element_spacing", "modes_per_dof", "damping_ratio", "dt_s", "steps_per_frame",
-                  "quasi_static_beyond_nyquist"});
+                  "quasi_static_beyond_nyquist", "root_inertia_points"});
   RotorModelConfig c;
   if (n.has("n_elements")) c.n_elements = n.integer("n_elements", 1, 200);
   if (n.has("element_spacing"))
@@ -47,6 +47,7 @@ RotorModelConfig parse_rotor_model(const ConfigNode& n) {
   if (n.has("dt_s")) c.dt_s = n.number("dt_s", Range::open_closed(0.0, 0.02));
   if (n.has("steps_per_frame")) c.steps_per_frame = n.integer("steps_per_frame", 1, 16);
   if (n.has("quasi_static_beyond_nyquist")) c.quasi_static_beyond_nyquist = n.boolean("quasi_static_beyond_nyquist");
+  if (n.has("root_inertia_points")) c.root_inertia_points = n.integer("root_inertia_points", 0, 50);
   return c;
 }
 
@@ -151,6 +152,7 @@ rotor::RotorOptions wind_tunnel_rotor_options(const RotorConfig& c, int peters_h
   o.speed_of_sound_m_s = air.speed_of_sound_m_s;
   o.dt_s = c.rotor_model.dt_s;
   o.quasi_static_beyond_nyquist = c.rotor_model.quasi_static_beyond_nyquist;
+  o.root_inertia_points = c.rotor_model.root_inertia_points;
   o.steps_per_frame = c.rotor_model.steps_per_frame > 0
                           ? c.rotor_model.steps_per_frame
                           : rotor_steps_needed_for_wake(o.peters_he.max_harmonic, o.peters_he.max_power);

@@ -46,6 +46,121 @@ double largest_difference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 
 void fail(const std::string& what) { throw InputError("blade moments: " + what); }
 
+// One set of load points at centres r (widths w; point j covers [r_j - w_j/2, r_j + w_j/2]) and the quadrature
+// outboard of each station.
+BladeMomentModel::LoadPoints load_points(const std::vector<double>& r, const std::vector<double>& w, const SectionModel& sec,
+                                         const blade::ShapeTable& flap, const blade::ShapeTable& lag,
+                                         const blade::ShapeTable& torsion, const blade::BladeDescription* desc,
+                                         const std::vector<double>& stations_m, double radius_m) {
+  BladeMomentModel::LoadPoints lp;
+  lp.n = static_cast<int>(r.size());
+  lp.width_m = w;
+  lp.flap = flap;
+  lp.lag = lag;
+  lp.torsion = torsion;
+  for (std::size_t j = 0; j < r.size(); ++j) {
+    lp.mass_kg_m.push_back(sec.mass_per_length_kg_m()[j]);
+    lp.polar_kg_m.push_back(sec.polar_inertia_per_length_kg_m()[j]);
+    // The modal analysis' propeller inertia, integral of (eta^2 - zeta^2) dm = I_theta - 2 I_zeta (modal_analysis.cpp).
+    lp.propeller_kg_m.push_back(desc ? table_at(desc->stations.r_m, desc->stations.polar_inertia_kg_m, r[j]) -
+                                           2.0 * table_at(desc->stations.r_m, desc->stations.thickness_inertia_kg_m, r[j])
+                                     : 0.0);
+  }
+  const int n = lp.n;
+  for (const double s : stations_m) {
+    int first = n, cut = -1;
+    double cut_width = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const double inner = r[static_cast<std::size_t>(j)] - 0.5 * w[static_cast<std::size_t>(j)];
+      const double outer = r[static_cast<std::size_t>(j)] + 0.5 * w[static_cast<std::size_t>(j)];
+      if (inner >= s - 1e-12 * radius_m) {
+        first = j;
+        break;
+      }
+      if (outer > s) {
+        cut = j;
+        cut_width = outer - s;
+      }
+    }
+    lp.first_outboard.push_back(first);
+    lp.straddled.push_back(cut);
+    lp.straddled_width_m.push_back(cut_width);
+    // The centroid of the straddled part, at radius c, between the point centres a and b that bracket c.
+    int a = 0, b = 0;
+    double t = 0.0;
+    if (cut >= 0 && n > 1) {
+      const double c = s + 0.5 * cut_width;
+      a = 0;
+      while (a + 2 < n && r[static_cast<std::size_t>(a + 1)] < c) ++a;
+      b = a + 1;
+      t = (c - r[static_cast<std::size_t>(a)]) / (r[static_cast<std::size_t>(b)] - r[static_cast<std::size_t>(a)]);
+    }
+    lp.centroid_a.push_back(a);
+    lp.centroid_b.push_back(b);
+    lp.centroid_t.push_back(t);
+  }
+  return lp;
+}
+
+// (80) at every station over one set of points, added to out (n_blades x n_stations).
+void add_outboard(const BladeMomentModel::LoadPoints& lp, int n_blades, int n_stations, ElementVectorsIn r,
+                  ElementVectorsIn df, ElementVectorsIn dm, const Eigen::Vector3d* r_s, Eigen::Vector3d* out) {
+  const int ne = lp.n;
+  for (int i = 0; i < n_blades; ++i)
+    for (int s = 0; s < n_stations; ++s) {
+      const Eigen::Vector3d& o = r_s[i * n_stations + s];
+      double T[3] = {0.0, 0.0, 0.0};
+      // (80) at s: w (r_p - r_s) x df + w dm, for the point's part of width w at r_p.
+      auto add = [&](std::size_t p, double w, double rx, double ry, double rz) {
+        const double ax = rx - o.x(), ay = ry - o.y(), az = rz - o.z();
+        T[0] += w * ((ay * df.z[p] - az * df.y[p]) + dm.x[p]);
+        T[1] += w * ((az * df.x[p] - ax * df.z[p]) + dm.y[p]);
+        T[2] += w * ((ax * df.y[p] - ay * df.x[p]) + dm.z[p]);
+      };
+      const auto S = static_cast<std::size_t>(s);
+      const std::size_t base = static_cast<std::size_t>(i * ne);
+      for (int j = lp.first_outboard[S]; j < ne; ++j) {
+        const std::size_t p = base + static_cast<std::size_t>(j);
+        add(p, lp.width_m[static_cast<std::size_t>(j)], r.x[p], r.y[p], r.z[p]);
+      }
+      if (lp.straddled[S] >= 0) {
+        const std::size_t p = base + static_cast<std::size_t>(lp.straddled[S]);
+        const std::size_t a = base + static_cast<std::size_t>(lp.centroid_a[S]);
+        const std::size_t b = base + static_cast<std::size_t>(lp.centroid_b[S]);
+        const double t = lp.centroid_t[S];
+        add(p, lp.straddled_width_m[S], r.x[a] + t * (r.x[b] - r.x[a]), r.y[a] + t * (r.y[b] - r.y[a]),
+            r.z[a] + t * (r.z[b] - r.z[a]));
+      }
+      out[i * n_stations + s] += Eigen::Vector3d(T[0], T[1], T[2]);
+    }
+}
+
+// The modal terms per unit span at one set of points (blade_moments.hpp): D'Alembert of the elastic acceleration,
+// propeller moment of the twist.
+void modal_terms(const BladeMomentModel::LoadPoints& lp, const ModalResponseModel& mm, int n_blades, double omega_rad_s,
+                 const Eigen::MatrixXd& q_ddot, const ModalState& st, ElementVectorStore& df, ElementVectorStore& dm) {
+  const double W2 = omega_rad_s * omega_rad_s;
+  const int ne = lp.n;
+  for (int i = 0; i < n_blades; ++i)
+    for (int j = 0; j < ne; ++j) {
+      double aF = 0.0, aL = 0.0, aT = 0.0, th = 0.0;
+      for (int k = 0; k < mm.count[0]; ++k) aF += lp.flap.value(j, k) * q_ddot(mm.first[0] + k, i);
+      for (int k = 0; k < mm.count[1]; ++k) aL += lp.lag.value(j, k) * q_ddot(mm.first[1] + k, i);
+      for (int k = 0; k < mm.count[2]; ++k) {
+        aT += lp.torsion.value(j, k) * q_ddot(mm.first[2] + k, i);
+        th += lp.torsion.value(j, k) * st.q(mm.first[2] + k, i);
+      }
+      const auto J = static_cast<std::size_t>(j);
+      const std::size_t p = static_cast<std::size_t>(i * ne + j);
+      df.x[p] = 0.0;
+      df.y[p] = lp.mass_kg_m[J] * aL;  // lag along -y_A: -m (-w_L'') along y_A
+      df.z[p] = -lp.mass_kg_m[J] * aF;
+      dm.x[p] = -lp.polar_kg_m[J] * aT - W2 * lp.propeller_kg_m[J] * th;
+      dm.y[p] = 0.0;
+      dm.z[p] = 0.0;
+    }
+}
+
 }  // namespace
 
 BladeMomentModel::BladeMomentModel(const RotorModel& rotor, std::vector<double> stations, const blade::BladeDescription* stiffness)
@@ -57,7 +172,6 @@ BladeMomentModel::BladeMomentModel(const RotorModel& rotor, std::vector<double> 
   omega_rad_s = o.omega_rad_s;
   root_offset_m = o.root_offset_m;
   modal = rotor.modal;
-  width_m = rotor.width_m;
   if (stations_m.empty()) fail("no stations given");
   for (std::size_t s = 0; s < stations_m.size(); ++s)
     if (!(stations_m[s] >= o.root_offset_m && stations_m[s] <= o.radius_m))
@@ -95,66 +209,25 @@ BladeMomentModel::BladeMomentModel(const RotorModel& rotor, std::vector<double> 
   } else {
     flap = lag = torsion = empty_table(stations_m);
   }
-  element_flap = rotor.flap;
-  element_lag = rotor.lag;
-  element_torsion = rotor.torsion;
   for (const double s : stations_m) {
     EI_flap_N_m2.push_back(desc ? table_at(desc->stations.r_m, desc->stations.flap_EI_N_m2, s) : 0.0);
     EI_lag_N_m2.push_back(desc ? table_at(desc->stations.r_m, desc->stations.lag_EI_N_m2, s) : 0.0);
     GJ_N_m2.push_back(desc ? table_at(desc->stations.r_m, desc->stations.torsion_GJ_N_m2, s) : 0.0);
   }
-
-  const auto ne = static_cast<std::size_t>(n_elements);
-  for (std::size_t j = 0; j < ne; ++j) {
-    mass_kg_m.push_back(rotor.sections.mass_per_length_kg_m()[j]);
-    polar_kg_m.push_back(rotor.sections.polar_inertia_per_length_kg_m()[j]);
-    const double r = rotor.r_m[j];
-    // The modal analysis' propeller inertia, integral of (eta^2 - zeta^2) dm = I_theta - 2 I_zeta (modal_analysis.cpp).
-    propeller_kg_m.push_back(desc ? table_at(desc->stations.r_m, desc->stations.polar_inertia_kg_m, r) -
-                                        2.0 * table_at(desc->stations.r_m, desc->stations.thickness_inertia_kg_m, r)
-                                  : 0.0);
-  }
-
-  // The quadrature outboard of each station: element j covers [r_j - w_j/2, r_j + w_j/2].
-  for (const double s : stations_m) {
-    int first = n_elements, cut = -1;
-    double cut_width = 0.0;
-    for (int j = 0; j < n_elements; ++j) {
-      const double inner = rotor.r_m[static_cast<std::size_t>(j)] - 0.5 * width_m[static_cast<std::size_t>(j)];
-      const double outer = rotor.r_m[static_cast<std::size_t>(j)] + 0.5 * width_m[static_cast<std::size_t>(j)];
-      if (inner >= s - 1e-12 * o.radius_m) {
-        first = j;
-        break;
-      }
-      if (outer > s) {
-        cut = j;
-        cut_width = outer - s;
-      }
-    }
-    first_outboard.push_back(first);
-    straddled.push_back(cut);
-    straddled_width_m.push_back(cut_width);
-    // The centroid of the straddled part, at radius c, between the element centres a and b that bracket c.
-    int a = 0, b = 0;
-    double t = 0.0;
-    if (cut >= 0 && n_elements > 1) {
-      const double c = s + 0.5 * cut_width;
-      a = 0;
-      while (a + 2 < n_elements && rotor.r_m[static_cast<std::size_t>(a + 1)] < c) ++a;
-      b = a + 1;
-      t = (c - rotor.r_m[static_cast<std::size_t>(a)]) /
-          (rotor.r_m[static_cast<std::size_t>(b)] - rotor.r_m[static_cast<std::size_t>(a)]);
-    }
-    centroid_a.push_back(a);
-    centroid_b.push_back(b);
-    centroid_t.push_back(t);
-  }
+  elements = load_points(rotor.r_m, rotor.width_m, rotor.sections, rotor.flap, rotor.lag, rotor.torsion, desc, stations_m,
+                         o.radius_m);
+  const RootInertiaPoints& rp = rotor.root_inertia;
+  if (rp.sections)
+    root_points = load_points(rp.r_m, rp.width_m, *rp.sections, rp.flap, rp.lag, rp.torsion, desc, stations_m, o.radius_m);
 }
 
 BladeMomentWorkspace::BladeMomentWorkspace(const BladeMomentModel& m)
     : q_ddot(Eigen::MatrixXd::Zero(m.modal.n_modes(), m.n_blades)),
       df_modal_A(static_cast<std::size_t>(m.n_blades * m.n_elements)),
       dm_modal_A(static_cast<std::size_t>(m.n_blades * m.n_elements)),
+      root_df_modal_A(static_cast<std::size_t>(m.n_blades * m.root_points.n)),
+      root_dm_modal_A(static_cast<std::size_t>(m.n_blades * m.root_points.n)),
+      root_points_root(static_cast<std::size_t>(m.n_blades)),
       r_s_A(static_cast<std::size_t>(m.n_blades * m.n_stations), Eigen::Vector3d::Zero()) {}
 
 BladeMoments::BladeMoments(const BladeMomentModel& m)
@@ -181,40 +254,13 @@ void blade_moments_from_curvature(const BladeMomentModel& m, const ModalState& s
 
 void outboard_moments(const BladeMomentModel& m, ElementVectorsIn r, ElementVectorsIn df, ElementVectorsIn dm,
                       const Eigen::Vector3d* r_s, Eigen::Vector3d* out) {
-  const int ne = m.n_elements;
-  for (int i = 0; i < m.n_blades; ++i)
-    for (int s = 0; s < m.n_stations; ++s) {
-      const Eigen::Vector3d& o = r_s[i * m.n_stations + s];
-      double T[3] = {0.0, 0.0, 0.0};
-      // (80) at s: w (r_p - r_s) x df + w dm, for the element part of width w at the point r_p.
-      auto add = [&](std::size_t p, double w, double rx, double ry, double rz) {
-        const double ax = rx - o.x(), ay = ry - o.y(), az = rz - o.z();
-        T[0] += w * ((ay * df.z[p] - az * df.y[p]) + dm.x[p]);
-        T[1] += w * ((az * df.x[p] - ax * df.z[p]) + dm.y[p]);
-        T[2] += w * ((ax * df.y[p] - ay * df.x[p]) + dm.z[p]);
-      };
-      const auto S = static_cast<std::size_t>(s);
-      const std::size_t base = static_cast<std::size_t>(i * ne);
-      for (int j = m.first_outboard[S]; j < ne; ++j) {
-        const std::size_t p = base + static_cast<std::size_t>(j);
-        add(p, m.width_m[static_cast<std::size_t>(j)], r.x[p], r.y[p], r.z[p]);
-      }
-      if (m.straddled[S] >= 0) {
-        const std::size_t p = base + static_cast<std::size_t>(m.straddled[S]);
-        const std::size_t a = base + static_cast<std::size_t>(m.centroid_a[S]);
-        const std::size_t b = base + static_cast<std::size_t>(m.centroid_b[S]);
-        const double t = m.centroid_t[S];
-        add(p, m.straddled_width_m[S], r.x[a] + t * (r.x[b] - r.x[a]), r.y[a] + t * (r.y[b] - r.y[a]),
-            r.z[a] + t * (r.z[b] - r.z[a]));
-      }
-      out[i * m.n_stations + s] = Eigen::Vector3d(T[0], T[1], T[2]);
-    }
+  for (int p = 0; p < m.n_blades * m.n_stations; ++p) out[p].setZero();
+  add_outboard(m.elements, m.n_blades, m.n_stations, r, df, dm, r_s, out);
 }
 
 void blade_moments_from_loads(const BladeMomentModel& m, const RotorWorkspace& ws, const ModalState& st,
                               BladeMomentWorkspace& bw, BladeMoments& out) {
   const auto& mm = m.modal;
-  const int ne = m.n_elements;
   // The station points on the deflected elastic axis, eq 60's geometry (element_kinematics.cpp) in C_i:
   // (L cos beta cos zeta, -w_L, w_F), L = s - eR, sin beta = w_F / L, sin zeta = w_L / L (eq 61); to A_i.
   for (int i = 0; i < m.n_blades; ++i) {
@@ -234,31 +280,30 @@ void blade_moments_from_loads(const BladeMomentModel& m, const RotorWorkspace& w
     }
   }
   outboard_moments(m, ws.r_p_A.in(), ws.df_A.in(), ws.dm_A.in(), bw.r_s_A.data(), out.loads_A.data());
+  const RootInertiaWorkspace& rw = ws.root_inertia;
+  const bool root_points = m.root_points.n > 0;
+  if (root_points)  // the inertia-only points inboard of the cut-out (eq 80 from eR)
+    add_outboard(m.root_points, m.n_blades, m.n_stations, rw.r_p_A.in(), rw.df_A.in(), rw.dm_A.in(), bw.r_s_A.data(),
+                 out.loads_A.data());
 
   // The modal terms (blade_moments.hpp): D'Alembert of the elastic acceleration, propeller moment of the twist.
   modal_acceleration(m.modal, ws.Q, st, bw.q_ddot);
-  const double W2 = m.omega_rad_s * m.omega_rad_s;
-  for (int i = 0; i < m.n_blades; ++i)
-    for (int j = 0; j < ne; ++j) {
-      double aF = 0.0, aL = 0.0, aT = 0.0, th = 0.0;
-      for (int k = 0; k < mm.count[0]; ++k) aF += m.element_flap.value(j, k) * bw.q_ddot(mm.first[0] + k, i);
-      for (int k = 0; k < mm.count[1]; ++k) aL += m.element_lag.value(j, k) * bw.q_ddot(mm.first[1] + k, i);
-      for (int k = 0; k < mm.count[2]; ++k) {
-        aT += m.element_torsion.value(j, k) * bw.q_ddot(mm.first[2] + k, i);
-        th += m.element_torsion.value(j, k) * st.q(mm.first[2] + k, i);
-      }
-      const auto J = static_cast<std::size_t>(j);
-      const std::size_t p = static_cast<std::size_t>(i * ne + j);
-      bw.df_modal_A.x[p] = 0.0;
-      bw.df_modal_A.y[p] = m.mass_kg_m[J] * aL;   // lag along -y_A: -m (-w_L'') along y_A
-      bw.df_modal_A.z[p] = -m.mass_kg_m[J] * aF;
-      bw.dm_modal_A.x[p] = -m.polar_kg_m[J] * aT - W2 * m.propeller_kg_m[J] * th;
-      bw.dm_modal_A.y[p] = 0.0;
-      bw.dm_modal_A.z[p] = 0.0;
-    }
+  modal_terms(m.elements, m.modal, m.n_blades, m.omega_rad_s, bw.q_ddot, st, bw.df_modal_A, bw.dm_modal_A);
   outboard_moments(m, ws.r_p_A.in(), bw.df_modal_A.in(), bw.dm_modal_A.in(), bw.r_s_A.data(), out.modal_terms_A.data());
-  blade_root_loads(static_cast<std::size_t>(m.n_blades), static_cast<std::size_t>(ne), m.width_m.data(), ws.r_p_A.in(),
-                   bw.df_modal_A.in(), bw.dm_modal_A.in(), out.modal_terms_root.data());
+  blade_root_loads(static_cast<std::size_t>(m.n_blades), static_cast<std::size_t>(m.n_elements), m.elements.width_m.data(),
+                   ws.r_p_A.in(), bw.df_modal_A.in(), bw.dm_modal_A.in(), out.modal_terms_root.data());
+  if (root_points) {
+    modal_terms(m.root_points, m.modal, m.n_blades, m.omega_rad_s, bw.q_ddot, st, bw.root_df_modal_A, bw.root_dm_modal_A);
+    add_outboard(m.root_points, m.n_blades, m.n_stations, rw.r_p_A.in(), bw.root_df_modal_A.in(), bw.root_dm_modal_A.in(),
+                 bw.r_s_A.data(), out.modal_terms_A.data());
+    blade_root_loads(static_cast<std::size_t>(m.n_blades), static_cast<std::size_t>(m.root_points.n),
+                     m.root_points.width_m.data(), rw.r_p_A.in(), bw.root_df_modal_A.in(), bw.root_dm_modal_A.in(),
+                     bw.root_points_root.data());
+    for (int i = 0; i < m.n_blades; ++i) {
+      out.modal_terms_root[static_cast<std::size_t>(i)].force_N += bw.root_points_root[static_cast<std::size_t>(i)].force_N;
+      out.modal_terms_root[static_cast<std::size_t>(i)].moment_Nm += bw.root_points_root[static_cast<std::size_t>(i)].moment_Nm;
+    }
+  }
 }
 
 }  // namespace rotorsim::rotor

@@ -39,6 +39,8 @@ void check(const RotorOptions& o) {
           "hub shaft tilt must be finite, |.| < 1", o.hub.shaft_tilt_forward_rad);
   require(o.hub.psi_w_rad == 0.0, "hub psi_w_rad must be 0 (docs/rotor.md: O fixed to the hub)", o.hub.psi_w_rad);
   require(o.n_elements >= 1 && o.n_elements <= 200, "n_elements must be 1..200", o.n_elements);
+  require(o.root_inertia_points >= 0 && o.root_inertia_points <= 50, "root_inertia_points must be 0..50",
+          o.root_inertia_points);
   require(finite(o.mass_per_length_kg_m) && o.mass_per_length_kg_m >= 0.0, "mass_per_length_kg_m must be >= 0",
           o.mass_per_length_kg_m);
   require(finite(o.polar_inertia_per_length_kg_m) && o.polar_inertia_per_length_kg_m >= 0.0,
@@ -143,13 +145,18 @@ RotorModel::RotorModel(const RotorOptions& options)
   const SpanQuadrature quad = midpoint_quadrature(element_edges(o));
   r_m = quad.r_m;
   width_m = quad.weight_m;
-  for (const double r : r_m) {
-    // The pretwist of the description's table when given, else the linear twist zero at 0.75 R.
+  // The pretwist of the description's table when given, else the linear twist zero at 0.75 R.
+  auto station_at = [&o](double r) {
     const double twist = o.blade_description
                              ? table_at(o.blade_description->stations.r_m, o.blade_description->stations.pretwist_rad, r)
                              : o.linear_twist_rad * (r / o.radius_m - 0.75);
-    stations.push_back(make_element_station(r, o.root_offset_m, 0.0, twist));
-  }
+    return make_element_station(r, o.root_offset_m, 0.0, twist);
+  };
+  for (const double r : r_m) stations.push_back(station_at(r));
+  RootInertiaPoints& rp = root_inertia;
+  root_inertia_quadrature(o.root_inertia_points, o.root_offset_m, o.root_cutout_m, rp.r_m, rp.width_m);
+  for (const double r : rp.r_m) rp.stations.push_back(station_at(r));
+  if (rp.size() > 0) rp.sections.emplace(static_cast<std::size_t>(o.n_blades), section_table(o, rp.r_m), o.section);
 
   ModalResponseOptions mo;
   mo.n_blades = o.n_blades;
@@ -176,51 +183,61 @@ RotorModel::RotorModel(const RotorOptions& options)
     flap = first_modes((*modes)[blade::Dof::Flap], o.modes_per_dof[0], r_m);
     lag = first_modes((*modes)[blade::Dof::Lag], o.modes_per_dof[1], r_m);
     torsion = first_modes((*modes)[blade::Dof::Torsion], o.modes_per_dof[2], r_m);
+    rp.flap = first_modes((*modes)[blade::Dof::Flap], o.modes_per_dof[0], rp.r_m);
+    rp.lag = first_modes((*modes)[blade::Dof::Lag], o.modes_per_dof[1], rp.r_m);
+    rp.torsion = first_modes((*modes)[blade::Dof::Torsion], o.modes_per_dof[2], rp.r_m);
     tip_flap = first_modes((*modes)[blade::Dof::Flap], o.modes_per_dof[0], tip).value.row(0);
     tip_lag = first_modes((*modes)[blade::Dof::Lag], o.modes_per_dof[1], tip).value.row(0);
   } else {
     modal = make_modal_response_model(std::vector<ModalParameters>{}, o.n_blades, h);
     flap = lag = torsion = empty_table(r_m);
+    rp.flap = rp.lag = rp.torsion = empty_table(rp.r_m);
     tip_flap = tip_lag = Eigen::RowVectorXd::Zero(0);
   }
-  {
-    const int nl = o.modes_per_dof[1];
-    lag_softening = Eigen::MatrixXd::Zero(nl, nl);
-    for (int k = 0; k < nl; ++k)
-      for (int l = 0; l < nl; ++l)
-        for (std::size_t j = 0; j < r_m.size(); ++j)
-          lag_softening(k, l) += o.omega_rad_s * o.omega_rad_s * width_m[j] * sections.mass_per_length_kg_m()[j] *
-                                 lag.value(static_cast<Eigen::Index>(j), k) * lag.value(static_cast<Eigen::Index>(j), l);
-  }
-  end_load_extrapolation = Eigen::VectorXd::Zero(modal.n_modes());
-  for (int k = 0; k < modal.n_modes(); ++k)
-    end_load_extrapolation(k) = modal.modes[static_cast<std::size_t>(k)].omega_rad_s * h <= 1.0 ? 1.0 : 0.0;
-  {
-    const int nm = modal.n_modes();
-    root_force_per_qddot = root_moment_per_qddot = root_moment_per_q = Eigen::VectorXd::Zero(nm);
-    const blade::BladeDescription* desc = o.blade_description ? &*o.blade_description : nullptr;
-    for (std::size_t j = 0; j < r_m.size(); ++j) {
+  // Per-point sums of the elements and, after them, of the inertia-only points (root_inertia.hpp): the lag
+  // softening of stage 5 and the elastic terms of stage 6 hold the whole blade's mass from eR.
+  const blade::BladeDescription* desc = o.blade_description ? &*o.blade_description : nullptr;
+  auto propeller_inertia = [&](double r, double polar_kg_m) {  // I_theta - 2 I_zeta (blade/modal_analysis.cpp); no table: I_theta
+    return desc ? table_at(desc->stations.r_m, desc->stations.polar_inertia_kg_m, r) -
+                      2.0 * table_at(desc->stations.r_m, desc->stations.thickness_inertia_kg_m, r)
+                : polar_kg_m;
+  };
+  for (std::size_t j = 0; j < rp.r_m.size(); ++j)
+    rp.propeller_kg_m.push_back(propeller_inertia(rp.r_m[j], rp.sections->polar_inertia_per_length_kg_m()[j]));
+  const int nl = o.modes_per_dof[1], nm = modal.n_modes();
+  lag_softening = Eigen::MatrixXd::Zero(nl, nl);
+  root_force_per_qddot = root_moment_per_qddot = root_moment_per_q = Eigen::VectorXd::Zero(nm);
+  auto add_points = [&](const std::vector<double>& r, const std::vector<double>& w, const SectionModel& sec,
+                        const blade::ShapeTable& F, const blade::ShapeTable& L, const blade::ShapeTable& T) {
+    for (std::size_t j = 0; j < r.size(); ++j) {
       const auto J = static_cast<Eigen::Index>(j);
-      const double wm = width_m[j] * sections.mass_per_length_kg_m()[j], arm = r_m[j] - o.root_offset_m;
-      const double wi = width_m[j] * sections.polar_inertia_per_length_kg_m()[j];
-      // The modal analysis' propeller inertia, I_theta - 2 I_zeta (blade/modal_analysis.cpp); no table: I_theta.
-      const double prop = width_m[j] * (desc ? table_at(desc->stations.r_m, desc->stations.polar_inertia_kg_m, r_m[j]) -
-                                                   2.0 * table_at(desc->stations.r_m, desc->stations.thickness_inertia_kg_m, r_m[j])
-                                             : sections.polar_inertia_per_length_kg_m()[j]);
+      const double wm = w[j] * sec.mass_per_length_kg_m()[j], arm = r[j] - o.root_offset_m;
+      const double wi = w[j] * sec.polar_inertia_per_length_kg_m()[j];
+      const double prop = w[j] * propeller_inertia(r[j], sec.polar_inertia_per_length_kg_m()[j]);
+      for (int k = 0; k < nl; ++k)
+        for (int l = 0; l < nl; ++l) lag_softening(k, l) += o.omega_rad_s * o.omega_rad_s * w[j] * sec.mass_per_length_kg_m()[j] *
+                                                     L.value(J, k) * L.value(J, l);
       for (int k = 0; k < modal.count[0]; ++k) {  // flap along z: f_z = -m w'', M_y = arm m w''
-        root_force_per_qddot(modal.first[0] + k) -= wm * flap.value(J, k);
-        root_moment_per_qddot(modal.first[0] + k) += wm * arm * flap.value(J, k);
+        root_force_per_qddot(modal.first[0] + k) -= wm * F.value(J, k);
+        root_moment_per_qddot(modal.first[0] + k) += wm * arm * F.value(J, k);
       }
       for (int k = 0; k < modal.count[1]; ++k) {  // lag along -y: f_y = +m v'', M_z = arm f_y
-        root_force_per_qddot(modal.first[1] + k) += wm * lag.value(J, k);
-        root_moment_per_qddot(modal.first[1] + k) += wm * arm * lag.value(J, k);
+        root_force_per_qddot(modal.first[1] + k) += wm * L.value(J, k);
+        root_moment_per_qddot(modal.first[1] + k) += wm * arm * L.value(J, k);
       }
       for (int k = 0; k < modal.count[2]; ++k) {  // torsion about x
-        root_moment_per_qddot(modal.first[2] + k) -= wi * torsion.value(J, k);
-        root_moment_per_q(modal.first[2] + k) -= o.omega_rad_s * o.omega_rad_s * prop * torsion.value(J, k);
+        root_moment_per_qddot(modal.first[2] + k) -= wi * T.value(J, k);
+        root_moment_per_q(modal.first[2] + k) -= o.omega_rad_s * o.omega_rad_s * prop * T.value(J, k);
       }
     }
-  }
+  };
+  add_points(r_m, width_m, sections, flap, lag, torsion);
+  if (rp.sections) add_points(rp.r_m, rp.width_m, *rp.sections, rp.flap, rp.lag, rp.torsion);
+  end_load_extrapolation = Eigen::VectorXd::Zero(nm);
+  for (int k = 0; k < nm; ++k)
+    end_load_extrapolation(k) = modal.modes[static_cast<std::size_t>(k)].omega_rad_s * h <= 1.0 ? 1.0 : 0.0;
+  if (rp.size() > 0)
+    rp.forcing = std::make_unique<ModalForcing>(static_cast<std::size_t>(o.n_blades), rp.width_m, rp.flap, rp.lag, rp.torsion);
   forcing = std::make_unique<ModalForcing>(static_cast<std::size_t>(o.n_blades), width_m, flap, lag, torsion);
 
   if (o.inflow == InflowChoice::PetersHe) {
@@ -299,7 +316,8 @@ RotorWorkspace::RotorWorkspace(const RotorModel& model)
       root_A(static_cast<std::size_t>(model.n_blades())),
       flap_rad(static_cast<std::size_t>(model.n_blades())),
       lag_rad(static_cast<std::size_t>(model.n_blades())),
-      flap_rate_rad_s(static_cast<std::size_t>(model.n_blades())) {
+      flap_rate_rad_s(static_cast<std::size_t>(model.n_blades())),
+      root_inertia(model.root_inertia, model.n_blades(), model.modal.n_modes()) {
   if (model.peters_he) peters_he.emplace(*model.peters_he);
 }
 

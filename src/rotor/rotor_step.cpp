@@ -144,9 +144,9 @@ inline void deflection_lanes(const double* const* phi, const double* q, const do
   }
 }
 
-void deflections(const RotorModel& m, const ModalState& st, int i, Eigen::MatrixXd& d) {
-  const auto& mm = m.modal;
-  const blade::ShapeTable* table[3] = {&m.flap, &m.lag, &m.torsion};
+// table: the flap, lag and torsion shapes at d's rows (the elements', or the inertia-only points').
+void deflections(const blade::ShapeTable* const table[3], const ModalResponseModel& mm, const ModalState& st, int i,
+                 Eigen::MatrixXd& d) {
   const int ne = static_cast<int>(d.rows());
   for (int dof = 0; dof < 3; ++dof) {
     double* w = d.col(2 * dof).data();
@@ -164,6 +164,41 @@ void deflections(const RotorModel& m, const ModalState& st, int i, Eigen::Matrix
     for (; j + 2 <= ne; j += 2) deflection_lanes<v2d, 1>(phi, q, q_dot, nk, j, w, w_dot);
 #endif
     for (; j < ne; ++j) deflection_lanes<double, 1>(phi, q, q_dot, nk, j, w, w_dot);
+  }
+}
+
+// The kinematics views of a blade's columns (stages 2-3): deflection n x 6, kinematics n x 20.
+BladeDeflectionArrays deflection_views(Eigen::MatrixXd& d) {
+  auto c = [&d](int k) { return d.col(k).data(); };
+  return {c(0), c(1), c(2), c(3), c(4), c(5)};
+}
+BladeKinematicsArrays kinematics_views(Eigen::MatrixXd& k) {
+  auto c = [&k](int j) { return k.col(j).data(); };
+  return {{c(0), c(1), c(2)}, {c(3), c(4), c(5)}, {c(6), c(7), c(8)}, c(9), c(10),
+          {c(11), c(12), c(13), c(14), c(15), c(16), c(17), c(18), c(19)}};
+}
+
+// Stages 2-3 for blade i's inertia-only points (root_inertia.hpp): the acceleration, torsional acceleration,
+// R_b_from_C and position in C_i of each, into the workspace's slots of blade i.
+void root_inertia_kinematics(const RotorModel& m, const ModalState& st, const BladeFrame& f, int i,
+                             RootInertiaWorkspace& rw) {
+  const RootInertiaPoints& rp = m.root_inertia;
+  const int n = rp.size();
+  const blade::ShapeTable* table[3] = {&rp.flap, &rp.lag, &rp.torsion};
+  deflections(table, m.modal, st, i, rw.deflection);
+  const BladeKinematicsArrays ka = kinematics_views(rw.kinematics);
+  blade_element_kinematics(f, rp.stations.data(), n, deflection_views(rw.deflection), ka);
+  for (int j = 0; j < n; ++j) {
+    const std::size_t p = static_cast<std::size_t>(i * n + j);
+    rw.a_p_b.x[p] = ka.a_p_b_m_s2.x[j];
+    rw.a_p_b.y[p] = ka.a_p_b_m_s2.y[j];
+    rw.a_p_b.z[p] = ka.a_p_b_m_s2.z[j];
+    rw.theta_ddot_rad_s2[p] = ka.pitch_accel_rad_s2[j];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) rw.R_b_from_C[p](r, c) = ka.R_b_from_C[3 * r + c][j];
+    rw.r_p_A.x[p] = ka.r_p_C_m.x[j];
+    rw.r_p_A.y[p] = ka.r_p_C_m.y[j];
+    rw.r_p_A.z[p] = ka.r_p_C_m.z[j];
   }
 }
 
@@ -198,11 +233,9 @@ static RotorOutputs rotor_own_step(const RotorModel& m, const RotorInputs& in, d
     o.fuselage->prepare(fo);
   }
   // Views of the workspace's per-blade columns (stages 2-3).
-  auto dc = [&ws](int c) { return ws.deflection.col(c).data(); };
-  const BladeDeflectionArrays deflection_arrays{dc(0), dc(1), dc(2), dc(3), dc(4), dc(5)};
-  auto kc = [&ws](int c) { return ws.kinematics.col(c).data(); };
-  const BladeKinematicsArrays ka{{kc(0), kc(1), kc(2)}, {kc(3), kc(4), kc(5)}, {kc(6), kc(7), kc(8)}, kc(9), kc(10),
-                                 {kc(11), kc(12), kc(13), kc(14), kc(15), kc(16), kc(17), kc(18), kc(19)}};
+  const BladeDeflectionArrays deflection_arrays = deflection_views(ws.deflection);
+  const BladeKinematicsArrays ka = kinematics_views(ws.kinematics);
+  const blade::ShapeTable* const element_shapes[3] = {&m.flap, &m.lag, &m.torsion};
   for (int i = 0; i < nb; ++i) {
     ws.psi_blade_rad[i] = wrap_2pi(st.psi_rad + kTwoPi * i / nb);  // psi_i = Omega t + 2 pi i / N_b
     ws.azimuth_rad(i) = ws.psi_blade_rad[i];
@@ -254,8 +287,9 @@ static RotorOutputs rotor_own_step(const RotorModel& m, const RotorInputs& in, d
         ws.fuselage_induced_body_m_s.z[p] = fus_body.z();
       }
     // 2-3. Elastic deflections and element kinematics (eqs 60-74), all elements of the blade at once.
-    deflections(m, st.modal, i, ws.deflection);
+    deflections(element_shapes, m.modal, st.modal, i, ws.deflection);
     blade_element_kinematics(f, m.stations.data(), ne, deflection_arrays, ka);
+    if (m.root_inertia.size() > 0) root_inertia_kinematics(m, st.modal, f, i, ws.root_inertia);
     // 4. Air velocity relative to the section: wind + inflow (down through the disc: -z_O) + fuselage - element.
     const LocalFlowBlade b{wind_C, R_C_from_body, lambda_dir_C, f.R_C_from_O, f.r_root_O_m};
     const double* lambda = ws.lambda_elements.col(i).data();
@@ -289,6 +323,11 @@ static RotorOutputs rotor_own_step(const RotorModel& m, const RotorInputs& in, d
   rotate_b_to_A(m.size(), ws.R_b_from_A.data(), ws.sections.df_b.in(), ws.df_A.out());
   rotate_b_to_A(m.size(), ws.R_b_from_A.data(), ws.sections.dm_b.in(), ws.dm_A.out());
   m.forcing->generalised_forces(ws.df_A.in(), ws.dm_A.in(), ws.Q.data());
+  const bool root_points = m.root_inertia.size() > 0;
+  if (root_points) {  // the blade inboard of the cut-out: its inertia in Q and at the root (eq 80 from eR)
+    root_inertia_loads(m.root_inertia, ws.root_inertia);
+    ws.Q += ws.root_inertia.Q;
+  }
   const int l0 = m.modal.first[1], nl = m.modal.count[1];
   for (int i = 0; i < nb; ++i)  // the lag softening counted once (rotor_model.hpp, stage 5)
     for (int k = 0; k < nl; ++k) {
@@ -298,6 +337,11 @@ static RotorOutputs rotor_own_step(const RotorModel& m, const RotorInputs& in, d
     }
   blade_root_loads(static_cast<std::size_t>(nb), static_cast<std::size_t>(ne), m.width_m.data(), ws.r_p_A.in(),
                    ws.df_A.in(), ws.dm_A.in(), ws.root_A.data());
+  if (root_points)
+    for (int i = 0; i < nb; ++i) {
+      ws.root_A[i].force_N += ws.root_inertia.root[i].force_N;
+      ws.root_A[i].moment_Nm += ws.root_inertia.root[i].moment_Nm;
+    }
 
   // 6. Modal response: one exact FOH step, the end load extrapolated 2 Q(t_n) - Q(t_n - h) for omega h <= 1,
   // held at Q(t_n) for the stiffer modes (rotor_model.hpp, stage 6).

@@ -31,17 +31,24 @@ TEST(RotorRigidInertia, UniformBladesMatchTheirClosedForms) {
   o.root_cutout_m = 0.2 * o.radius_m;
   o.hub.hub_position_body_m = {0.1, 0.0, -1.5};
   o.hub.shaft_tilt_forward_rad = 3.0 * kDeg;
-  const rotor::RotorModel model(o);
-  const RotorRigidInertia g = rotor_rigid_inertia(model);
-  const double mu = o.mass_per_length_kg_m, s0 = o.root_cutout_m - o.root_offset_m, s1 = o.radius_m - o.root_offset_m;
-  const double m_blade = mu * (s1 - s0), zc = std::sin(o.precone_rad) * 0.5 * (s1 * s1 - s0 * s0) / (s1 - s0);
-  // The shaft tilted 3 deg forward: up the shaft is (sin 3, 0, -cos 3) in body axes.
-  const Eigen::Vector3d cg = o.hub.hub_position_body_m + zc * Eigen::Vector3d(std::sin(3.0 * kDeg), 0.0, -std::cos(3.0 * kDeg));
-  std::printf("  uniform blades: mass %.6f kg (closed form %.6f), CG (%.6f, %.6f, %.6f) m (closed form (%.6f, %.6f, %.6f)); "
-              "tolerance 1e-12 (rounding)\n", g.mass_kg, o.n_blades * m_blade, g.cg_body_m.x(), g.cg_body_m.y(),
-              g.cg_body_m.z(), cg.x(), cg.y(), cg.z());
-  EXPECT_NEAR(g.mass_kg, o.n_blades * m_blade, 1e-12 * o.n_blades * m_blade);
-  EXPECT_NEAR((g.cg_body_m - cg).norm(), 0.0, 1e-12);
+  // The blade from the cut-out (elements only, 0 inertia points) and from its root (the inertia-only points inside the
+  // cut-out too, rotor/root_inertia.hpp): both in eq 80, both in the rigid share.
+  for (const int points : {0, 4}) {
+    o.root_inertia_points = points;
+    const rotor::RotorModel model(o);
+    const RotorRigidInertia g = rotor_rigid_inertia(model);
+    const double mu = o.mass_per_length_kg_m, s0 = points > 0 ? 0.0 : o.root_cutout_m - o.root_offset_m,
+                 s1 = o.radius_m - o.root_offset_m;
+    const double m_blade = mu * (s1 - s0), zc = std::sin(o.precone_rad) * 0.5 * (s1 * s1 - s0 * s0) / (s1 - s0);
+    // The shaft tilted 3 deg forward: up the shaft is (sin 3, 0, -cos 3) in body axes.
+    const Eigen::Vector3d cg = o.hub.hub_position_body_m + zc * Eigen::Vector3d(std::sin(3.0 * kDeg), 0.0, -std::cos(3.0 * kDeg));
+    std::printf("  uniform blades from %.3f m (%d inertia points inside the cut-out): mass %.6f kg (closed form %.6f), CG "
+                "(%.6f, %.6f, %.6f) m (closed form (%.6f, %.6f, %.6f)); tolerance 1e-12 (rounding)\n",
+                o.root_offset_m + s0, points, g.mass_kg, o.n_blades * m_blade, g.cg_body_m.x(), g.cg_body_m.y(),
+                g.cg_body_m.z(), cg.x(), cg.y(), cg.z());
+    EXPECT_NEAR(g.mass_kg, o.n_blades * m_blade, 1e-12 * o.n_blades * m_blade);
+    EXPECT_NEAR((g.cg_body_m - cg).norm(), 0.0, 1e-12);
+  }
 }
 
 TEST(RotorRigidInertia, TheDalembertLoadOfABodyFixedMassInATurn) {

@@ -130,12 +130,12 @@ TEST(ResponseCli, UserVariantsNameTheirFiles) {
   std::remove(scen.c_str());
 }
 
-// fly's tumble (tests/cli/test_fly_cli.cpp: +37 % longitudinal, -40 % collective at 0.1 s, 150 kt; non-finite loads at
-// t ~ 1.8 s): each variant that diverges leaves its rows and fly's dump, the others still run, the command exits 3.
+// fly's tumble (tests/cli/test_fly_cli.cpp: -60 % longitudinal, -40 % collective at 0.1 s, 150 kt; non-finite loads near
+// t = 1.4 s): each variant that diverges leaves its rows and fly's dump, the others still run, the command exits 3.
 TEST(ResponseCli, ADivergenceDumpsAndExitsThree) {
   const std::string scen = write("tumble.yaml", "config: " + kSource + "/config/bo105.yaml\nspeed_kt: 150\nduration_s: 10\n"
                                  "switches: {states: 15, modes: [2, 1, 1]}\n"
-                                 "controls:\n  longitudinal: [[0.1, 0], [0.1, 37]]\n  collective: [[0.1, 0], [0.1, -40]]\n"
+                                 "controls:\n  longitudinal: [[0.1, 0], [0.1, -60]]\n  collective: [[0.1, 0], [0.1, -40]]\n"
                                  "variants:\n  a: {fuselage: off}\n  b: {fuselage: off, wake_distortion: false}\n");
   const std::string dir = tmp("tumble_out");
   const auto r = run_cli("response --scenario '" + scen + "' --out '" + dir + "'");

@@ -140,7 +140,8 @@ TEST(RotorValidationEq79Eq80, RootMomentsCurvatureAgainstIntegratedLoadsReported
 // 2. Diagnosis: what separates eq 79 and eq 80 in this rotor, one inconsistency between the exact kinematics and
 // loads (eq 80's side) and the linear uncoupled modal equations (eq 79's side) at a time. The base case removes
 // all it can: pure flap with 12 modes (the 6-mode truncation floor is printed too), quasi-steady L-B, uniform inflow
-// 0.05, elements from the root (the cut-out's 7 kg of root fitting is in the modes but not in the element loads),
+// 0.05, elements from the root (with the cut-out at 0.2 R instead, the root fitting's 7 kg inside it enters eq 80 and
+// the modal forcing as inertia-only points, rotor/root_inertia.hpp; (v) below),
 // hover (steady: q' = 0, so the structural damping adds no moment). Asserted, each a physical statement:
 //  (i) what is left grows faster than the net moment with theta0 = 6, 8, 10, 12 deg (its share rises: not a fixed
 //      relative truncation). It is the geometry of the deflected blade: the loads act at eq 60's rod position with
@@ -154,6 +155,9 @@ TEST(RotorValidationEq79Eq80, RootMomentsCurvatureAgainstIntegratedLoadsReported
 //  (iv) cyclic pitch with lag modes: the deflections are along C_i's axes (eq 60, pitched by the cyclic), the
 //      loads are projected on the modes in A_i: the lag disagreement with theta1s = -5 deg exceeds 5 times that
 //      without cyclic.
+//  (v) the blade inside the cut-out: with its inertia-only points (the default) the cut-out at 0.2 R disagrees by
+//      less than 1.3 times the elements-from-eR case; without them (root_inertia_points = 0: its mass in the modes but
+//      in no load) by more than 1.6 times (measured 2026-12-18: 73.0 and 121.5 N m against 60.0 N m).
 // Found on the way: 12 flap modes with zero structural damping do not settle in the loop (the root moments grow
 // to tens of kN m in 3 s); zero damping is therefore used with 6 modes only.
 TEST(RotorValidationEq79Eq80, DiagnosisGeometryElasticInertiaDampingAndTheCyclicFrame) {
@@ -166,7 +170,7 @@ TEST(RotorValidationEq79Eq80, DiagnosisGeometryElasticInertiaDampingAndTheCyclic
     o.root_cutout_m = o.root_offset_m;
     return o;
   };
-  double previous_share = 0.0;
+  double previous_share = 0.0, err_8deg_from_eR = 0.0;
   for (const double theta0 : {4.0, 6.0, 8.0, 10.0, 12.0}) {
     const RotorOptions o = consistent(12);
     const Comparison c = compare(o, inputs_of(o, Case{"hover", 0.0, 0.0, theta0, 0.0, 0.0}), 3.0);
@@ -179,13 +183,18 @@ TEST(RotorValidationEq79Eq80, DiagnosisGeometryElasticInertiaDampingAndTheCyclic
       EXPECT_GT(share, previous_share) << theta0;
     }
     previous_share = share;
+    if (theta0 == 8.0) err_8deg_from_eR = c.err[0];
   }
   RotorOptions six = consistent(6), cut = consistent(12), undamped = consistent(6), lag = consistent(12);
   cut.root_cutout_m = 0.2 * cut.radius_m;
+  RotorOptions cut_no_points = cut;
+  cut_no_points.root_inertia_points = 0;
   undamped.damping_ratio = {0.0, 0.0, 0.0};
   lag.modes_per_dof = {12, 6, 0};
   const Comparison c_six = compare(six, inputs_of(six, Case{"hover", 0.0, 0.0, 8.0, 0.0, 0.0}), 3.0);
   const Comparison c_cut = compare(cut, inputs_of(cut, Case{"hover", 0.0, 0.0, 8.0, 0.0, 0.0}), 3.0);
+  const Comparison c_cut_no_points =
+      compare(cut_no_points, inputs_of(cut_no_points, Case{"hover", 0.0, 0.0, 8.0, 0.0, 0.0}), 3.0);
   const Comparison c_undamped = compare(undamped, inputs_of(undamped, Case{"mu 0.3", 0.3, -5.0, 8.0, 0.0, 0.0}), 3.0);
   const Comparison c_damped = compare(six, inputs_of(six, Case{"mu 0.3", 0.3, -5.0, 8.0, 0.0, 0.0}), 3.0);
   const Comparison c_nocyc = compare(lag, inputs_of(lag, Case{"hover", 0.0, 0.0, 8.0, 0.0, 0.0}), 3.0);
@@ -197,7 +206,10 @@ TEST(RotorValidationEq79Eq80, DiagnosisGeometryElasticInertiaDampingAndTheCyclic
                 c.err[1], c.amplitude[1] > 0.0 ? 100.0 * c.err[1] / c.amplitude[1] : 0.0);
   };
   row("6 flap modes, hover 8 deg (truncation floor vs 12 above)", c_six);
-  row("cut-out at 0.2 R, hover 8 deg", c_cut);
+  row("(v) cut-out at 0.2 R, hover 8 deg", c_cut);
+  row("(v) cut-out at 0.2 R without its inertia-only points, hover 8 deg", c_cut_no_points);
+  std::printf("(v) against the elements from eR (%.1f N m): with the points x%.2f (tol < 1.3), without x%.2f (> 1.6)\n",
+              err_8deg_from_eR, c_cut.err[0] / err_8deg_from_eR, c_cut_no_points.err[0] / err_8deg_from_eR);
   row("(ii, iii) 6 flap modes, mu 0.3, no structural damping", c_undamped);
   row("(ii, iii) 6 flap modes, mu 0.3, 1 % damping", c_damped);
   row("(iv) 12 flap + 6 lag modes, hover 8 deg, no cyclic", c_nocyc);
@@ -205,6 +217,8 @@ TEST(RotorValidationEq79Eq80, DiagnosisGeometryElasticInertiaDampingAndTheCyclic
   EXPECT_GT(c_damped.err_step[0], 5.0 * c_damped.err[0]);  // (ii)
   EXPECT_GT(c_damped.err[0], c_undamped.err[0]);          // (iii)
   EXPECT_GT(c_cyc.err[1], 5.0 * c_nocyc.err[1]);          // (iv)
+  EXPECT_LT(c_cut.err[0], 1.3 * err_8deg_from_eR);         // (v)
+  EXPECT_GT(c_cut_no_points.err[0], 1.6 * err_8deg_from_eR);
 }
 
 }  // namespace

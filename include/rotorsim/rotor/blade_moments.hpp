@@ -76,15 +76,20 @@ class BladeMomentModel {
   blade::ShapeTable flap, lag, torsion;        // (station, mode), first modes_per_dof columns
   std::vector<double> EI_flap_N_m2, EI_lag_N_m2, GJ_N_m2;
   ModalResponseModel modal;                    // copy of the rotor's (mode order, q'' from the modal equation)
-  // Force form: per station the first element wholly outboard, and the straddled element (-1: none) with the
-  // width of it outboard of s and the centroid of that part, interpolated between elements a and b.
-  std::vector<int> first_outboard, straddled, centroid_a, centroid_b;
-  std::vector<double> straddled_width_m, centroid_t;
-  std::vector<double> width_m;                 // the rotor's element widths
-  // Per element: mass, polar inertia, propeller inertia I_theta - 2 I_zeta (kg/m, kg m), and the shapes
-  // (the rotor's tables at the element centres) for the modal terms.
-  std::vector<double> mass_kg_m, polar_kg_m, propeller_kg_m;
-  blade::ShapeTable element_flap, element_lag, element_torsion;
+  // Force form over one set of load points of a blade (the rotor's elements, or its inertia-only points inboard of
+  // the cut-out, root_inertia.hpp): per station the first point wholly outboard, and the straddled point (-1:
+  // none) with the width of it outboard of s and the centroid of that part, interpolated between points a and b.
+  // Per point: mass, polar inertia, propeller inertia I_theta - 2 I_zeta (kg/m, kg m), and the rotor's shapes
+  // there, for the modal terms.
+  struct LoadPoints {
+    int n = 0;
+    std::vector<int> first_outboard, straddled, centroid_a, centroid_b;
+    std::vector<double> straddled_width_m, centroid_t;
+    std::vector<double> width_m;
+    std::vector<double> mass_kg_m, polar_kg_m, propeller_kg_m;
+    blade::ShapeTable flap, lag, torsion;
+  };
+  LoadPoints elements, root_points;  // eq 80 from eR: both (the root points empty when the rotor has none)
 };
 
 // Scratch, allocated once.
@@ -92,6 +97,8 @@ struct BladeMomentWorkspace {
   explicit BladeMomentWorkspace(const BladeMomentModel& model);
   Eigen::MatrixXd q_ddot;      // n_modes x n_blades
   ElementVectorStore df_modal_A, dm_modal_A;  // the modal terms per unit span (see the top of the file)
+  ElementVectorStore root_df_modal_A, root_dm_modal_A;  // the same at the inertia-only points
+  std::vector<BladeRootLoads> root_points_root;         // the root points' modal terms at the root, per blade
   std::vector<Eigen::Vector3d> r_s_A;         // station points, n_blades x n_stations
 };
 
@@ -124,8 +131,9 @@ void blade_moments_from_curvature(const BladeMomentModel& model, const ModalStat
 void blade_moments_from_loads(const BladeMomentModel& model, const RotorWorkspace& ws, const ModalState& modal_at_tn,
                               BladeMomentWorkspace& bw, BladeMoments& out);
 
-// The sum of (b) over explicit arrays (n_blades x n_elements, blade-major; r_s_A per blade and station):
-// the kernel of blade_moments_from_loads, exposed for closed-form tests. Allocates nothing.
+// The sum of (b) over explicit arrays of the elements (n_blades x n_elements, blade-major; r_s_A per blade and
+// station): the kernel of blade_moments_from_loads (which adds the root points' part), exposed for closed-form
+// tests. Allocates nothing.
 void outboard_moments(const BladeMomentModel& model, ElementVectorsIn r_p_A_m, ElementVectorsIn df_A_N_m,
                       ElementVectorsIn dm_A_Nm_m, const Eigen::Vector3d* r_s_A_m, Eigen::Vector3d* out);
 

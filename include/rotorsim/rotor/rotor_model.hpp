@@ -65,6 +65,7 @@
 #include "rotorsim/rotor/hub_loads.hpp"
 #include "rotorsim/rotor/modal_forcing.hpp"
 #include "rotorsim/rotor/modal_response.hpp"
+#include "rotorsim/rotor/root_inertia.hpp"
 #include "rotorsim/rotor/root_loads.hpp"
 #include "rotorsim/rotor/section_loads.hpp"
 
@@ -100,6 +101,11 @@ struct RotorOptions {
   double precone_rad = 0.0;
   int n_elements = 20;
   ElementSpacing spacing = ElementSpacing::EqualAnnuli;
+  // Inertia-only points between root_offset_m and root_cutout_m (root_inertia.hpp; 0..50): the blade's mass there
+  // enters eq 80 and the modal forcing as the modes hold it. 0 leaves it out (the element loads from the cut-out
+  // only, as before 2026-12-18). A midpoint rule: with 4 points its error on a coned segment's centrifugal root
+  // moment is 1.0 % of that moment (tests/rotor/test_root_inertia.cpp), 0.1 % of the Bo105's hover root flap moment.
+  int root_inertia_points = 4;
   // Section inertia (uniform; replaced by the description's tables when blade_description is given).
   double mass_per_length_kg_m = 0.0;
   double polar_inertia_per_length_kg_m = 0.0;
@@ -181,6 +187,7 @@ class RotorModel {
   BladeRootModel root;
   std::vector<ElementStation> stations;   // n_elements
   std::vector<double> r_m, width_m;       // element centres and widths (the quadrature)
+  RootInertiaPoints root_inertia;         // the blade inboard of the cut-out: inertia only (eq 80 from eR)
   blade::ShapeTable flap, lag, torsion;   // sampled at r_m once (0 columns for a dropped DOF)
   Eigen::RowVectorXd tip_flap, tip_lag;   // shapes at R (multi-blade coordinates)
   ModalResponseModel modal;
@@ -249,6 +256,7 @@ struct RotorWorkspace {
   std::vector<double> flap_rad, lag_rad;  // equivalent tip angles per blade at t_n (eq 61 at R)
   std::vector<double> flap_rate_rad_s;    // their flap rates (from the modal rates)
   std::optional<inflow::PetersHeWorkspace> peters_he;
+  RootInertiaWorkspace root_inertia;      // the inertia-only points' scratch (stages 2-5)
 };
 
 struct RotorInputs {
