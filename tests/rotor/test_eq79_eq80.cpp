@@ -106,9 +106,10 @@ Comparison compare(const RotorOptions& o, const RotorInputs& in, double settle_s
 // hover the moments are steady, so a peak-to-peak range cannot scale a tolerance; the range is printed).
 // The criterion (1 %) is REPORTED, not asserted: it is not met (2026-12-17, after the hub loads took the
 // elastic inertia and the loads were resolved in C_i: hover flap 5.9 %, lag 1.4 %; mu = 0.3 flap 12.7 %, lag 4.3 %;
-// before those fixes mu = 0.3 was flap 25 %, lag 42 %). What remains is the deflected-blade geometry against the
-// linear modal forcing, the cut-out's root inertia and the modal damping (the next test asserts each; docs/rotor.md
-// "Blade moments and eq 79 vs eq 80"). Asserted here: the step's own root moment, with its per-mode elastic terms,
+// before those fixes mu = 0.3 was flap 25 %, lag 42 %; since the blade inside the cut-out carries its inertia,
+// 2026-12-18: hover flap 3.5 %, lag 0.99 %; mu = 0.3 flap 10.0 %, lag 4.1 %). What remains is the deflected-blade
+// geometry against the linear modal forcing and the modal damping (the next test asserts each; docs/rotor.md
+// "Blade moments and eq 79 vs eq 80", "The blade inside the cut-out"). Asserted here: the step's own root moment, with its per-mode elastic terms,
 // equals the second method's (element loads + per-element modal terms on the deflected arms) within the arms'
 // difference: the deflected arm differs from r - eR by at most the tip deflection angle times r, so the moments
 // of the elastic terms differ by at most (max tip angle) x (their size).

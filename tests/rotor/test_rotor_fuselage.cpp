@@ -93,12 +93,7 @@ TEST(RotorFuselageCoupling, ElementFlowDiffersByExactlyThePanelOperatorOutput) {
       const RotorModel coupled(o);
       RotorState s_iso = make_rotor_state(isolated), s_cpl = make_rotor_state(coupled);
       RotorWorkspace w_iso(isolated), w_cpl(coupled);
-      RotorInputs in;
-      in.theta0_rad = math::deg_to_rad(9.0);
-      in.theta1s_rad = math::deg_to_rad(-2.0);
-      in.wind_body_m_s = {-25.0, 2.0, 1.5};
-      in.body.uvw_body_m_s = {3.0, -1.0, 0.5};
-      in.body.pqr_body_rad_s = {0.1, -0.05, 0.08};
+      const RotorInputs in = rotorsim::test::moving_body_inputs(9.0, -2.0, {-25.0, 2.0, 1.5}, {3.0, -1.0, 0.5}, {0.1, -0.05, 0.08});
       for (int n = 0; n < 37; ++n) rotor_step(coupled, in, o.dt_s, s_cpl, w_cpl);  // a state with psi != 0
       s_iso = s_cpl;  // no fuselage state: the same rotor state serves both models
       rotor_step(isolated, in, o.dt_s, s_iso, w_iso);

@@ -203,13 +203,8 @@ TEST(RotorStepContract, StepsPerFrameIsTheRotorAtTheShorterStepBitForBit) {
   framed.dt_s = 0.002;
   framed.steps_per_frame = 2;
   const RotorModel m1(one), m2(framed);
-  RotorInputs in;
-  in.theta0_rad = math::deg_to_rad(8.0);
-  in.theta1s_rad = math::deg_to_rad(-2.0);
-  in.wind_body_m_s = {-20.0, 3.0, 1.0};
-  in.body.uvw_body_m_s = {1.0, -0.5, 0.3};
+  RotorInputs in = rotorsim::test::moving_body_inputs(8.0, -2.0, {-20.0, 3.0, 1.0}, {1.0, -0.5, 0.3}, {0.05, -0.1, 0.02});
   in.body.uvw_dot_body_m_s2 = {0.4, -0.2, 1.5};
-  in.body.pqr_body_rad_s = {0.05, -0.1, 0.02};
   in.body.pqr_dot_body_rad_s2 = {0.3, 0.2, -0.1};
   RotorInputs second = in;
   second.body.uvw_body_m_s = in.body.uvw_body_m_s + 0.001 * in.body.uvw_dot_body_m_s2;

@@ -7,6 +7,7 @@
 
 #include "rotorsim/config/blade_config.hpp"
 #include "rotorsim/config/lb_parameters_file.hpp"
+#include "rotorsim/math/units.hpp"
 #include "rotorsim/rotor/rotor_model.hpp"
 
 #include <array>
@@ -45,6 +46,19 @@ inline rotor::RotorOptions bo105_rotor_options(int max_harmonic, int max_power, 
     o.inflow = rotor::InflowChoice::PrescribedUniform;
   }
   return o;
+}
+
+// Collective and longitudinal cyclic (deg) with the wind and a body in motion (body axes; m/s, rad/s): the frame-path
+// tests' inputs.
+inline rotor::RotorInputs moving_body_inputs(double theta0_deg, double theta1s_deg, const Eigen::Vector3d& wind_body_m_s,
+                                      const Eigen::Vector3d& uvw_body_m_s, const Eigen::Vector3d& pqr_body_rad_s) {
+  rotor::RotorInputs in;
+  in.theta0_rad = math::deg_to_rad(theta0_deg);
+  in.theta1s_rad = math::deg_to_rad(theta1s_deg);
+  in.wind_body_m_s = wind_body_m_s;
+  in.body.uvw_body_m_s = uvw_body_m_s;
+  in.body.pqr_body_rad_s = pqr_body_rad_s;
+  return in;
 }
 
 }  // namespace rotorsim::test
