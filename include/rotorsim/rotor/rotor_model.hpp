@@ -21,7 +21,8 @@
 //     centrifugal softening -Omega^2 m w_L is in their frequencies (blade/modal_analysis.hpp) and in the
 //     exact centripetal acceleration of the deflected element: its projection (the same quadrature) is
 //     taken out of Q_lag so it counts once (without this a 0.7P lag mode has omega^2 - Omega^2 < 0 and
-//     diverges);
+//     diverges). The blade between eR and the cut-out adds its inertia-only points' D'Alembert loads to the
+//     generalised forces and the root loads (root_inertia.hpp: eq 80 from eR; stages 2-3 for them as well);
 //  6. one exact FOH step of every mode, the end load extrapolated 2 Q(t_n) - Q(t_n - h) (docs/rotor.md) for
 //     the modes with omega h <= 1 and held at Q(t_n) for the stiffer ones: with full L-B the extrapolation
 //     made the Bo105 torsion modes 5-6 (omega h = 2.4-3.3 at 2 ms) grow (18 /s) in the explicit loop, the
