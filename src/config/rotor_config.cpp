@@ -24,7 +24,7 @@ namespace rotorsim::config {
 
 RotorModelConfig parse_rotor_model(const ConfigNode& n) {
   n.expect_keys({"n_elements", "element_spacing", "modes_per_dof", "damping_ratio", "dt_s", "steps_per_frame",
-                  "quasi_static_beyond_nyquist", "root_inertia_points"});
+                  "quasi_static_beyond_nyquist", "root_inertia_points", "implicit_wake_coupling"});
   RotorModelConfig c;
   if (n.has("n_elements")) c.n_elements = n.integer("n_elements", 1, 200);
   if (n.has("element_spacing"))
@@ -48,6 +48,7 @@ RotorModelConfig parse_rotor_model(const ConfigNode& n) {
   if (n.has("steps_per_frame")) c.steps_per_frame = n.integer("steps_per_frame", 1, 16);
   if (n.has("quasi_static_beyond_nyquist")) c.quasi_static_beyond_nyquist = n.boolean("quasi_static_beyond_nyquist");
   if (n.has("root_inertia_points")) c.root_inertia_points = n.integer("root_inertia_points", 0, 50);
+  if (n.has("implicit_wake_coupling")) c.implicit_wake_coupling = n.boolean("implicit_wake_coupling");
   return c;
 }
 
@@ -153,6 +154,7 @@ rotor::RotorOptions wind_tunnel_rotor_options(const RotorConfig& c, int peters_h
   o.dt_s = c.rotor_model.dt_s;
   o.quasi_static_beyond_nyquist = c.rotor_model.quasi_static_beyond_nyquist;
   o.root_inertia_points = c.rotor_model.root_inertia_points;
+  o.implicit_wake_coupling = c.rotor_model.implicit_wake_coupling;
   o.steps_per_frame = c.rotor_model.steps_per_frame > 0
                           ? c.rotor_model.steps_per_frame
                           : rotor_steps_needed_for_wake(o.peters_he.max_harmonic, o.peters_he.max_power);

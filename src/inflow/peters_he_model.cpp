@@ -139,7 +139,23 @@ PetersHeWorkspace::PetersHeWorkspace(const PetersHeModel& m)
       sin_m(m.set.max_harmonic + 1),
       blade_cos(m.set.max_harmonic + 1, m.n_blades),
       blade_sin(m.set.max_harmonic + 1, m.n_blades),
-      blade_azimuth_rad(Eigen::VectorXd::Constant(m.n_blades, std::numeric_limits<double>::quiet_NaN())) {
+      blade_azimuth_rad(Eigen::VectorXd::Constant(m.n_blades, std::numeric_limits<double>::quiet_NaN())),
+      lift_slope(Eigen::MatrixXd::Zero(m.n_elements, m.n_blades)),
+      lift_azimuth_rad(Eigen::VectorXd::Zero(m.n_blades)),
+      a0(Eigen::VectorXd::Zero(m.n_cos())),
+      b0(Eigen::VectorXd::Zero(m.n_sin())),
+      delta(Eigen::VectorXd::Zero(m.n_cos() + m.n_sin())),
+      rhs(Eigen::VectorXd::Zero(m.n_cos() + m.n_sin())),
+      row_p(Eigen::VectorXd::Zero(m.n_cos() + m.n_sin())),
+      row_s0(Eigen::VectorXd::Zero(m.n_cos() + m.n_sin())),
+      row_s1(Eigen::VectorXd::Zero(m.n_cos() + m.n_sin())),
+      trig_p(Eigen::VectorXd::Zero(m.n_cos() + m.n_sin())),
+      trig_0(Eigen::VectorXd::Zero(m.n_cos() + m.n_sin())),
+      trig_1(Eigen::VectorXd::Zero(m.n_cos() + m.n_sin())),
+      harm_c(Eigen::VectorXd::Zero(m.set.max_harmonic + 1)),
+      harm_s(Eigen::VectorXd::Zero(m.set.max_harmonic + 1)),
+      implicit_k(Eigen::MatrixXd::Identity(m.n_cos() + m.n_sin(), m.n_cos() + m.n_sin())),
+      implicit_lu(m.n_cos() + m.n_sin()) {
   const int nc = m.n_cos(), ns = m.n_sin();
   for (Eigen::VectorXd* v : {&a, &a_stage, &ta, &ya}) v->setZero(nc);
   for (Eigen::VectorXd* v : {&b, &b_stage, &tb, &yb}) v->setZero(ns);

@@ -1,6 +1,7 @@
 // One frame of the Peters–He inflow: generalised forces from blade lift (eqs 14–15 RHS), the state update
 // of eqs 14–16 with the wake-distortion lags of eqs 17–19, and the inflow of eq. 13 at the blade elements.
 #include "rotorsim/inflow/peters_he.hpp"
+#include "rotorsim/inflow/implicit_lift_coupling.hpp"
 
 #include "rotorsim/core/errors.hpp"
 #include "rotorsim/math/legendre.hpp"
@@ -213,6 +214,7 @@ StepReport advance(const PetersHeModel& model, const InflowInputs& in, double dt
     da(0) = model.inv_mass_c(0) * (0.5 * ws.ta(0) - v_t * ws.ya(0));  // V_T on the (0,1) state only
     db = model.inv_mass_s.cwiseProduct(0.5 * ws.tb - v * ws.yb);
   };
+  if (ws.implicit_lift) ws.a0 = ws.a, ws.b0 = ws.b;
   for (int k = 0; k < n_sub; ++k) {
     rhs(ws.a, ws.b, ws.ka[0], ws.kb[0]);
     ws.a_stage = ws.a + (0.5 * hs) * ws.ka[0];
@@ -228,6 +230,7 @@ StepReport advance(const PetersHeModel& model, const InflowInputs& in, double dt
     ws.b += (hs / 6.0) * (ws.kb[0] + 2.0 * ws.kb[1] + 2.0 * ws.kb[2] + ws.kb[3]);
   }
   rep.substeps = n_sub;
+  if (ws.implicit_lift) implicit_lift_correction(model, in, h, ws);  // the lift's response at the step's end
 
   // lambda_m = (2/sqrt3) (L^-1 a)_1 (§4.2): makes the steady state satisfy momentum exactly.
   // Only y_1 is needed: rows of L^-1 instead of the full product (and the 3 rows the curvature couples).

@@ -152,7 +152,7 @@ ModalResponseModel make_modal_response_model(std::vector<ModalParameters> modes,
   model.transition.reserve(model.modes.size());
   model.quasi_static.reserve(model.modes.size());
   for (const ModalParameters& m : model.modes) {
-    const bool qs = quasi_static_beyond_nyquist && m.omega_rad_s * dt_s > M_PI;
+    const bool qs = quasi_static_beyond_nyquist && m.omega_rad_s * dt_s > kQuasiStaticOmegaStep;
     model.quasi_static.push_back(qs ? 1 : 0);
     model.transition.push_back(qs ? quasi_static_transition(m, dt_s) : exact_transition(m, dt_s));
   }

@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -406,6 +407,18 @@ static RotorOutputs rotor_own_step(const RotorModel& m, const RotorInputs& in, d
     // default at psi_i, the frame's start (see the option for why).
     if (o.inflow_forcing_mid_frame)
       for (int i = 0; i < nb; ++i) ws.azimuth_rad(i) = wrap_2pi(ws.psi_blade_rad[i] + 0.5 * W * dt_s);
+    if (o.implicit_wake_coupling) {  // -dL/dlambda of each element, attached flow (rotor_model.hpp)
+      inflow::PetersHeWorkspace& pw = *ws.peters_he;
+      pw.implicit_lift = true;
+      for (int i = 0; i < nb; ++i) pw.lift_azimuth_rad(i) = ws.psi_blade_rad[i];  // where the lift was evaluated
+      for (int i = 0; i < nb; ++i)
+        for (int j = 0; j < ne; ++j) {
+          const std::size_t p = static_cast<std::size_t>(i * ne + j);
+          const double M = std::min(ws.sections.mach[p], 0.9);
+          const double a = 2.0 * math::kPi / std::sqrt(1.0 - M * M);
+          pw.lift_slope(j, i) = 0.5 * o.density_kg_m3 * m.sections.chord_m()[p] * a * WR * std::abs(ws.u_air_b.y[p]);
+        }
+    }
     inflow::step(*m.peters_he, ii, ws.lift_N_m, ws.azimuth_rad, dt_s, st.peters_he, *ws.peters_he);
   } else {
     out.lambda_mean = o.prescribed_inflow_ratio;

@@ -224,8 +224,8 @@ TEST(ModalFrame, RerunsAndCopiedStatesAreBitIdentical) {
               same(a.q, c.q) ? "yes" : "no");
 }
 
-// ModalResponseOptions::quasi_static_beyond_nyquist. (a) Which modes: exactly those with w h > pi (the Bo105
-// modes at 2 ms: lag 5-6 and torsion 6; at a 20 deg step every mode above 9P), none when off. (b) The response:
+// ModalResponseOptions::quasi_static_beyond_nyquist. (a) Which modes: exactly those with w h > 2 (kQuasiStaticOmegaStep;
+// the Bo105 modes at 2 ms: lag 4-6 and torsion 4-6; at a 20 deg step every mode above 5.7P), none when off. (b) The response:
 // a stiff mode (w = 1000 rad/s, 1 % damping, h = 7.86 ms: w h = 7.9) driven by Q = Q_a sin(nu t), nu = 44.4 rad/s,
 // with exact end loads: q is Q/(M w^2) at every step, bit for bit up to one rounding, q' the static response's
 // rate over the step, q'' = 0. Against the closed-form steady forced response of the mode, the static one is
@@ -240,7 +240,7 @@ TEST(ModalQuasiStatic, ModesBeyondNyquistFollowTheirStaticResponse) {
     std::string flagged;
     int count = 0;
     for (int j = 0; j < qs.n_modes(); ++j) {
-      const bool beyond = qs.modes[static_cast<std::size_t>(j)].omega_rad_s * h > M_PI;
+      const bool beyond = qs.modes[static_cast<std::size_t>(j)].omega_rad_s * h > 2.0;
       EXPECT_EQ(qs.quasi_static[static_cast<std::size_t>(j)] != 0, beyond) << j;
       EXPECT_EQ(exact.quasi_static[static_cast<std::size_t>(j)], 0) << j;
       if (beyond) {
@@ -249,7 +249,7 @@ TEST(ModalQuasiStatic, ModesBeyondNyquistFollowTheirStaticResponse) {
                    std::to_string(qs.modes[static_cast<std::size_t>(j)].number);
       }
     }
-    std::printf("step %.3f ms: %d of %d Bo105 modes beyond Nyquist (w h > pi):%s\n", 1e3 * h, count, qs.n_modes(),
+    std::printf("step %.3f ms: %d of %d Bo105 modes quasi-static (w h > 2):%s\n", 1e3 * h, count, qs.n_modes(),
                 flagged.c_str());
     EXPECT_GT(count, 0);
     EXPECT_LT(count, qs.n_modes());

@@ -2,6 +2,7 @@
 // compared, the error and the tolerance): 2 ms vs 0.5 ms (a RotorModel built at each dt), hub loads over a
 // revolution within 2 % of their range; a step of 20 deg of azimuth stays bounded for 10 s.
 #include "rotor_test_support.hpp"
+#include "alloc_counter.hpp"
 
 #include "rotorsim/analysis/wind_tunnel.hpp"
 #include "rotorsim/config/rotor_config.hpp"
@@ -211,17 +212,40 @@ TEST(RotorValidationStepSize, MeanHubLoadsAtTwoMillisecondsMatchHalfAMillisecond
 // rotor diverges at 0.06 s (hover) and 0.14 s (mu 0.3). With the L-B lags on: torsion mode 2 (10.5 P, omega h =
 // 3.66, held) grows at about 3 /s from 0.4 s, NaN at 1.6 s. The open gap: docs/rotor.md.
 //
-// Runs 4-7 add ModalResponseOptions::quasi_static_beyond_nyquist (the modes above the step's Nyquist frequency, 9P
-// here, respond quasi-statically). With the L-B lags on as well (runs 4-5) the claim holds, and that is ASSERTED:
-// bounded for 10 s in hover and at mu 0.3. With the default lags off (runs 6-7, printed) it still diverges: the
-// loads drive the wake and the lag mode 2 / flap mode 3 pair (5.2 P, omega h 1.81) one step late (docs/rotor.md).
+// Runs 4-7 add ModalResponseOptions::quasi_static_beyond_nyquist (the modes with omega h > 2, above 5.7P here, respond
+// quasi-statically). With the L-B lags on as well (runs 4-5) the claim holds, and that is ASSERTED: bounded for 10 s
+// in hover and at mu 0.3. With the default lags off (runs 6-7, printed) it still diverges: the lift of t_n, held over
+// the step, drives the wake, a loop whose gain exceeds 1 at this step (docs/rotor.md "The 20 deg step").
+// Runs 8-9, the long-step configuration with the default shed-wake decision (lags off): the quasi-static fast modes
+// and RotorOptions::implicit_wake_coupling (the lift's response to the wake taken implicitly over the step,
+// inflow/implicit_lift_coupling.hpp). ASSERTED: bounded for 10 s in hover and at mu 0.3, and the mean thrust and
+// torque over the last revolution within 1 % of the same rotor's at 2 ms with the default options (a second
+// computation of the same flight; measured 2026-12-18: thrust +0.37 % hover, +0.46 % mu 0.3, torque within 0.4 %).
 TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepReported) {
-  for (const int run : {0, 1, 2, 3, 4, 5, 6, 7}) {
-    const bool hover = run % 2 == 0, quasi_static = run >= 4;
+  // The same flights at 2 ms with the default options: the mean thrust and torque of the last revolution of 10 s.
+  auto reference = [](bool hover) {
+    const RotorOptions o = test::bo105_elastic_options();
+    const RotorModel m(o);
+    RotorState st = make_rotor_state(m);
+    RotorWorkspace ws(m);
+    RotorInputs in = forward_flight(o);
+    if (hover) in = RotorInputs{}, in.theta0_rad = deg_to_rad(8.0);
+    const int steps = static_cast<int>(std::lround(10.0 / o.dt_s)), rev = test::frames_per_revolution(o);
+    double thrust = 0.0, torque = 0.0;
+    for (int n = 0; n < steps; ++n) {
+      const RotorOutputs r = rotor_step(m, in, o.dt_s, st, ws);
+      if (n >= steps - rev) thrust += r.performance.thrust_N / rev, torque += r.performance.torque_N_m / rev;
+    }
+    return std::array<double, 2>{thrust, torque};
+  };
+  const std::array<double, 2> ref_hover = reference(true), ref_mu03 = reference(false);
+  for (const int run : {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}) {
+    const bool hover = run % 2 == 0, quasi_static = run >= 4, implicit_wake = run >= 8;
     const bool lags_on = run == 2 || run == 3 || run == 4 || run == 5;  // runs 2-3 printed only; 4-5 asserted
     RotorOptions o = test::bo105_elastic_options();
     o.lb.shed_wake_lag = lags_on;
     o.quasi_static_beyond_nyquist = quasi_static;
+    o.implicit_wake_coupling = implicit_wake;
     o.dt_s = (20.0 / 360.0) * 2.0 * kPi / o.omega_rad_s;
     const RotorModel m(o);
     RotorState st = make_rotor_state(m);
@@ -233,8 +257,9 @@ TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepReported) {
     bool bounded = true;
     double max_flap = 0.0, max_lag = 0.0, max_twist = 0.0, t_end = 0.0;
     Eigen::VectorXd q_6_8 = Eigen::VectorXd::Zero(nm), q_8_10 = q_6_8, window = q_6_8, previous = q_6_8;
-    double first_growth = 0.0, first_growth_t = 0.0;
+    double first_growth = 0.0, first_growth_t = 0.0, mean_thrust = 0.0, mean_torque = 0.0;
     int first_mode = -1;
+    const int rev = static_cast<int>(std::lround(2.0 * kPi / (o.omega_rad_s * o.dt_s)));
     Eigen::VectorXd q_early = Eigen::VectorXd::Zero(nm), q_last = q_early;
     for (int n = 0; n < steps; ++n) {
       const RotorOutputs out = rotor_step(m, in, o.dt_s, st, ws);
@@ -245,6 +270,7 @@ TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepReported) {
         bounded = false;
         break;
       }
+      if (n >= steps - rev) mean_thrust += out.performance.thrust_N / rev, mean_torque += out.performance.torque_N_m / rev;
       max_flap = std::max(max_flap, std::abs(out.flap.collective) + std::hypot(out.flap.cos1, out.flap.sin1));
       max_lag = std::max(max_lag, std::abs(out.lag.collective) + std::hypot(out.lag.cos1, out.lag.sin1));
       for (int k = 0; k < m.modal.count[2]; ++k)
@@ -269,12 +295,14 @@ TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepReported) {
       for (int k = 0; k < nm; ++k)
         if (q_early(k) > 0.0 && q_last(k) > 1e-3 && q_last(k) / q_early(k) > first_growth)
           first_growth = q_last(k) / q_early(k), first_mode = k, first_growth_t = t_end;
-    std::printf("20 deg azimuth step (dt %.3f ms), Bo105 elastic, %s, L-B shed-wake lags %s, modes beyond Nyquist %s: bounded for 10 s: %s (stopped at %.2f s); max tip "
+    std::printf("20 deg azimuth step (dt %.3f ms), Bo105 elastic, %s, L-B shed-wake lags %s, modes with omega h > 2 %s, "
+                "wake coupling %s: bounded for 10 s: %s (stopped at %.2f s); max tip "
                 "flap %.2f deg (tol 10), tip lag %.2f deg (tol 5), torsion coordinate %.2f deg (tol 5); growth max|q| "
                 "8-10 s / 6-8 s %.3f (tol 1.5)\n",
                 1e3 * o.dt_s, hover ? "hover" : "mu 0.3", lags_on ? "on" : "off (the default)",
-                quasi_static ? "quasi-static" : "exact (the default)", bounded ? "yes" : "NO", t_end, math::rad_to_deg(max_flap),
-                math::rad_to_deg(max_lag), math::rad_to_deg(max_twist), growth);
+                quasi_static ? "quasi-static" : "exact (the default)", implicit_wake ? "implicit" : "explicit (the default)",
+                bounded ? "yes" : "NO", t_end, math::rad_to_deg(max_flap), math::rad_to_deg(max_lag), math::rad_to_deg(max_twist),
+                growth);
     if (first_mode >= 0) {
       const ModalParameters& wm = m.modal.modes[static_cast<std::size_t>(first_mode)];
       std::printf("  first mode to grow (x2 within a quarter second, or most since the third step): %s %d (omega %.0f rad/s = %.1f P, omega h %.2f, end "
@@ -286,7 +314,19 @@ TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepReported) {
     // Asserted: the run's bookkeeping holds, i.e. a run that is not bounded named the mode that grew.
     std::printf("  issue: bounded for 10 s at 20 deg per step: %s\n", bounded ? "met" : "NOT MET (reported)");
     EXPECT_TRUE(bounded || first_mode >= 0);
-    if (quasi_static && lags_on) {  // runs 4-5: asserted
+    if (implicit_wake && bounded) {
+      const std::array<double, 2>& ref = hover ? ref_hover : ref_mu03;
+      const double dT = (mean_thrust - ref[0]) / ref[0], dQ = (mean_torque - ref[1]) / ref[1];
+      std::printf("  mean over the last revolution against 2 ms (default options): thrust %.1f N vs %.1f N (%+.2f %%, tol 1 %%), "
+                  "torque %.1f N m vs %.1f N m (%+.2f %%, tol 1 %%)\n",
+                  mean_thrust, ref[0], 100.0 * dT, mean_torque, ref[1], 100.0 * dQ);
+      EXPECT_LT(std::abs(dT), 0.01);
+      EXPECT_LT(std::abs(dQ), 0.01);
+    }
+    if (implicit_wake) {
+      EXPECT_TRUE(bounded);
+    }
+    if ((quasi_static && lags_on) || implicit_wake) {  // runs 4-5 and 8-9: asserted
       EXPECT_TRUE(bounded);
       EXPECT_LT(max_flap, deg_to_rad(10.0));
       EXPECT_LT(max_lag, deg_to_rad(5.0));
@@ -294,6 +334,43 @@ TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepReported) {
       EXPECT_LT(growth, 1.5);
     }
   }
+}
+
+// 1b'. The implicit wake coupling at 2 ms in hover, where the explicit step's solution is steady in the blades' frame:
+// the correction vanishes when the blade-seen inflow does not change (its (s_1 - s_0) . x_n term keeps the m = N_b
+// pattern that turns with the blades from reading as a change), so the settled thrust and mean inflow equal the
+// explicit run's (the two transients differ; their difference decays: 1.8e-5 of the thrust at 3 s, 1.4e-8 at 10 s,
+// 1.3e-12 at 20 s). Without that term the coupling biased the hover thrust by +0.8 % per degree of step (2026-12-18,
+// docs/rotor.md). And the coupled step allocates nothing.
+TEST(RotorValidationStepSize, ImplicitWakeCouplingKeepsTheHoverSolutionAndAllocatesNothing) {
+  constexpr int kSettleFrames = 5000;  // 10 s: the transients differ (1.8e-5 of the thrust at 3 s, 1.3e-12 at 20 s)
+  double thrust[2] = {0.0, 0.0}, lambda[2] = {0.0, 0.0};
+  std::size_t allocations = 0;
+  for (const int implicit : {0, 1}) {
+    RotorOptions o = test::bo105_elastic_options();
+    o.implicit_wake_coupling = implicit == 1;
+    const RotorModel m(o);
+    RotorState st = make_rotor_state(m);
+    RotorWorkspace ws(m);
+    RotorInputs in;
+    in.theta0_rad = deg_to_rad(8.0);
+    RotorOutputs out;
+    for (int n = 0; n < kSettleFrames; ++n) out = rotor_step(m, in, o.dt_s, st, ws);
+    {
+      rotorsim::test::AllocationCounter c;
+      out = rotor_step(m, in, o.dt_s, st, ws);
+      if (implicit == 1) allocations = c.count();
+    }
+    thrust[implicit] = out.performance.thrust_N;
+    lambda[implicit] = st.peters_he.lambda_m;
+  }
+  const double dT = std::abs(thrust[1] - thrust[0]) / thrust[0], dl = std::abs(lambda[1] - lambda[0]) / lambda[0];
+  std::printf("hover, 2 ms, settled 10 s: thrust explicit %.6f N, implicit wake coupling %.6f N (relative difference %.2e, "
+              "tol 1e-6); lambda_m %.8f vs %.8f (%.2e, tol 1e-6); allocations of a coupled step %zu\n",
+              thrust[0], thrust[1], dT, lambda[0], lambda[1], dl, allocations);
+  EXPECT_LT(dT, 1e-6);
+  EXPECT_LT(dl, 1e-6);
+  EXPECT_EQ(allocations, 0u);
 }
 
 // 1c. The frame step itself, 2 ms, with the rotor's default L-B options (shed-wake lags off, changed on 2026-12-17;

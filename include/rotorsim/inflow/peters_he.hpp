@@ -6,6 +6,7 @@
 #include "rotorsim/inflow/wake_distortion.hpp"
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 
 #include <cstdint>
 #include <vector>
@@ -112,6 +113,17 @@ struct PetersHeWorkspace {
   // until first use): shared by the forcing and the element inflow of a frame.
   Eigen::MatrixXd blade_cos, blade_sin;
   Eigen::VectorXd blade_azimuth_rad;
+  // The lift's response to the inflow, taken implicitly (implicit_lift_coupling.hpp): set lift_slope (n_elements x
+  // n_blades, -dL/dlambda in N/m per unit inflow ratio, >= 0), lift_azimuth_rad (n_blades: where the lift was
+  // evaluated, the step's start) and implicit_lift = true before advance.
+  bool implicit_lift = false;
+  Eigen::MatrixXd lift_slope;
+  Eigen::VectorXd lift_azimuth_rad;
+  Eigen::VectorXd a0, b0, delta, rhs, row_p, row_s0, row_s1;  // the step's start, its increment, one element's rows
+  Eigen::VectorXd trig_p, trig_0, trig_1;  // per state cos/sin(m psi) of a blade at the three azimuths (n_cos + n_sin)
+  Eigen::VectorXd harm_c, harm_s;          // cos(m psi), sin(m psi), m = 0..M (scratch)
+  Eigen::MatrixXd implicit_k;                   // I + (h/2) M^-1 G, n_cos + n_sin square
+  Eigen::PartialPivLU<Eigen::MatrixXd> implicit_lu;
 };
 
 // Mass-flow parameters of §4.2 for a given lambda_m (floored at min_mass_flow and counted).

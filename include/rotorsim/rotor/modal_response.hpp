@@ -73,14 +73,20 @@ struct ModalResponseOptions {
   // The defaults are an estimate [E] of typical hingeless-blade structural damping (about 1 % of
   // critical), not measured Bo105 values; a blade config sets its own.
   std::array<double, 3> damping_ratio = {0.01, 0.01, 0.01};
-  // Modes beyond the step's Nyquist frequency (w h > pi) respond quasi-statically: q = Q/(M w^2) at the end of the
-  // step (Q the end load the step is given) and q' = (Q_end - Q_start)/(M w^2 h), q'' = 0. No sampled scheme can
-  // follow such a mode (the exact propagator's free vibration aliases below Nyquist), and its response to the
-  // loads the frame resolves (below Nyquist, nu << w) is the static one within (nu/w)^2. Off by default (the
-  // exact propagator for every mode); at 2 ms it would concern the Bo105 lag modes 5-6 and torsion 6 only, at a
-  // 20 deg step every mode above 9P (docs/rotor.md, "The 20 deg step").
+  // Modes too fast for the step (w h > kQuasiStaticOmegaStep = 2, fewer than pi samples a cycle) respond
+  // quasi-statically: q = Q/(M w^2) at the end of the step (Q the end load the step is given) and q' = (Q_end -
+  // Q_start)/(M w^2 h), q'' = 0. Beyond Nyquist (w h > pi) no sampled scheme can follow such a mode (the exact
+  // propagator's free vibration aliases below Nyquist); between 2 and pi the exact propagator would, but the loads
+  // it is given are held over the step, one step late, and that explicit loop grew (measured 2026-12-18 on the Bo105
+  // rotor at 10 deg steps: lag 3, flap 6, torsion 3 at w h 2.5-2.9; with the threshold at 2 every step from 5 to 20
+  // deg stayed bounded, docs/rotor.md "The 20 deg step"). Their response to the loads the step resolves (nu << w) is
+  // the static one within (nu/w)^2. Off by default (the exact propagator for every mode); at 2 ms it would concern the
+  // Bo105 lag modes 4-6 and torsion 4-6, at a 20 deg step every mode above 5.7P.
   bool quasi_static_beyond_nyquist = false;
 };
+
+// The quasi-static threshold of ModalResponseOptions::quasi_static_beyond_nyquist on w h (see there).
+inline constexpr double kQuasiStaticOmegaStep = 2.0;
 
 // One retained mode, as the propagator sees it.
 struct ModalParameters {
@@ -109,7 +115,7 @@ struct ModalResponseModel {
   double dt_s = 0.0;
   std::vector<ModalParameters> modes;
   std::vector<ModeTransition> transition;  // one per mode, for dt_s
-  std::vector<char> quasi_static;          // per mode: 1 = beyond Nyquist, responds quasi-statically (options)
+  std::vector<char> quasi_static;          // per mode: 1 = w h > kQuasiStaticOmegaStep, responds quasi-statically (options)
   std::array<int, 3> first = {0, 0, 0};    // index of the first mode of each DOF
   std::array<int, 3> count = {0, 0, 0};    // modes of each DOF
   int n_modes() const { return static_cast<int>(modes.size()); }

@@ -150,6 +150,12 @@ struct RotorOptions {
   // skew refresh tolerance), and the divergence tests' tumble is +37 % (the 150 kt trim's stick moved to 62.2 %).
   // docs/rotor.md, "Step size".
   bool inflow_forcing_mid_frame = true;
+  // The blade lift's response to the wake's inflow taken implicitly over the step (inflow/implicit_lift_coupling.hpp;
+  // Peters-He only): the per-element lift slope g = 1/2 rho c a Omega R |u_chordwise|, a = 2 pi / sqrt(1 - M^2) (M
+  // capped at 0.9), the attached-flow estimate of -dL/dlambda. Off by default: at 2 ms the explicit loop is stable
+  // (except the 96-state wake, which takes two steps) and this costs O(N_b N_e n^2) a step; for long steps (the paper's
+  // 20 deg of azimuth) the explicit loop diverges (docs/rotor.md, "The 20 deg step").
+  bool implicit_wake_coupling = false;
   // Fuselage: the rotor-plane operator of the body under the rotor (null: an isolated rotor). Its grid must
   // be this rotor's (radius, hub position, shaft tilt, rotation direction; checked at set-up).
   std::shared_ptr<const panel::RotorPlaneOperator> fuselage;
@@ -164,10 +170,10 @@ struct RotorOptions {
   // (M, P) = (8, 14) wake (96 states) that loop diverges at 2 ms in forward flight (mu 0.05-0.3, in 2-4 s; bounded
   // for 10 s at 1 ms; docs/rotor.md, "96 states: the rotor's own step"). 1 keeps the frame's arithmetic exactly.
   int steps_per_frame = 1;
-  // Modes beyond the rotor step's Nyquist frequency respond quasi-statically (ModalResponseOptions::
+  // Modes too fast for the rotor step (w h > 2) respond quasi-statically (ModalResponseOptions::
   // quasi_static_beyond_nyquist; off by default). The step holds such a mode's end load (w h > 1), so it gets the
-  // static response to the loads of t_n, with a zero rate. With the L-B lags on, this makes the 20 deg step bounded
-  // (docs/rotor.md, "The 20 deg step").
+  // static response to the loads of t_n, with a zero rate. With implicit_wake_coupling below, this makes every step
+  // from 5 to 20 deg of azimuth bounded with the default shed-wake decision (docs/rotor.md, "The 20 deg step").
   bool quasi_static_beyond_nyquist = false;
 };
 
