@@ -33,6 +33,14 @@ RotorInputs forward_flight(const RotorOptions& o) {
   return in;
 }
 
+// Hover at theta0 8 deg (no cyclic, no wind) or the mu = 0.3 flight above.
+RotorInputs hover_or_forward(const RotorOptions& o, bool hover) {
+  if (!hover) return forward_flight(o);
+  RotorInputs in;
+  in.theta0_rad = deg_to_rad(8.0);
+  return in;
+}
+
 std::array<double, 6> hub_loads(const RotorOutputs& r) {
   return {r.body.force_N.x(), r.body.force_N.y(), r.body.force_N.z(), r.body.moment_about_cg_N_m.x(),
           r.body.moment_about_cg_N_m.y(), r.body.moment_about_cg_N_m.z()};
@@ -228,8 +236,7 @@ TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepReported) {
     const RotorModel m(o);
     RotorState st = make_rotor_state(m);
     RotorWorkspace ws(m);
-    RotorInputs in = forward_flight(o);
-    if (hover) in = RotorInputs{}, in.theta0_rad = deg_to_rad(8.0);
+    const RotorInputs in = hover_or_forward(o, hover);
     const int steps = static_cast<int>(std::lround(10.0 / o.dt_s)), rev = test::frames_per_revolution(o);
     double thrust = 0.0, torque = 0.0;
     for (int n = 0; n < steps; ++n) {
@@ -250,8 +257,7 @@ TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepReported) {
     const RotorModel m(o);
     RotorState st = make_rotor_state(m);
     RotorWorkspace ws(m);
-    RotorInputs in = forward_flight(o);
-    if (hover) in = RotorInputs{}, in.theta0_rad = deg_to_rad(8.0);
+    const RotorInputs in = hover_or_forward(o, hover);
     const int steps = static_cast<int>(std::lround(10.0 / o.dt_s)), quarter = static_cast<int>(std::lround(0.25 / o.dt_s));
     const int nm = m.modal.n_modes();
     bool bounded = true;
@@ -383,8 +389,7 @@ TEST(RotorValidationStepSize, TwoMillisecondFramesWithTheDefaultOptionsStayBound
     const RotorModel m(o);
     RotorState st = make_rotor_state(m);
     RotorWorkspace ws(m);
-    RotorInputs in = forward_flight(o);
-    if (hover) in = RotorInputs{}, in.theta0_rad = deg_to_rad(8.0);
+    const RotorInputs in = hover_or_forward(o, hover);
     bool bounded = true;
     double max_flap = 0.0, max_lag = 0.0, max_twist = 0.0;
     Eigen::VectorXd q_6_8 = Eigen::VectorXd::Zero(m.modal.n_modes()), q_8_10 = q_6_8;
