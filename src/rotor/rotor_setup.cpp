@@ -202,8 +202,6 @@ RotorModel::RotorModel(const RotorOptions& options)
                       2.0 * table_at(desc->stations.r_m, desc->stations.thickness_inertia_kg_m, r)
                 : polar_kg_m;
   };
-  for (std::size_t j = 0; j < rp.r_m.size(); ++j)
-    rp.propeller_kg_m.push_back(propeller_inertia(rp.r_m[j], rp.sections->polar_inertia_per_length_kg_m()[j]));
   const int nl = o.modes_per_dof[1], nm = modal.n_modes();
   lag_softening = Eigen::MatrixXd::Zero(nl, nl);
   root_force_per_qddot = root_moment_per_qddot = root_moment_per_q = Eigen::VectorXd::Zero(nm);

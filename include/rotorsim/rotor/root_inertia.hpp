@@ -29,10 +29,8 @@ namespace rotorsim::rotor {
 struct RootInertiaPoints {
   std::vector<ElementStation> stations;  // per point (the same on every blade), from the root
   std::vector<double> r_m, width_m;      // centres from the shaft and quadrature widths, m
-  // Per point: the propeller inertia I_theta - 2 I_zeta (kg m) the torsion frequencies hold (rotor_model.hpp
-  // root_moment_per_q); mass, polar inertia and c.g. offset are the section model's.
-  std::vector<double> propeller_kg_m;
-  std::optional<SectionModel> sections;  // inertia of the points (chord: the blade's, unused); empty: no points
+  // Mass, polar inertia and c.g. offset of the points (chord: the blade's, unused); empty: no points.
+  std::optional<SectionModel> sections;
   blade::ShapeTable flap, lag, torsion;  // the rotor's retained modes sampled at r_m
   std::unique_ptr<ModalForcing> forcing;
   int size() const noexcept { return static_cast<int>(r_m.size()); }
