@@ -34,6 +34,7 @@ rotorsim_gtest(rotor_step_size_tests LABEL validation SOURCES test_step_size.cpp
 # eq 79 vs eq 80 on the Bo105 elastic rotor (the issue's item, and its diagnosis); see docs/rotor.md.
 # The blade inboard of the cut-out: inertia-only points against closed forms (rotor/root_inertia.hpp).
 rotorsim_gtest(rotor_root_inertia_tests LABEL unit SOURCES test_root_inertia.cpp)
+rotorsim_gtest(rotor_root_inertia_forcing_tests LABEL validation SOURCES test_root_inertia_modal_forcing.cpp)
 rotorsim_gtest(rotor_eq79_eq80_tests LABEL validation SOURCES test_eq79_eq80.cpp TIMEOUT 600)
 # The shed wake counted once (collective ramp, L-B lags on/off against the indicial delay) and the hover power split.
 rotorsim_gtest(rotor_validation_tests LABEL validation SOURCES test_shed_wake_power.cpp TIMEOUT 600)
