@@ -123,86 +123,129 @@ void RotorPlaneOperator::prepare(FuselageOnset& o) const {
 }
 
 namespace {
-// Station lanes of the row lookup: L is double, or a GCC vector of 2 or 4 doubles. Each lane performs the
-// per-element lookup's operations in its order (apply_node: node k0 then k1; no FMA: the build does not enable
-// it, and the AVX2 function below enables AVX2 only), so every width gives the same bits.
+// Station lanes of the row lookup: L is double, or a GCC vector of 2 or 4 doubles. A station's component is the sum of
+// 16 terms, run_j[i] * w_j: the bracketing nodes' six [G_V G_omega] entries and two skew columns of G_w (node k0 then
+// k1), each input already scaled by its node's azimuth weight (RowTerms). Every lane performs the same operations in
+// the same order (one multiply, then 15 multiply-adds as a multiply and an add: no FMA, the build does not enable it
+// and the AVX2 function below enables AVX2 only), so every width and blocking gives the same bits.
 using math::load_lanes;
 using math::store_lanes;
 template <class L>
-inline L splat(double a) {
-  return L{} + a;  // every lane a (for L = double, 0 + a is a exactly)
+__attribute__((always_inline)) inline L broadcast(double a) {
+  L v;
+  for (std::size_t k = 0; k < sizeof(L) / sizeof(double); ++k) v[k] = a;  // a in every lane, bit for bit
+  return v;
+}
+template <>
+__attribute__((always_inline)) inline double broadcast<double>(double a) {
+  return a;
 }
 
-struct NodeRuns {  // one azimuth node's runs of one row over the stations
-  const double* map;      // [G_V G_omega]'s first entry (the others at strides of 3 nr)
-  const double* wake_lo;  // G_w at the skew bracket's lower entry
-  const double* wake_hi;  // and at its upper one
+constexpr int kTerms = 16;
+struct RowTerms {  // one row's runs over the stations and their weights (the same for the three rows)
+  const double* run[kTerms];
+  const double* w;
 };
-struct RowRuns {  // the bracketing nodes' runs and the onset's weights
-  NodeRuns node[2];
-  std::size_t nr;
-  const double* u;  // the onset's 8 inputs
-  double s0, t;
-};
 
-// One node's sum at stations i..: the map's six columns, then the two skew columns (apply_node's order). The inputs
-// are passed as values, not an array: the 4-lane instance then keeps them in registers.
-// always_inline: the 4-lane instance must be compiled inside the target("avx2") caller, never as an SSE2 function.
-template <class L>
-__attribute__((always_inline)) inline L node_lanes(const double* g, const double* a, const double* b, std::size_t nr,
-                                                   std::size_t i, L U0, L U1, L U2, L U3, L U4, L U5, L U6, L U7) {
-  L acc = splat<L>(0.0);
-  acc += load_lanes<L>(g + i) * U0;
-  acc += load_lanes<L>(g + 3 * nr + i) * U1;
-  acc += load_lanes<L>(g + 6 * nr + i) * U2;
-  acc += load_lanes<L>(g + 9 * nr + i) * U3;
-  acc += load_lanes<L>(g + 12 * nr + i) * U4;
-  acc += load_lanes<L>(g + 15 * nr + i) * U5;
-  acc += load_lanes<L>(a + i) * U6 + load_lanes<L>(b + i) * U7;
-  return acc;
+// The 16 weights: the onset's 8 inputs times the weight of node k0 (1 - t), then times that of k1 (t).
+inline void bracket_weights(const FuselageOnset& o, double t, double* w) {
+  const double s0 = 1.0 - t;
+  for (int e = 0; e < 8; ++e) {
+    w[e] = s0 * o.input[static_cast<std::size_t>(e)];
+    w[8 + e] = t * o.input[static_cast<std::size_t>(e)];
+  }
 }
 
-// [G_V G_omega] (3 x 6, column-major) times (v_air, omega), plus the two bracketing skew columns of G_w
-// weighted by the downwash, added to out scaled: the element lookup's node (node_lanes with one lane).
-// Entry e of the node's [G_V G_omega] at g[e * stride], its wake columns' row r at w0[r * stride], w1[r * stride].
-inline void apply_node(const double* g, const double* w0, const double* w1, std::size_t stride, const FuselageOnset& o,
-                       double scale, double* out) {
-  const double* u = o.input.data();
-  for (std::size_t r = 0; r < 3; ++r)
-    out[r] += scale * node_lanes<double>(g + r * stride, w0 + r * stride, w1 + r * stride, stride, 0, u[0], u[1], u[2],
-                                         u[3], u[4], u[5], u[6], u[7]);
+// Stations i .. i + B lanes: per lane vector two accumulators, node k0's eight terms and node k1's, added at the end.
+// Each accumulator's additions are a chain of dependent operations; with 2 B chains of 7 additions in flight the block
+// runs near the arithmetic's throughput instead of one long chain's latency (a 20-station row is one block of five).
+// always_inline: the 4-lane instances must be compiled inside the target("avx2") caller, never as SSE2 functions.
+constexpr int kMaxBlock = 5;  // 2 x 5 accumulators, two weights and the products fit the 16 vector registers
+template <class L, int B>
+__attribute__((always_inline)) inline void row_block(const RowTerms& q, std::size_t i, double* v) {
+  constexpr std::size_t W = sizeof(L) / sizeof(double);
+  constexpr int kHalf = kTerms / 2;
+  L a[B], c[B];  // fully unrolled below, so the accumulators live in registers
+  {
+    const L wa = broadcast<L>(q.w[0]), wc = broadcast<L>(q.w[kHalf]);
+#pragma GCC unroll 8
+    for (int b = 0; b < B; ++b) {
+      a[b] = load_lanes<L>(q.run[0] + i + b * W) * wa;
+      c[b] = load_lanes<L>(q.run[kHalf] + i + b * W) * wc;
+    }
+  }
+  for (int j = 1; j < kHalf; ++j) {
+    const L wa = broadcast<L>(q.w[j]), wc = broadcast<L>(q.w[kHalf + j]);
+#pragma GCC unroll 8
+    for (int b = 0; b < B; ++b) {
+      a[b] += load_lanes<L>(q.run[j] + i + b * W) * wa;
+      c[b] += load_lanes<L>(q.run[kHalf + j] + i + b * W) * wc;
+    }
+  }
+#pragma GCC unroll 8
+  for (int b = 0; b < B; ++b) store_lanes<L>(v + i + b * W, a[b] + c[b]);
 }
 
+// Stations [0, n) in blocks of up to kMaxBlock lane vectors, the rest in smaller lane widths down to one station
+// (whatever the width and the blocking, a station's arithmetic is the same).
 template <class L>
-__attribute__((always_inline)) inline void row_lanes(const RowRuns& q, std::size_t i, double* v) {
-  const L U0 = splat<L>(q.u[0]), U1 = splat<L>(q.u[1]), U2 = splat<L>(q.u[2]), U3 = splat<L>(q.u[3]),
-          U4 = splat<L>(q.u[4]), U5 = splat<L>(q.u[5]), U6 = splat<L>(q.u[6]), U7 = splat<L>(q.u[7]);
-  const NodeRuns &n0 = q.node[0], &n1 = q.node[1];
-  const L acc0 = node_lanes<L>(n0.map, n0.wake_lo, n0.wake_hi, q.nr, i, U0, U1, U2, U3, U4, U5, U6, U7);
-  const L acc1 = node_lanes<L>(n1.map, n1.wake_lo, n1.wake_hi, q.nr, i, U0, U1, U2, U3, U4, U5, U6, U7);
-  L w = splat<L>(0.0);  // as induced_velocity's Zero() and two accumulations (same bits)
-  w += splat<L>(q.s0) * acc0;
-  w += splat<L>(q.t) * acc1;
-  store_lanes<L>(v + i, w);
+__attribute__((always_inline)) inline std::size_t row_blocks(const RowTerms& q, std::size_t n, double* v) {
+  constexpr std::size_t W = sizeof(L) / sizeof(double);
+  std::size_t i = 0;
+  for (; i + kMaxBlock * W <= n; i += kMaxBlock * W) row_block<L, kMaxBlock>(q, i, v);
+  switch ((n - i) / W) {
+    case 4: row_block<L, 4>(q, i, v); break;
+    case 3: row_block<L, 3>(q, i, v); break;
+    case 2: row_block<L, 2>(q, i, v); break;
+    case 1: row_block<L, 1>(q, i, v); break;
+    default: break;
+  }
+  return i + (n - i) / W * W;
 }
 
 #if defined(__SSE2__)
 typedef double v2 __attribute__((vector_size(16)));
 typedef double v4 __attribute__((vector_size(32)));
-__attribute__((target("avx2"))) void row_avx2(const RowRuns& q, std::size_t n, double* v) {
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4) row_lanes<v4>(q, i, v);
-  for (; i + 2 <= n; i += 2) row_lanes<v2>(q, i, v);
-  for (; i < n; ++i) row_lanes<double>(q, i, v);
+// The three rows (x, y, z) in one call.
+__attribute__((target("avx2"))) void rows_avx2(const RowTerms* q, std::size_t n, double* const* v) {
+  for (int r = 0; r < 3; ++r) {
+    std::size_t i = row_blocks<v4>(q[r], n, v[r]);
+    if (i + 2 <= n) {
+      row_block<v2, 1>(q[r], i, v[r]);
+      i += 2;
+    }
+    if (i < n) row_block<double, 1>(q[r], i, v[r]);
+  }
 }
 #endif
 
-void row_portable(const RowRuns& q, std::size_t n, double* v) {
-  std::size_t i = 0;
+void rows_portable(const RowTerms* q, std::size_t n, double* const* v) {
+  for (int r = 0; r < 3; ++r) {
+    std::size_t i = 0;
 #if defined(__SSE2__)
-  for (; i + 2 <= n; i += 2) row_lanes<v2>(q, i, v);
+    i = row_blocks<v2>(q[r], n, v[r]);
 #endif
-  for (; i < n; ++i) row_lanes<double>(q, i, v);
+    for (; i < n; ++i) row_block<double, 1>(q[r], i, v[r]);
+  }
+}
+
+// Row r's 16 runs (station 0) at the bracketing nodes: the node's map entry (row r, column c) sits at (3c + r) nr from its
+// first entry, the skew columns' row r at r nr (the layouts of main_ and wake_).
+struct NodeStart {
+  const double* map;
+  const double* wake_lo;
+  const double* wake_hi;
+};
+inline RowTerms row_terms(const NodeStart& n0, const NodeStart& n1, std::size_t nr, std::size_t r, const double* w) {
+  RowTerms q{};
+  const NodeStart* nodes[2] = {&n0, &n1};
+  for (int k = 0; k < 2; ++k) {
+    for (std::size_t c = 0; c < 6; ++c) q.run[8 * k + static_cast<int>(c)] = nodes[k]->map + (3 * c + r) * nr;
+    q.run[8 * k + 6] = nodes[k]->wake_lo + r * nr;
+    q.run[8 * k + 7] = nodes[k]->wake_hi + r * nr;
+  }
+  q.w = w;
+  return q;
 }
 
 // The azimuth bracket of psi: nodes k0, k1 and the weight t of k1. floor and wrap without libm or integer division
@@ -222,10 +265,19 @@ inline void azimuth_bracket(double psi, double inv_dpsi, int n_azimuth, int& k0,
 }  // namespace
 
 Eigen::Vector3d RotorPlaneOperator::induced_velocity_at_node(const FuselageOnset& o, int i, int k) const {
-  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  // [G_V G_omega] (3 x 6, column-major) times (v_air, omega), then the two bracketing skew columns of G_w weighted by
+  // the downwash.
   const std::size_t nr = grid_.radial_stations_m.size();
-  apply_node(&main_[main_offset(i, k)], &wake_[wake_offset(o.skew_index, i, k)], &wake_[wake_offset(o.skew_index + 1, i, k)],
-             nr, o, 1.0, v.data());
+  const double* g = &main_[main_offset(i, k)];
+  const double* lo = &wake_[wake_offset(o.skew_index, i, k)];
+  const double* hi = &wake_[wake_offset(o.skew_index + 1, i, k)];
+  const double* u = o.input.data();
+  Eigen::Vector3d v;
+  for (std::size_t r = 0; r < 3; ++r) {
+    double acc = g[r * nr] * u[0];
+    for (std::size_t c = 1; c < 6; ++c) acc += g[(3 * c + r) * nr] * u[c];
+    v[static_cast<Eigen::Index>(r)] = acc + lo[r * nr] * u[6] + hi[r * nr] * u[7];
+  }
   return v;
 }
 
@@ -233,13 +285,16 @@ Eigen::Vector3d RotorPlaneOperator::induced_velocity(const FuselageOnset& o, int
   int k0 = 0, k1 = 0;
   double t = 0.0;
   azimuth_bracket(psi, inv_dpsi_, grid_.n_azimuth, k0, k1, t);
-  Eigen::Vector3d v = Eigen::Vector3d::Zero();
   const std::size_t nr = grid_.radial_stations_m.size();
   const int s = o.skew_index;
-  apply_node(&main_[main_offset(i, k0)], &wake_[wake_offset(s, i, k0)], &wake_[wake_offset(s + 1, i, k0)], nr, o, 1.0 - t,
-             v.data());
-  apply_node(&main_[main_offset(i, k1)], &wake_[wake_offset(s, i, k1)], &wake_[wake_offset(s + 1, i, k1)], nr, o, t, v.data());
-  return v;
+  double w[kTerms];
+  bracket_weights(o, t, w);
+  // The runs start at station i: row_block's one-lane instance, the row lookup's arithmetic for this station.
+  const NodeStart n0{&main_[main_offset(i, k0)], &wake_[wake_offset(s, i, k0)], &wake_[wake_offset(s + 1, i, k0)]};
+  const NodeStart n1{&main_[main_offset(i, k1)], &wake_[wake_offset(s, i, k1)], &wake_[wake_offset(s + 1, i, k1)]};
+  double v[3];
+  for (std::size_t r = 0; r < 3; ++r) row_block<double, 1>(row_terms(n0, n1, nr, r, w), 0, v + r);
+  return {v[0], v[1], v[2]};
 }
 
 bool RotorPlaneOperator::avx2_available() noexcept {
@@ -261,22 +316,21 @@ void RotorPlaneOperator::induced_velocity_row(const FuselageOnset& o, int n, dou
   double t = 0.0;
   azimuth_bracket(psi, inv_dpsi_, grid_.n_azimuth, k0, k1, t);
   const std::size_t nr = grid_.radial_stations_m.size();
-  double* out[3] = {x, y, z};
-  for (std::size_t r = 0; r < 3; ++r) {
-    const auto node = [&](int k) -> NodeRuns {
-      return {&main_[main_offset(0, k)] + r * nr, &wake_[wake_offset(o.skew_index, 0, k)] + r * nr,
-              &wake_[wake_offset(o.skew_index + 1, 0, k)] + r * nr};
-    };
-    const RowRuns q{{node(k0), node(k1)}, nr, o.input.data(), 1.0 - t, t};
+  const int s = o.skew_index;
+  double w[kTerms];
+  bracket_weights(o, t, w);
+  const NodeStart n0{&main_[main_offset(0, k0)], &wake_[wake_offset(s, 0, k0)], &wake_[wake_offset(s + 1, 0, k0)]};
+  const NodeStart n1{&main_[main_offset(0, k1)], &wake_[wake_offset(s, 0, k1)], &wake_[wake_offset(s + 1, 0, k1)]};
+  double* const out[3] = {x, y, z};
+  const RowTerms q[3] = {row_terms(n0, n1, nr, 0, w), row_terms(n0, n1, nr, 1, w), row_terms(n0, n1, nr, 2, w)};
 #if defined(__SSE2__)
-    if (avx2) {
-      row_avx2(q, static_cast<std::size_t>(n), out[r]);
-      continue;
-    }
-#endif
-    (void)avx2;
-    row_portable(q, static_cast<std::size_t>(n), out[r]);
+  if (avx2) {
+    rows_avx2(q, static_cast<std::size_t>(n), out);
+    return;
   }
+#endif
+  (void)avx2;
+  rows_portable(q, static_cast<std::size_t>(n), out);
 }
 
 Eigen::Vector3d RotorPlaneOperator::induced_velocity_at(const FuselageOnset& o, double r, double psi) const {

@@ -240,3 +240,59 @@ TEST(RotorPlaneOperator, RowLookupEqualsTheElementLookupBitForBit) {
   std::printf("G_V, G_omega, G_w against unit-input node lookups: largest difference %.3g (expected 0)\n", worst);
   EXPECT_EQ(worst, 0.0);
 }
+
+// The row lookup against the maps applied by hand: at any azimuth, the two bracketing nodes' G_V v_air + G_omega omega
+// + G_w (downwash split over the skew bracket), read through the accessors and weighted (1 - t, t) with Eigen in the
+// test. 23 stations, so every blocking of the kernel is exercised (five lane vectors at once, fewer, two lanes, one),
+// at every row length 1..23 and on both paths. Round-off only: the relative tolerance is 1e-13 of the row's largest
+// component. A wrong weight, a dropped term or a wrong run stride shows at the per cent level.
+TEST(RotorPlaneOperator, RowLookupMatchesTheBracketingMapsAppliedByHand) {
+  RotorDiscGrid g = disc();
+  g.radial_stations_m.clear();
+  for (int i = 0; i < 23; ++i) g.radial_stations_m.push_back(0.15 + 0.045 * i);
+  const RotorPlaneOperator op(SourceBody(body_panels(10, 12), SourceMethod::Direct), g);
+  const int nr = op.n_radial();
+  const int na = op.n_azimuth();
+  std::vector<double> x(static_cast<std::size_t>(nr)), y(x), z(x);
+  double worst = 0.0;
+  long compared = 0;
+  for (int s = 0; s < 6; ++s) {
+    FuselageOnset o;
+    o.v_air_body = {-35.0 + 2.0 * s, 3.0 - s, 4.0 + 0.5 * s};
+    o.omega_body = {0.3 - 0.1 * s, -0.2, 0.15 * s};
+    o.w_wake_m_s = 7.0 + s;
+    o.wake_skew_rad = 0.13 + 0.27 * s;  // between the table's entries (and one at 78 deg)
+    op.prepare(o);
+    const double dchi = op.skew_table_rad(1) - op.skew_table_rad(0);
+    const int js = std::min(static_cast<int>(o.wake_skew_rad / dchi), g.n_skew - 2);
+    const double sw = o.wake_skew_rad / dchi - js;
+    for (int step = 0; step < 40; ++step) {
+      const double psi = 0.1937 * step + 0.05 * s;  // never on a node
+      const double x_az = psi / (2.0 * M_PI / na);
+      const int k0 = static_cast<int>(std::floor(x_az)) % na, k1 = (k0 + 1) % na;
+      const double t = x_az - std::floor(x_az);
+      for (int n = 1; n <= nr; ++n) {
+        for (const auto path : {RotorPlaneOperator::RowPath::Portable, RotorPlaneOperator::RowPath::Auto}) {
+          op.induced_velocity_row(o, n, psi, x.data(), y.data(), z.data(), path);
+          double scale = 0.0, err = 0.0;
+          for (int i = 0; i < n; ++i) {
+            const auto node = [&](int k) -> Vector3d {
+              return op.G_V(i, k) * o.v_air_body + op.G_omega(i, k) * o.omega_body +
+                     o.w_wake_m_s * ((1.0 - sw) * op.G_w(i, k, js) + sw * op.G_w(i, k, js + 1));
+            };
+            const Vector3d want = (1.0 - t) * node(k0) + t * node(k1);
+            const std::size_t e = static_cast<std::size_t>(i);
+            err = std::max(err, (want - Vector3d(x[e], y[e], z[e])).cwiseAbs().maxCoeff());
+            scale = std::max(scale, want.cwiseAbs().maxCoeff());
+            compared += 3;
+          }
+          worst = std::max(worst, err / scale);
+        }
+      }
+    }
+  }
+  std::printf("row lookup vs the bracketing maps applied by hand (23 stations, rows of 1..23, both paths): %ld "
+              "components, largest difference %.3g of the row's largest (tolerance 1e-13)\n",
+              compared, worst);
+  EXPECT_LT(worst, 1e-13);
+}

@@ -7,6 +7,7 @@
 // storage is kept after the build.
 #pragma once
 
+#include "rotorsim/math/aligned_allocator.hpp"
 #include "rotorsim/panel/source_body.hpp"
 
 #include <Eigen/Core>
@@ -71,15 +72,19 @@ class RotorPlaneOperator {
   // Fills the skew bracket and the input vector of `onset` (skew clamped to [0, 90 deg]); call once per
   // frame, after changing the onset, before the lookups. No allocation.
   void prepare(FuselageOnset& onset) const;
-  // Induced velocity (body axes, m/s) at radial station i and any azimuth (periodic linear interpolation).
+  // Induced velocity (body axes, m/s) at radial station i and any azimuth (periodic linear interpolation: each
+  // bracketing node's maps applied to the inputs scaled by that node's weight, 1 - t and t, node k0's eight terms summed
+  // apart from node k1's and the two sums added).
   Eigen::Vector3d induced_velocity(const FuselageOnset& onset, int i_radial, double psi_rad) const;
   // The same at the radial stations 0 .. n-1 of one azimuth (the elements of a blade whose element radii are the
   // stations), into x, y, z [0..n): station i gets exactly induced_velocity(onset, i, psi_rad), bit for bit (the same
   // operations in the same order, done station-wise in vector lanes); the azimuth bracket is found once, no call per
   // element. No allocation. std::invalid_argument unless 0 <= n <= n_radial().
   // Four stations per operation where the CPU has AVX2 (chosen at run time; the build stays SSE2), two otherwise:
-  // the same lane-wise operations without FMA, so every path gives the same bits. `path` forces one (tests, benchmarks);
-  // std::invalid_argument for Avx2 on a CPU without it.
+  // the same lane-wise operations without FMA, so every path gives the same bits. Up to five lane vectors of stations
+  // are summed side by side (a 20-station row at once), and the maps are stored on 64-byte boundaries so that no
+  // vector load splits a cache line. `path` forces one (tests, benchmarks); std::invalid_argument for Avx2 on a CPU
+  // without it.
   enum class RowPath { Auto, Portable, Avx2 };
   void induced_velocity_row(const FuselageOnset& onset, int n, double psi_rad, double* x, double* y, double* z,
                             RowPath path = RowPath::Auto) const;
@@ -112,9 +117,9 @@ class RotorPlaneOperator {
   SourceMethod method_ = SourceMethod::Direct;
   std::size_t n_nodes_ = 0;
   // Per azimuth k, per entry e of [G_V G_omega] (3 x 6 column-major), the n_radial stations: [(k 18 + e) n_radial + i].
-  std::vector<double> main_;
+  std::vector<double, math::AlignedAllocator<double>> main_;
   // Per skew entry s, per azimuth k, per row r of G_w, the stations: [((s n_azimuth + k) 3 + r) n_radial + i].
-  std::vector<double> wake_;
+  std::vector<double, math::AlignedAllocator<double>> wake_;
   double dpsi_ = 0.0, inv_dpsi_ = 0.0, dchi_ = 0.0;
 };
 
