@@ -241,6 +241,14 @@ static RotorOutputs rotor_own_step(const RotorModel& m, const RotorInputs& in, d
     ws.psi_blade_rad[i] = wrap_2pi(st.psi_rad + kTwoPi * i / nb);  // psi_i = Omega t + 2 pi i / N_b
     ws.azimuth_rad(i) = ws.psi_blade_rad[i];
   }
+  if (o.fuselage && m.fuselage_row_lookup)  // element j at station j: each blade's row at once, the same bits
+    for (int i = 0; i < nb; ++i) {
+      const std::size_t p0 = static_cast<std::size_t>(i * ne);
+      o.fuselage->induced_velocity_row(ws.fuselage_onset, ne, ws.psi_blade_rad[i],
+                                       ws.fuselage_induced_body_m_s.x.data() + p0,
+                                       ws.fuselage_induced_body_m_s.y.data() + p0,
+                                       ws.fuselage_induced_body_m_s.z.data() + p0);
+    }
   if (m.peters_he) inflow::inflow_at_elements(*m.peters_he, st.peters_he, ws.azimuth_rad, ws.lambda_elements, *ws.peters_he);
   const bool shift_wake_rate = m.peters_he && o.impulsive_excludes_wake_rate && st.has_lambda_previous;
 
@@ -269,13 +277,7 @@ static RotorOutputs rotor_own_step(const RotorModel& m, const RotorInputs& in, d
     ws.lag_rad[i] = std::asin(w_tip_lag * inv_span);
     // d/dt asin(w / L) = w_dot / (L cos beta)
     ws.flap_rate_rad_s[i] = w_tip_flap_dot * inv_span / std::cos(ws.flap_rad[i]);
-    if (o.fuselage && m.fuselage_row_lookup) {  // element j at station j: the blade's row at once, the same bits
-      const std::size_t p0 = static_cast<std::size_t>(i * ne);
-      o.fuselage->induced_velocity_row(ws.fuselage_onset, ne, ws.psi_blade_rad[i],
-                                       ws.fuselage_induced_body_m_s.x.data() + p0,
-                                       ws.fuselage_induced_body_m_s.y.data() + p0,
-                                       ws.fuselage_induced_body_m_s.z.data() + p0);
-    } else if (o.fuselage)  // the operator's velocity at each element (rotor_model.hpp, "Fuselage-induced velocity")
+    if (o.fuselage && !m.fuselage_row_lookup)  // the operator's velocity at each element (rotor_model.hpp, "Fuselage-induced velocity")
       for (int j = 0; j < ne; ++j) {
         const std::size_t p = static_cast<std::size_t>(i * ne + j);
         const int ir = m.fuselage_radial_index[static_cast<std::size_t>(j)];
