@@ -24,7 +24,7 @@ namespace rotorsim::config {
 
 RotorModelConfig parse_rotor_model(const ConfigNode& n) {
   n.expect_keys({"n_elements", "element_spacing", "modes_per_dof", "damping_ratio", "dt_s", "steps_per_frame",
-                  "quasi_static_beyond_nyquist", "root_inertia_points", "implicit_wake_coupling"});
+                  "quasi_static_beyond_nyquist", "root_inertia_points", "implicit_wake_coupling", "long_step_threshold_deg"});
   RotorModelConfig c;
   if (n.has("n_elements")) c.n_elements = n.integer("n_elements", 1, 200);
   if (n.has("element_spacing"))
@@ -49,6 +49,7 @@ RotorModelConfig parse_rotor_model(const ConfigNode& n) {
   if (n.has("quasi_static_beyond_nyquist")) c.quasi_static_beyond_nyquist = n.boolean("quasi_static_beyond_nyquist");
   if (n.has("root_inertia_points")) c.root_inertia_points = n.integer("root_inertia_points", 0, 50);
   if (n.has("implicit_wake_coupling")) c.implicit_wake_coupling = n.boolean("implicit_wake_coupling");
+  if (n.has("long_step_threshold_deg")) c.long_step_threshold_deg = n.number("long_step_threshold_deg", Range::closed(1.0, 180.0));
   return c;
 }
 
@@ -155,6 +156,7 @@ rotor::RotorOptions wind_tunnel_rotor_options(const RotorConfig& c, int peters_h
   o.quasi_static_beyond_nyquist = c.rotor_model.quasi_static_beyond_nyquist;
   o.root_inertia_points = c.rotor_model.root_inertia_points;
   o.implicit_wake_coupling = c.rotor_model.implicit_wake_coupling;
+  o.long_step_threshold_rad = math::deg_to_rad(c.rotor_model.long_step_threshold_deg);
   o.steps_per_frame = c.rotor_model.steps_per_frame > 0
                           ? c.rotor_model.steps_per_frame
                           : rotor_steps_needed_for_wake(o.peters_he.max_harmonic, o.peters_he.max_power);

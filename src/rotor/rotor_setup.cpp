@@ -75,6 +75,8 @@ void check(const RotorOptions& o) {
   require(finite(o.speed_of_sound_m_s) && o.speed_of_sound_m_s > 0.0, "speed_of_sound_m_s must be finite and > 0",
           o.speed_of_sound_m_s);
   require(finite(o.dt_s) && o.dt_s > 0.0 && o.dt_s < 0.1, "dt_s must be in (0, 0.1)", o.dt_s);
+  require(!std::isnan(o.long_step_threshold_rad) && o.long_step_threshold_rad > 0.0,
+          "long_step_threshold_rad must be > 0 (+infinity: never)", o.long_step_threshold_rad);
   require(o.steps_per_frame >= 1 && o.steps_per_frame <= 16, "steps_per_frame must be an integer in [1, 16]",
           static_cast<double>(o.steps_per_frame));
 }
@@ -132,10 +134,20 @@ std::vector<SectionProperties> section_table(const RotorOptions& o, const std::v
   return s;
 }
 
+// The options as the model runs them: a step longer than long_step_threshold_rad of azimuth takes the long-step scheme
+// (RotorOptions::long_step_threshold_rad).
+RotorOptions with_step_scheme(RotorOptions o) {
+  if (o.omega_rad_s * (o.dt_s / o.steps_per_frame) > o.long_step_threshold_rad) {
+    o.quasi_static_beyond_nyquist = true;
+    o.implicit_wake_coupling = true;
+  }
+  return o;
+}
+
 }  // namespace
 
 RotorModel::RotorModel(const RotorOptions& options)
-    : options_((check(options), options)),
+    : options_((check(options), with_step_scheme(options))),
       hub(make_hub_model(options.hub)),
       root(make_blade_root_model({options.root_offset_m, options.precone_rad, 0.0})),
       sections(static_cast<std::size_t>(options.n_blades),

@@ -129,6 +129,10 @@ TEST(RotorConfig, Bo105AircraftFileIsAcceptedAsARotorFile) {
   EXPECT_FALSE(o.quasi_static_beyond_nyquist);  // the exact propagator for every mode unless the file asks
   given.rotor_model.quasi_static_beyond_nyquist = true;
   EXPECT_TRUE(wind_tunnel_rotor_options(given, 33).quasi_static_beyond_nyquist);
+  // The long-step threshold: 5.5 deg unless the file gives one, carried in rad.
+  EXPECT_DOUBLE_EQ(o.long_step_threshold_rad, math::deg_to_rad(5.5));
+  given.rotor_model.long_step_threshold_deg = 12.0;
+  EXPECT_DOUBLE_EQ(wind_tunnel_rotor_options(given, 33).long_step_threshold_rad, math::deg_to_rad(12.0));
 }
 
 // ISA at 5000 m geopotential (U.S. Standard Atmosphere 1976 = ISO 2533 table by geopotential altitude):
@@ -170,6 +174,8 @@ TEST(RotorConfig, BadValuesAreLocatedErrors) {
        "rotor_model.damping_ratio.lag: expected a number in [0, 1], got nan"},
       {"  dt_s: 0.0004 ", "  dt_s: 0.5 ", "rotor_model.dt_s: expected a number in (0, 0.02], got 0.5"},
       {"  dt_s: 0.0004 ", "  dt_s: 0.0004\n  steps_per_frame: 0\n ", "rotor_model.steps_per_frame: expected an integer in [1, 16], got 0"},
+      {"  dt_s: 0.0004 ", "  dt_s: 0.0004\n  long_step_threshold_deg: 0.5\n ",
+       "rotor_model.long_step_threshold_deg: expected a number in [1, 180], got 0.5"},
       {"  dt_s: 0.0004 ", "  dt_s: 0.0004\n  quasi_static_beyond_nyquist: maybe\n ",
        "rotor_model.quasi_static_beyond_nyquist: expected true or false, got 'maybe'"},
       {"  root_cutout_m: 0.1893 ", "  root_cutout_m: 0.05 ",

@@ -15,7 +15,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <cstring>
 
@@ -232,6 +234,46 @@ TEST(RotorStepContract, StepsPerFrameIsTheRotorAtTheShorterStepBitForBit) {
   EXPECT_THROW(RotorModel{bad}, InputError);
   bad.steps_per_frame = 17;
   EXPECT_THROW(RotorModel{bad}, InputError);
+}
+
+// RotorOptions::long_step_threshold_rad: a rotor step of more azimuth than the threshold (5.5 deg by default) runs
+// with the long-step scheme's two flags on (quasi-static fast modes, implicit wake coupling), whatever the options
+// say; at or below it the flags are as given. The rotor's own step counts (dt_s / steps_per_frame). Refused: a
+// threshold that is not > 0. (That the scheme keeps a 20 deg step bounded: rotor_step_size_tests.)
+TEST(RotorStepContract, StepsLongerThanTheThresholdTakeTheLongStepScheme) {
+  RotorOptions o = peters_he_options();
+  const double deg = kPi / 180.0;
+  auto scheme = [](const RotorOptions& opt) {
+    const RotorModel m(opt);
+    return std::array<bool, 2>{m.options().quasi_static_beyond_nyquist, m.options().implicit_wake_coupling};
+  };
+  const std::array<bool, 2> off{false, false}, on{true, true};
+  o.dt_s = 0.002;  // 5.09 deg at 44.4 rad/s
+  EXPECT_EQ(scheme(o), off);
+  o.dt_s = 5.6 * deg / o.omega_rad_s;
+  EXPECT_EQ(scheme(o), on);
+  o.dt_s = 5.4 * deg / o.omega_rad_s;
+  EXPECT_EQ(scheme(o), off);
+  o.dt_s = 2.0 * 5.6 * deg / o.omega_rad_s;  // a frame of 11.2 deg in two rotor steps of 5.6 deg
+  o.steps_per_frame = 2;
+  EXPECT_EQ(scheme(o), on);
+  o.steps_per_frame = 3;  // 3.7 deg steps
+  EXPECT_EQ(scheme(o), off);
+  o.steps_per_frame = 1;
+  o.dt_s = 20.0 * deg / o.omega_rad_s;
+  o.long_step_threshold_rad = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(scheme(o), off);
+  o.long_step_threshold_rad = 25.0 * deg;
+  EXPECT_EQ(scheme(o), off);
+  o.dt_s = 0.002;
+  o.quasi_static_beyond_nyquist = o.implicit_wake_coupling = true;  // asked for: kept at a short step
+  EXPECT_EQ(scheme(o), on);
+  for (const double bad : {0.0, -0.1, std::numeric_limits<double>::quiet_NaN()}) {
+    o.long_step_threshold_rad = bad;
+    EXPECT_THROW(RotorModel{o}, InputError) << bad;
+  }
+  std::printf("long-step scheme: off at 5.09 and 5.4 deg, on at 5.6 deg and at 2 x 5.6 deg frames in two steps, off "
+              "at 3 steps, off with the threshold at infinity or 25 deg at 20 deg; bad thresholds refused\n");
 }
 
 // 3. Peters-He in the loop, hover, stiff blades: the converged mean inflow lambda_m against momentum theory

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
@@ -224,9 +225,10 @@ TEST(RotorValidationStepSize, MeanHubLoadsAtTwoMillisecondsMatchHalfAMillisecond
 // quasi-statically). With the L-B lags on as well (runs 4-5) the claim holds, and that is ASSERTED: bounded for 10 s
 // in hover and at mu 0.3. With the default lags off (runs 6-7, printed) it still diverges: the lift of t_n, held over
 // the step, drives the wake, a loop whose gain exceeds 1 at this step (docs/rotor.md "The 20 deg step").
-// Runs 8-9, the long-step configuration with the default shed-wake decision (lags off): the quasi-static fast modes
-// and RotorOptions::implicit_wake_coupling (the lift's response to the wake taken implicitly over the step,
-// inflow/implicit_lift_coupling.hpp). ASSERTED: bounded for 10 s in hover and at mu 0.3, and the mean thrust and
+// Runs 8-9, the DEFAULT options (lags off): at this step their long-step threshold (RotorOptions::
+// long_step_threshold_rad, 5.5 deg) turns on the quasi-static fast modes and RotorOptions::implicit_wake_coupling (the
+// lift's response to the wake taken implicitly over the step, inflow/implicit_lift_coupling.hpp) by itself (asserted:
+// the model's options have both on; runs 0-7 set the threshold to infinity to fly the schemes they name). ASSERTED: bounded for 10 s in hover and at mu 0.3, and the mean thrust and
 // torque over the last revolution within 1 % of the same rotor's at 2 ms with the default options (a second
 // computation of the same flight; measured 2026-12-18: thrust +0.37 % hover, +0.46 % mu 0.3, torque within 0.4 %).
 TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepReported) {
@@ -253,8 +255,14 @@ TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepReported) {
     o.lb.shed_wake_lag = lags_on;
     o.quasi_static_beyond_nyquist = quasi_static;
     o.implicit_wake_coupling = implicit_wake;
+    // Runs 0-7 fly the schemes they name; runs 8-9 the default options, whose long-step threshold (5.5 deg) turns the
+    // long-step scheme on by itself at this step (RotorOptions::long_step_threshold_rad).
+    if (run < 8) o.long_step_threshold_rad = std::numeric_limits<double>::infinity();
+    else o.quasi_static_beyond_nyquist = o.implicit_wake_coupling = false;
     o.dt_s = (20.0 / 360.0) * 2.0 * kPi / o.omega_rad_s;
     const RotorModel m(o);
+    ASSERT_EQ(m.options().quasi_static_beyond_nyquist, quasi_static);
+    ASSERT_EQ(m.options().implicit_wake_coupling, implicit_wake);
     RotorState st = make_rotor_state(m);
     RotorWorkspace ws(m);
     const RotorInputs in = hover_or_forward(o, hover);
@@ -301,12 +309,14 @@ TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepReported) {
       for (int k = 0; k < nm; ++k)
         if (q_early(k) > 0.0 && q_last(k) > 1e-3 && q_last(k) / q_early(k) > first_growth)
           first_growth = q_last(k) / q_early(k), first_mode = k, first_growth_t = t_end;
-    std::printf("20 deg azimuth step (dt %.3f ms), Bo105 elastic, %s, L-B shed-wake lags %s, modes with omega h > 2 %s, "
+    std::printf("20 deg azimuth step (dt %.3f ms), Bo105 elastic, %s, %s, L-B shed-wake lags %s, modes with omega h > 2 %s, "
                 "wake coupling %s: bounded for 10 s: %s (stopped at %.2f s); max tip "
                 "flap %.2f deg (tol 10), tip lag %.2f deg (tol 5), torsion coordinate %.2f deg (tol 5); growth max|q| "
                 "8-10 s / 6-8 s %.3f (tol 1.5)\n",
-                1e3 * o.dt_s, hover ? "hover" : "mu 0.3", lags_on ? "on" : "off (the default)",
-                quasi_static ? "quasi-static" : "exact (the default)", implicit_wake ? "implicit" : "explicit (the default)",
+                1e3 * o.dt_s, hover ? "hover" : "mu 0.3",
+                run < 8 ? "long-step threshold off (the scheme as named)" : "the default options (long-step threshold 5.5 deg)",
+                lags_on ? "on" : "off (the default)", quasi_static ? "quasi-static" : "exact (the 2 ms default)",
+                implicit_wake ? "implicit" : "explicit (the 2 ms default)",
                 bounded ? "yes" : "NO", t_end, math::rad_to_deg(max_flap), math::rad_to_deg(max_lag), math::rad_to_deg(max_twist),
                 growth);
     if (first_mode >= 0) {

@@ -60,6 +60,7 @@
 #include "rotorsim/blade/blade_description.hpp"
 #include "rotorsim/blade/blade_modes.hpp"
 #include "rotorsim/inflow/peters_he.hpp"
+#include "rotorsim/math/units.hpp"
 #include "rotorsim/panel/rotor_plane_operator.hpp"
 #include "rotorsim/rotor/element_arrays.hpp"
 #include "rotorsim/rotor/element_kinematics.hpp"
@@ -156,6 +157,13 @@ struct RotorOptions {
   // (except the 96-state wake, which takes two steps) and this costs O(N_b N_e n^2) a step; for long steps (the paper's
   // 20 deg of azimuth) the explicit loop diverges (docs/rotor.md, "The 20 deg step").
   bool implicit_wake_coupling = false;
+  // Rotor steps of more azimuth than this (Omega h, rad; h = dt_s / steps_per_frame, the rotor's own step) take the
+  // long-step scheme whatever the two flags above say: RotorModel turns quasi_static_beyond_nyquist and
+  // implicit_wake_coupling on in its options. Why 5.5 deg: on the Bo105 rotor the explicit scheme is bounded to 5.75
+  // deg and diverges at 6 deg (docs/rotor.md, "Step size: two more measurements"); the long-step scheme is bounded from
+  // 5 to 20 deg (docs/rotor.md, "The 20 deg step"). The 2 ms frame of the Bo105 (5.09 deg) stays explicit.
+  // +infinity: never (the flags alone decide). Must be > 0.
+  double long_step_threshold_rad = math::deg_to_rad(5.5);
   // Fuselage: the rotor-plane operator of the body under the rotor (null: an isolated rotor). Its grid must
   // be this rotor's (radius, hub position, shaft tilt, rotation direction; checked at set-up).
   std::shared_ptr<const panel::RotorPlaneOperator> fuselage;
@@ -184,6 +192,8 @@ class RotorModel {
   RotorModel(const RotorModel&) = delete;  // the LbBatch of a state points at lb_model
   RotorModel& operator=(const RotorModel&) = delete;
 
+  // The options as the model runs them: those given, with the long-step scheme's two flags on when the rotor's step is
+  // longer than long_step_threshold_rad of azimuth.
   const RotorOptions& options() const noexcept { return options_; }
   int n_blades() const noexcept { return options_.n_blades; }
   int n_elements() const noexcept { return options_.n_elements; }
