@@ -301,6 +301,7 @@ RotorState make_rotor_state(const RotorModel& model) {
 
 RotorWorkspace::RotorWorkspace(const RotorModel& model)
     : fuselage_induced_body_m_s(model.size()),
+      tension_scratch(2 * static_cast<std::size_t>(model.n_elements() + model.root_inertia.size()), 0.0),
       r_p_O_m(model.size()),
       psi_blade_rad(static_cast<std::size_t>(model.n_blades())),
       frames(static_cast<std::size_t>(model.n_blades())),

@@ -130,12 +130,14 @@ TEST(ResponseCli, UserVariantsNameTheirFiles) {
   std::remove(scen.c_str());
 }
 
-// fly's tumble (tests/cli/test_fly_cli.cpp: -60 % longitudinal, -40 % collective at 0.1 s, 150 kt; non-finite loads near
-// t = 1.4 s): each variant that diverges leaves its rows and fly's dump, the others still run, the command exits 3.
+// fly's tumble (tests/cli/test_fly_cli.cpp: +37 % longitudinal, +37 % collective, -45 % lateral at 0.1 s, 150 kt;
+// non-finite loads at t = 4.66 s): the variant that diverges (a) leaves its rows and fly's dump, the other (b, no wake
+// distortion: it rides the manoeuvre out, measured 2026-12-18) still runs to the end with no dump, the command exits 3.
 TEST(ResponseCli, ADivergenceDumpsAndExitsThree) {
   const std::string scen = write("tumble.yaml", "config: " + kSource + "/config/bo105.yaml\nspeed_kt: 150\nduration_s: 10\n"
                                  "switches: {states: 15, modes: [2, 1, 1]}\n"
-                                 "controls:\n  longitudinal: [[0.1, 0], [0.1, -60]]\n  collective: [[0.1, 0], [0.1, -40]]\n"
+                                 "controls:\n  longitudinal: [[0.1, 0], [0.1, 37]]\n  collective: [[0.1, 0], [0.1, 37]]\n"
+                                 "  lateral: [[0.1, 0], [0.1, -45]]\n"
                                  "variants:\n  a: {fuselage: off}\n  b: {fuselage: off, wake_distortion: false}\n");
   const std::string dir = tmp("tumble_out");
   const auto r = run_cli("response --scenario '" + scen + "' --out '" + dir + "'");
@@ -146,8 +148,10 @@ TEST(ResponseCli, ADivergenceDumpsAndExitsThree) {
   for (const char* v : {"a", "b"}) {
     EXPECT_TRUE(std::filesystem::exists(stem + "_" + v + ".csv")) << v;
     EXPECT_GT(read_csv(stem + "_" + v + ".csv").rows, 10u) << v;
-    EXPECT_TRUE(std::filesystem::exists(stem + "_" + v + "_divergence.txt")) << v;
   }
+  EXPECT_TRUE(std::filesystem::exists(stem + "_a_divergence.txt"));
+  EXPECT_FALSE(std::filesystem::exists(stem + "_b_divergence.txt"));
+  EXPECT_EQ(read_csv(stem + "_b.csv").rows, 1001u);  // 10 s at the 10 ms output step, t = 0 included
   std::filesystem::remove_all(dir);
   std::remove(scen.c_str());
 }

@@ -253,11 +253,31 @@ TEST(TrimCli, UnreachableTrimIsExitTwoWithTheResidualsAndTheLastIterate) {
 }
 
 // A trim whose every trial point diverges is exit 3 (the model diverged, not a bad request). The case: a 40 deg climb
-// at 100 kt, 33 m/s up through the disc at the guess's collective (the rotor diverges in the first marches, measured
-// 2026-12); should a model change make it merely unreachable (exit 2) or trimmable, the test says so and is skipped.
+// at 100 kt, 33 m/s through the disc at the guess's collective, flown by the rotor with the modes' nominal tension only
+// (rotor_model.tension_from_loads: false, a copy of config/bo105.yaml with its file paths made absolute): that rotor
+// diverges in the first marches (measured 2026-12-18). The default rotor, with the tension of its loads
+// (rotor/tension_stiffening.hpp), finds this climb unreachable instead (exit 2), and no other fast-model trim tried
+// diverged (climbs and descents of 40-89 deg at 60-200 kt, sideslip 80-85 deg, a 30 deg/s turn, 20 km altitude).
+// Should this rotor trim it or find it unreachable, the test fails on purpose (find another diverging case then).
 TEST(TrimCli, DivergenceIsExitThree) {
-  const auto r = run_cli(kFast + "--speed-kt 100 --climb-deg 40");
+  const std::string source = ROTORSIM_SOURCE_DIR;
+  std::ifstream in(source + "/config/bo105.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string cfg = text.str();
+  auto replace = [&cfg](const std::string& from, const std::string& to) {
+    const auto at = cfg.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    cfg.replace(at, from.size(), to);
+  };
+  replace("mesh: ../meshes/", "mesh: " + source + "/meshes/");
+  replace("blade_airfoil_file: airfoils/", "blade_airfoil_file: " + source + "/config/airfoils/");
+  replace("\n  root_inertia_points:", "\n  tension_from_loads: false\n  root_inertia_points:");
+  const std::string path = tmp("nominal_tension.yaml");
+  std::ofstream(path) << cfg;
+  const auto r = run_cli("trim --config '" + path + "' --states 15 --fuselage off --modes 2,1,1 --speed-kt 100 --climb-deg 40");
   std::printf("exit %d\n%s", r.exit_code, r.err.c_str());
+  std::remove(path.c_str());
   // A model that trims this fails here on purpose: the divergence path must stay exercised (find another case then).
   ASSERT_EQ(r.exit_code, 3) << "the 40 deg climb at 100 kt no longer diverges: find another diverging case";
   EXPECT_NE(r.err.find("rotorsim: diverged:"), std::string::npos);

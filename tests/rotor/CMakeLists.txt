@@ -4,6 +4,7 @@ rotorsim_gtest(rotor_hub_loads_tests LABEL validation SOURCES test_hub_loads.cpp
 # Modal response and elastic rates: unit (layout, bad input, branch continuity, allocation, determinism) and
 # validation (closed forms, the matrix exponential, RK4, 20 deg azimuth steps, the rates comparison).
 rotorsim_gtest(rotor_modal_unit_tests LABEL unit SOURCES test_modal_unit.cpp TIMEOUT 60)
+rotorsim_gtest(rotor_tension_tests LABEL unit SOURCES test_tension_stiffening.cpp TIMEOUT 60)
 rotorsim_gtest(rotor_modal_validation_tests LABEL validation SOURCES test_modal_response.cpp test_modal_rates.cpp test_modal_coupling.cpp
   TIMEOUT 120)
 rotorsim_gtest(rotor_kinematics_tests LABEL unit SOURCES test_kinematics_unit.cpp)

@@ -144,11 +144,13 @@ TEST(RotorValidationEq79Eq80, RootMomentsCurvatureAgainstIntegratedLoadsReported
 // 0.05, elements from the root (with the cut-out at 0.2 R instead, the root fitting's 7 kg inside it enters eq 80 and
 // the modal forcing as inertia-only points, rotor/root_inertia.hpp; (v) below),
 // hover (steady: q' = 0, so the structural damping adds no moment). Asserted, each a physical statement:
-//  (i) what is left grows faster than the net moment with theta0 = 6, 8, 10, 12 deg (its share rises: not a fixed
-//      relative truncation). It is the geometry of the deflected blade: the loads act at eq 60's rod position with
-//      the section frame at the rod angle (exact), the modal forcing projects f . z_A on phi (linear); measured
-//      |eq 79 - eq 80| / gross moment ~ 0.035-0.05 x beta_tip (gross = sum w (|x df_z| + |z df_x|), the aerodynamic
-//      and centrifugal moments that nearly cancel at the root of this soft-in-flap blade: the net is 5 % of it);
+//  (i) the tension of the loads (RotorOptions::tension_from_loads, rotor/tension_stiffening.hpp): at theta0 = 8 deg
+//      the disagreement without it is more than twice that with it (measured 2026-12-18: 60.0 against 5.9 N m; the
+//      foreshortened blade's centrifugal tension is lower than the modes' nominal one, and eq 80's arms hold the
+//      difference); and what is left grows faster than the net moment from 8 to 10 to 12 deg (its share rises: the
+//      geometry of the deflected blade, the loads at eq 60's rod position with the section frame at the rod angle
+//      against the linear projection f . z_A on phi; gross = sum w (|x df_z| + |z df_x|), the aerodynamic and
+//      centrifugal moments that nearly cancel at the root of this soft-in-flap blade: the net is 5 % of it);
 //  (ii) the elastic acceleration's D'Alembert load is a real part of the root moment: at mu = 0.3 the step's loads
 //      without it miss by more than 5 times the complete form's error (eq 80 of rotor_step's hub loads: the same);
 //  (iii) modal structural damping (2 zeta w M q' on the centrifugally stiffened modal stiffness; the curvature form
@@ -157,8 +159,8 @@ TEST(RotorValidationEq79Eq80, RootMomentsCurvatureAgainstIntegratedLoadsReported
 //      loads are projected on the modes in A_i: the lag disagreement with theta1s = -5 deg exceeds 5 times that
 //      without cyclic.
 //  (v) the blade inside the cut-out: with its inertia-only points (the default) the cut-out at 0.2 R disagrees by
-//      less than 1.3 times the elements-from-eR case; without them (root_inertia_points = 0: its mass in the modes but
-//      in no load) by more than 1.6 times (measured 2026-12-18: 73.0 and 121.5 N m against 60.0 N m).
+//      less than 1 % of the amplitude; without them (root_inertia_points = 0: its mass in the modes but in no load) by
+//      more than 5 times that (measured 2026-12-18 with the tension of the loads: 10.0 and 65.4 N m of 2033 N m).
 // Found on the way: 12 flap modes with zero structural damping do not settle in the loop (the root moments grow
 // to tens of kN m in 3 s); zero damping is therefore used with 6 modes only.
 TEST(RotorValidationEq79Eq80, DiagnosisGeometryElasticInertiaDampingAndTheCyclicFrame) {
@@ -180,12 +182,19 @@ TEST(RotorValidationEq79Eq80, DiagnosisGeometryElasticInertiaDampingAndTheCyclic
                 "%.1f N m, |eq 79 - eq 80| %.2f N m = %.2f %% of it; gross moment %.0f N m, beta_tip %.4f rad, "
                 "error / (gross beta_tip) %.3f\n",
                 theta0, c.amplitude[0], c.err[0], 100.0 * share, c.gross, c.beta_tip, c.err[0] / (c.gross * c.beta_tip));
-    if (theta0 > 7.0) {
+    if (theta0 > 9.0) {
       EXPECT_GT(share, previous_share) << theta0;
     }
     previous_share = share;
     if (theta0 == 8.0) err_8deg_from_eR = c.err[0];
   }
+  RotorOptions nominal_tension = consistent(12);
+  nominal_tension.tension_from_loads = false;
+  const Comparison c_nominal =
+      compare(nominal_tension, inputs_of(nominal_tension, Case{"hover", 0.0, 0.0, 8.0, 0.0, 0.0}), 3.0);
+  std::printf("diagnosis (i), the same at 8 deg with the modes' nominal tension only: |eq 79 - eq 80| %.2f N m against "
+              "%.2f N m with the tension of the loads (asserted > 2 x)\n", c_nominal.err[0], err_8deg_from_eR);
+  EXPECT_GT(c_nominal.err[0], 2.0 * err_8deg_from_eR);
   RotorOptions six = consistent(6), cut = consistent(12), undamped = consistent(6), lag = consistent(12);
   cut.root_cutout_m = 0.2 * cut.radius_m;
   RotorOptions cut_no_points = cut;
@@ -209,8 +218,8 @@ TEST(RotorValidationEq79Eq80, DiagnosisGeometryElasticInertiaDampingAndTheCyclic
   row("6 flap modes, hover 8 deg (truncation floor vs 12 above)", c_six);
   row("(v) cut-out at 0.2 R, hover 8 deg", c_cut);
   row("(v) cut-out at 0.2 R without its inertia-only points, hover 8 deg", c_cut_no_points);
-  std::printf("(v) against the elements from eR (%.1f N m): with the points x%.2f (tol < 1.3), without x%.2f (> 1.6)\n",
-              err_8deg_from_eR, c_cut.err[0] / err_8deg_from_eR, c_cut_no_points.err[0] / err_8deg_from_eR);
+  std::printf("(v) cut-out at 0.2 R: with the points %.2f %% of the amplitude (tol < 1 %%), without them x%.2f that (> 5)\n",
+              100.0 * c_cut.err[0] / c_cut.amplitude[0], c_cut_no_points.err[0] / c_cut.err[0]);
   row("(ii, iii) 6 flap modes, mu 0.3, no structural damping", c_undamped);
   row("(ii, iii) 6 flap modes, mu 0.3, 1 % damping", c_damped);
   row("(iv) 12 flap + 6 lag modes, hover 8 deg, no cyclic", c_nocyc);
@@ -218,8 +227,8 @@ TEST(RotorValidationEq79Eq80, DiagnosisGeometryElasticInertiaDampingAndTheCyclic
   EXPECT_GT(c_damped.err_step[0], 5.0 * c_damped.err[0]);  // (ii)
   EXPECT_GT(c_damped.err[0], c_undamped.err[0]);          // (iii)
   EXPECT_GT(c_cyc.err[1], 5.0 * c_nocyc.err[1]);          // (iv)
-  EXPECT_LT(c_cut.err[0], 1.3 * err_8deg_from_eR);         // (v)
-  EXPECT_GT(c_cut_no_points.err[0], 1.6 * err_8deg_from_eR);
+  EXPECT_LT(c_cut.err[0], 0.01 * c_cut.amplitude[0]);     // (v)
+  EXPECT_GT(c_cut_no_points.err[0], 5.0 * c_cut.err[0]);
 }
 
 }  // namespace

@@ -164,6 +164,13 @@ struct RotorOptions {
   // 5 to 20 deg (docs/rotor.md, "The 20 deg step"). The 2 ms frame of the Bo105 (5.09 deg) stays explicit.
   // +infinity: never (the flags alone decide). Must be > 0.
   double long_step_threshold_rad = math::deg_to_rad(5.5);
+  // The tension of the loads' radial components (centrifugal at the deflected positions, Coriolis of the elastic
+  // velocities, aerodynamic), less the nominal centrifugal tension the modes hold, acts on the flap and lag modes
+  // through the foreshortening (rotor/tension_stiffening.hpp): the modal equations then balance the radial loads
+  // eq 80 sums with the deflected arms. Measured (Bo105 elastic, 6 modes per DOF, eq 79 against eq 80, max over a
+  // revolution in % of the amplitude): hover flap 3.52 -> 0.44 %, mu 0.3 flap 10.0 -> 6.7 %, lag 4.13 -> 3.24 %;
+  // hover lag 0.99 -> 1.47 % (docs/rotor.md, "The tension of the loads"). false: the nominal tension only.
+  bool tension_from_loads = true;
   // Fuselage: the rotor-plane operator of the body under the rotor (null: an isolated rotor). Its grid must
   // be this rotor's (radius, hub position, shaft tilt, rotation direction; checked at set-up).
   std::shared_ptr<const panel::RotorPlaneOperator> fuselage;
@@ -252,6 +259,7 @@ struct RotorWorkspace {
   // Velocity induced by the fuselage at every element, body axes, m/s (see the top of the file).
   ElementVectorStore fuselage_induced_body_m_s;
   panel::FuselageOnset fuselage_onset;  // the operator's onset of the last step
+  std::vector<double> tension_scratch;  // 2 (elements + root points): the tension term's dT and weights
   // Diagnostics of the last step (also scratch).
   ElementVectorStore r_p_O_m;  // element positions from the hub centre, computational O
   std::vector<double> psi_blade_rad;
