@@ -272,7 +272,7 @@ TEST(TrimCli, DivergenceIsExitThree) {
   };
   replace("mesh: ../meshes/", "mesh: " + source + "/meshes/");
   replace("blade_airfoil_file: airfoils/", "blade_airfoil_file: " + source + "/config/airfoils/");
-  replace("\n  root_inertia_points:", "\n  tension_from_loads: false\n  root_inertia_points:");
+  replace("\n  tension_from_loads: true", "\n  tension_from_loads: false");
   const std::string path = tmp("nominal_tension.yaml");
   std::ofstream(path) << cfg;
   const auto r = run_cli("trim --config '" + path + "' --states 15 --fuselage off --modes 2,1,1 --speed-kt 100 --climb-deg 40");
