@@ -2,6 +2,7 @@
 // stations, samples the mode shapes once, the modal transitions, the section model, the L-B model and the
 // inflow model; the state and the workspace, sized once.
 #include "rotorsim/rotor/rotor_model.hpp"
+#include "rotorsim/rotor/tension_stiffening.hpp"
 
 #include "rotorsim/blade/modal_analysis.hpp"
 #include "rotorsim/core/errors.hpp"
@@ -169,6 +170,16 @@ RotorModel::RotorModel(const RotorOptions& options)
   root_inertia_quadrature(o.root_inertia_points, o.root_offset_m, o.root_cutout_m, rp.r_m, rp.width_m);
   for (const double r : rp.r_m) rp.stations.push_back(station_at(r));
   if (rp.size() > 0) rp.sections.emplace(static_cast<std::size_t>(o.n_blades), section_table(o, rp.r_m), o.section);
+  {  // the tension the modes hold, per point (blade 0's masses: every blade's are the same)
+    const std::vector<double>& mass = sections.mass_per_length_kg_m();
+    nominal_radial_load_N = nominal_radial_loads({mass.begin(), mass.begin() + static_cast<std::ptrdiff_t>(r_m.size())},
+                                                 r_m, width_m, o.omega_rad_s);
+    if (rp.size() > 0) {
+      const std::vector<double>& pm = rp.sections->mass_per_length_kg_m();
+      root_nominal_radial_load_N = nominal_radial_loads(
+          {pm.begin(), pm.begin() + static_cast<std::ptrdiff_t>(rp.r_m.size())}, rp.r_m, rp.width_m, o.omega_rad_s);
+    }
+  }
 
   ModalResponseOptions mo;
   mo.n_blades = o.n_blades;

@@ -5,11 +5,11 @@ namespace rotorsim::rotor {
 
 namespace {
 // dT at each point of one blade, from the outermost inwards, carrying the tension T and the nominal T0 (into dT[0..n)).
-void tension_differences(const TensionPoints& s, int blade, double omega2, double& T, double& T0, double* dT) {
+void tension_differences(const TensionPoints& s, int blade, double& T, double& T0, double* dT) {
   for (int j = s.n - 1; j >= 0; --j) {
     const std::size_t J = static_cast<std::size_t>(j), p = static_cast<std::size_t>(blade * s.n + j);
     const double F = s.radial_load_N_m[p] * s.width_m[J];
-    const double F0 = s.mass_kg_m[p] * omega2 * s.r_m[J] * s.width_m[J];
+    const double F0 = s.nominal_load_N[J];
     dT[J] = (T + 0.5 * F) - (T0 + 0.5 * F0);  // at the point's centre
     T += F;
     T0 += F0;
@@ -45,17 +45,24 @@ void add_dof(const TensionPoints& s, const blade::ShapeTable& tab, const double*
 }
 }  // namespace
 
-void add_tension_generalised_forces(const TensionPoints& outer, const TensionPoints& inner, double omega_rad_s,
+std::vector<double> nominal_radial_loads(const std::vector<double>& mass_kg_m, const std::vector<double>& r_m,
+                                         const std::vector<double>& width_m, double omega_rad_s) {
+  const double omega2 = omega_rad_s * omega_rad_s;
+  std::vector<double> F0(r_m.size());
+  for (std::size_t j = 0; j < r_m.size(); ++j) F0[j] = mass_kg_m[j] * omega2 * r_m[j] * width_m[j];
+  return F0;
+}
+
+void add_tension_generalised_forces(const TensionPoints& outer, const TensionPoints& inner,
                                     const ModalResponseModel& modal, const ModalState& st, int n_blades,
                                     double* scratch, Eigen::Ref<Eigen::MatrixXd> Q) {
-  const double omega2 = omega_rad_s * omega_rad_s;
   double* dT_outer = scratch;
   double* dT_inner = scratch + outer.n;
   double* g = scratch + outer.n + inner.n;
   for (int i = 0; i < n_blades; ++i) {
     double T = 0.0, T0 = 0.0;
-    tension_differences(outer, i, omega2, T, T0, dT_outer);
-    if (inner.n > 0) tension_differences(inner, i, omega2, T, T0, dT_inner);
+    tension_differences(outer, i, T, T0, dT_outer);
+    if (inner.n > 0) tension_differences(inner, i, T, T0, dT_inner);
     for (int dof = 0; dof < 2; ++dof) {
       const int first = modal.first[dof], nk = modal.count[dof];
       add_dof(outer, dof == 0 ? *outer.flap : *outer.lag, dT_outer, first, nk, i, st, g, Q);

@@ -228,6 +228,9 @@ class RotorModel {
   // moment per unit modal coordinate, -Omega^2 (I_theta - 2 I_zeta) theta_el, which the torsion frequencies hold
   // and eq 78's D'Alembert moment does not. Undeflected arms r - eR (the deflected arm changes them at second order).
   Eigen::VectorXd root_force_per_qddot, root_moment_per_qddot, root_moment_per_q;
+  // Per element and per root inertia point: the nominal radial load m Omega^2 r w (N) whose sums are the tension the
+  // modes hold (rotor/tension_stiffening.hpp; the same on every blade).
+  std::vector<double> nominal_radial_load_N, root_nominal_radial_load_N;
   SectionModel sections;
   std::unique_ptr<ModalForcing> forcing;
   aero::LbModel lb_model;

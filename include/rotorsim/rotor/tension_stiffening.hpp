@@ -22,6 +22,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace rotorsim::rotor {
 
 // One set of points along a blade, root to tip, the same on every blade.
@@ -29,7 +31,7 @@ struct TensionPoints {
   int n = 0;                           // points per blade
   const double* r_m = nullptr;         // radius from the shaft, m
   const double* width_m = nullptr;     // quadrature width, m
-  const double* mass_kg_m = nullptr;   // mass per length, blade-major (n_blades x n), kg/m
+  const double* nominal_load_N = nullptr;   // m Omega^2 r w of each point (the same on every blade), N
   const double* radial_load_N_m = nullptr;  // the step's radial load per unit span (x of C_i), blade-major, N/m
   const blade::ShapeTable* flap = nullptr;  // the retained modes sampled at r_m
   const blade::ShapeTable* lag = nullptr;
@@ -38,8 +40,11 @@ struct TensionPoints {
 // Adds -integral dT w' phi_k' (flap) and -integral dT v' phi_k' (lag) to Q (n_modes x n_blades) for every blade.
 // `outer` are the elements (the tension starts at the tip), `inner` the points inboard of them (may be empty).
 // The slopes are those of `modal` at t_n. `scratch` holds at least 2 (outer.n + inner.n) doubles. Allocation-free.
-void add_tension_generalised_forces(const TensionPoints& outer, const TensionPoints& inner, double omega_rad_s,
+void add_tension_generalised_forces(const TensionPoints& outer, const TensionPoints& inner,
                                     const ModalResponseModel& modal, const ModalState& modal_state, int n_blades,
                                     double* scratch, Eigen::Ref<Eigen::MatrixXd> Q);
+// The nominal radial loads of points of mass per length m (kg/m) at r (m) with widths w (m): m Omega^2 r w, N.
+std::vector<double> nominal_radial_loads(const std::vector<double>& mass_kg_m, const std::vector<double>& r_m,
+                                         const std::vector<double>& width_m, double omega_rad_s);
 
 }  // namespace rotorsim::rotor
