@@ -333,13 +333,12 @@ static RotorOutputs rotor_own_step(const RotorModel& m, const RotorInputs& in, d
     ws.Q += ws.root_inertia.Q;
   }
   if (o.tension_from_loads) {  // the tension of the loads, less the modes' nominal one (tension_stiffening.hpp)
-    const TensionPoints elements{ne, m.r_m.data(), m.width_m.data(), m.nominal_radial_load_N.data(), ws.df_A.x.data(),
-                                 &m.flap, &m.lag};
+    const TensionPoints elements{ne, m.width_m.data(), m.nominal_radial_load_N.data(), ws.df_A.x.data(), &m.flap,
+                                 &m.lag};
     TensionPoints inner;
     if (root_points)
-      inner = {m.root_inertia.size(), m.root_inertia.r_m.data(), m.root_inertia.width_m.data(),
-               m.root_nominal_radial_load_N.data(), ws.root_inertia.df_A.x.data(), &m.root_inertia.flap,
-               &m.root_inertia.lag};
+      inner = {m.root_inertia.size(), m.root_inertia.width_m.data(), m.root_nominal_radial_load_N.data(),
+               ws.root_inertia.df_A.x.data(), &m.root_inertia.flap, &m.root_inertia.lag};
     add_tension_generalised_forces(elements, inner, m.modal, st.modal, nb, ws.tension_scratch.data(), ws.Q);
   }
   const int l0 = m.modal.first[1], nl = m.modal.count[1];

@@ -29,11 +29,10 @@ namespace rotorsim::rotor {
 // One set of points along a blade, root to tip, the same on every blade.
 struct TensionPoints {
   int n = 0;                           // points per blade
-  const double* r_m = nullptr;         // radius from the shaft, m
   const double* width_m = nullptr;     // quadrature width, m
   const double* nominal_load_N = nullptr;   // m Omega^2 r w of each point (the same on every blade), N
   const double* radial_load_N_m = nullptr;  // the step's radial load per unit span (x of C_i), blade-major, N/m
-  const blade::ShapeTable* flap = nullptr;  // the retained modes sampled at r_m
+  const blade::ShapeTable* flap = nullptr;  // the retained modes sampled at the points
   const blade::ShapeTable* lag = nullptr;
 };
 
