@@ -219,6 +219,35 @@ BladeMomentModel::BladeMomentModel(const RotorModel& rotor, std::vector<double> 
   const RootInertiaPoints& rp = rotor.root_inertia;
   if (rp.sections)
     root_points = load_points(rp.r_m, rp.width_m, *rp.sections, rp.flap, rp.lag, rp.torsion, desc, stations_m, o.radius_m);
+
+  // (a)'s damping term per unit q'' of each mode: the D'Alembert load of a unit modal acceleration (modal_terms, no
+  // twist so no propeller moment), its moment at each station on the undeflected blade (points at (r, 0, 0)).
+  damping_moment_per_qddot = Eigen::MatrixXd::Zero(n_stations, n_modes);
+  std::vector<Eigen::Vector3d> r_s(static_cast<std::size_t>(n_stations)), M(static_cast<std::size_t>(n_stations));
+  for (int s = 0; s < n_stations; ++s) r_s[static_cast<std::size_t>(s)] = Eigen::Vector3d(stations_m[static_cast<std::size_t>(s)], 0, 0);
+  const auto on_axis = [](const std::vector<double>& r) {
+    ElementVectorStore p(r.size());
+    p.x = r;
+    return p;
+  };
+  const ElementVectorStore at_elements = on_axis(rotor.r_m), at_root_points = on_axis(rp.r_m);
+  ModalState at_rest;
+  at_rest.q = at_rest.q_dot = Eigen::MatrixXd::Zero(n_modes, 1);
+  ElementVectorStore df(static_cast<std::size_t>(elements.n)), dm(df), df_root(static_cast<std::size_t>(root_points.n)),
+      dm_root(df_root);
+  for (int k = 0; k < n_modes; ++k) {
+    Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(n_modes, 1);
+    unit(k, 0) = 1.0;
+    for (auto& v : M) v.setZero();
+    modal_terms(elements, modal, 1, omega_rad_s, unit, at_rest, df, dm);
+    add_outboard(elements, 1, n_stations, at_elements.in(), df.in(), dm.in(), r_s.data(), M.data());
+    if (root_points.n > 0) {
+      modal_terms(root_points, modal, 1, omega_rad_s, unit, at_rest, df_root, dm_root);
+      add_outboard(root_points, 1, n_stations, at_root_points.in(), df_root.in(), dm_root.in(), r_s.data(), M.data());
+    }
+    const int component = k < modal.first[0] + modal.count[0] ? 1 : (k < modal.first[1] + modal.count[1] ? 2 : 0);
+    for (int s = 0; s < n_stations; ++s) damping_moment_per_qddot(s, k) = M[static_cast<std::size_t>(s)][component];
+  }
 }
 
 BladeMomentWorkspace::BladeMomentWorkspace(const BladeMomentModel& m)
@@ -232,6 +261,7 @@ BladeMomentWorkspace::BladeMomentWorkspace(const BladeMomentModel& m)
 
 BladeMoments::BladeMoments(const BladeMomentModel& m)
     : curvature_A(static_cast<std::size_t>(m.n_blades * m.n_stations), Eigen::Vector3d::Zero()),
+      structural_damping_A(curvature_A),
       loads_A(curvature_A),
       modal_terms_A(curvature_A),
       modal_terms_root(static_cast<std::size_t>(m.n_blades)),
@@ -246,9 +276,20 @@ void blade_moments_from_curvature(const BladeMomentModel& m, const ModalState& s
       for (int k = 0; k < mm.count[1]; ++k) wL2 += m.lag.curvature_per_m2(s, k) * st.q(mm.first[1] + k, i);
       for (int k = 0; k < mm.count[2]; ++k) th1 += m.torsion.slope_per_m(s, k) * st.q(mm.first[2] + k, i);
       const auto S = static_cast<std::size_t>(s);
-      // eq 79 at s (hub_loads.hpp root_moment_from_stiffness_A): (GJ theta', -EI_F w_F'', -EI_L w_L'').
-      out.curvature_A[static_cast<std::size_t>(i * m.n_stations + s)] =
-          Eigen::Vector3d(m.GJ_N_m2[S] * th1, -m.EI_flap_N_m2[S] * wF2, -m.EI_lag_N_m2[S] * wL2);
+      // The structural damping's moment (the top of blade_moments.hpp): q''_damping = -2 zeta w q' per mode.
+      Eigen::Vector3d damping = Eigen::Vector3d::Zero();
+      for (int d = 0; d < 3; ++d) {
+        const int component = d == 0 ? 1 : (d == 1 ? 2 : 0);  // flap about y_A, lag about z_A, torsion about x_A
+        for (int k = mm.first[d]; k < mm.first[d] + mm.count[d]; ++k) {
+          if (mm.quasi_static.size() == mm.modes.size() && mm.quasi_static[static_cast<std::size_t>(k)]) continue;
+          const ModalParameters& p = mm.modes[static_cast<std::size_t>(k)];
+          damping[component] += m.damping_moment_per_qddot(s, k) * (-2.0 * p.damping_ratio * p.omega_rad_s * st.q_dot(k, i));
+        }
+      }
+      const std::size_t P = static_cast<std::size_t>(i * m.n_stations + s);
+      out.structural_damping_A[P] = damping;
+      // eq 79 at s (hub_loads.hpp root_moment_from_stiffness_A): (GJ theta', -EI_F w_F'', -EI_L w_L''), and the damping.
+      out.curvature_A[P] = Eigen::Vector3d(m.GJ_N_m2[S] * th1, -m.EI_flap_N_m2[S] * wF2, -m.EI_lag_N_m2[S] * wL2) + damping;
     }
 }
 

@@ -177,6 +177,72 @@ TEST(BladeMomentsCurvatureForm, StaticCantileverUnderTipAndUniformLoadsAndATipTo
   }
 }
 
+// 2a'. The structural damping's moment in the curvature form (blade_moments.hpp (a)): per mode, the moment at a station
+// of the mode's inertia load per unit q'' outboard of it, against an independent 32-point Gauss-Legendre integral of
+// the solved modes, int_s^R (r - s) m phi_k dr (flap, lag) and -int_s^R I_theta phi_k dr (torsion), on a uniform blade
+// rooted at 0.4 m whose cut-out (0.98 m) holds inertia-only points; at the root against RotorModel::
+// root_moment_per_qddot (rotor_setup's own sum). Tolerance 1 % of the integral of |m (r - eR) phi_k| (|I_theta phi_k|)
+// for modes 1-3: the rotor's midpoint rule over 20 elements and 4 root points against the exact integral. And the
+// sign: the damping is internal and resists the rate of bending, so a flap rate up adds to the bending moment as an
+// upward deflection does (positive flap bending at the root: a faster bend needs a larger root moment).
+TEST(BladeMomentsCurvatureForm, StructuralDampingMomentIsTheModesInertiaLoadOutboardOfTheStation) {
+  RotorOptions o = rigid_options();
+  o.blade_description = blade::test::uniform_blade(0.4, 4.5, 6.0, 8.0e3, 44.4, 6.0e3, 0.03);
+  o.blade_description->stations.lag_EI_N_m2 = {3.0e5, 3.0e5};
+  o.root_offset_m = 0.4;
+  o.omega_rad_s = 44.4;
+  o.modes_per_dof = {3, 3, 3};
+  const RotorModel rotor(o);
+  const std::vector<double> stations{0.4, 1.5, 2.65, 4.0, 4.9};
+  const BladeMomentModel bm(rotor, stations);
+  const blade::BladeModes modes = blade::ModalAnalysis(*o.blade_description, 20).solve(o.omega_rad_s, 3);
+  const double R = 4.9, m = 6.0, I_theta = 0.03;
+  double worst = 0.0, worst_root = 0.0;
+  for (const blade::Dof dof : {blade::Dof::Flap, blade::Dof::Lag, blade::Dof::Torsion}) {
+    const int d = static_cast<int>(dof);
+    for (int k = 0; k < 3; ++k) {
+      const int mode = rotor.modal.first[static_cast<std::size_t>(d)] + k;
+      const auto integral = [&](double s, bool gross) {
+        const math::GaussLegendreRule g = math::gauss_legendre(32, s, R);
+        double v = 0.0;
+        for (int q = 0; q < 32; ++q) {
+          const double phi = modes[dof].sample(k, g.nodes(q)).value;
+          const double f = dof == blade::Dof::Torsion ? -I_theta * phi : (g.nodes(q) - s) * m * phi;
+          v += g.weights(q) * (gross ? std::abs(f) : f);
+        }
+        return v;
+      };
+      const auto exact = [&](double s) { return integral(s, false); };
+      // The scale: the integral of |integrand| from the root (a higher mode's signed root value nearly cancels).
+      const double root = integral(0.4, true);
+      for (std::size_t j = 0; j < stations.size(); ++j) {
+        const double got = bm.damping_moment_per_qddot(static_cast<Eigen::Index>(j), mode);
+        worst = std::max(worst, std::abs(got - exact(stations[j])) / std::abs(root));
+      }
+      worst_root = std::max(worst_root, std::abs(bm.damping_moment_per_qddot(0, mode) - rotor.root_moment_per_qddot(mode)) /
+                                            std::abs(root));
+    }
+  }
+  std::printf("structural damping moment per unit q'', uniform blade, flap/lag/torsion modes 1-3 at 5 stations: largest "
+              "error against the Gauss-Legendre integral %.2e of the integral of |m (r - eR) phi| (tol 1e-2); at the root against "
+              "RotorModel::root_moment_per_qddot %.2e (tol 1e-9)\n", worst, worst_root);
+  EXPECT_LT(worst, 1e-2);
+  EXPECT_LT(worst_root, 1e-9);
+
+  ModalState st = make_modal_state(rotor.modal);
+  st.q_dot(rotor.modal.first[0], 0) = 0.5;  // flap mode 1 moving up, m/s at the tip
+  BladeMoments out(bm);
+  blade_moments_from_curvature(bm, st, out);
+  const ModalParameters& p = rotor.modal.modes[static_cast<std::size_t>(rotor.modal.first[0])];
+  const double expected = -2.0 * p.damping_ratio * p.omega_rad_s * 0.5 * bm.damping_moment_per_qddot(0, rotor.modal.first[0]);
+  std::printf("flap mode 1 at 0.5 m/s: root flap bending from the damping %.3f N m (expected %.3f N m, > 0)\n",
+              flap_bending_N_m(out.structural_damping_A[0]), flap_bending_N_m(Eigen::Vector3d(0, expected, 0)));
+  EXPECT_GT(flap_bending_N_m(out.structural_damping_A[0]), 0.0);
+  EXPECT_DOUBLE_EQ(out.structural_damping_A[0].y(), expected);
+  EXPECT_EQ(out.curvature_A[0], out.structural_damping_A[0]);  // q = 0: no elastic moment
+  EXPECT_EQ(out.structural_damping_A[stations.size()].norm(), 0.0);  // blade 1 at rest
+}
+
 // 2b. The force form on the deflected elastic blade at an outboard station, against a plain sum written here from
 // eq 80's definition: station s at the inner edge of element 10 (no straddled element), the station point on the
 // deflected elastic axis from the input modes (blade::ModalAnalysis, sampled here at s) by eq 60's geometry in C_i,

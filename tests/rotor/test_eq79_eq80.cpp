@@ -38,6 +38,7 @@ struct Comparison {
   double range[2] = {0.0, 0.0};          // peak-to-peak of blade 0
   double err[2] = {0.0, 0.0};            // max |curvature - (loads + modal terms)|
   double err_step[2] = {0.0, 0.0};       // max |curvature - loads as the step has them| (what its hub loads sum)
+  double err_elastic[2] = {0.0, 0.0};    // max |elastic moment alone (no structural damping's) - integrated|
   double err_torsion = 0.0, amp_torsion = 0.0;
   double gross = 0.0, beta_tip = 0.0;    // max over the revolution of sum w (|x df_z| + |z df_x|), of the tip flap angle
   Eigen::Vector3d hub_moment_O = Eigen::Vector3d::Zero(), hub_modal_O = Eigen::Vector3d::Zero();  // means
@@ -70,7 +71,10 @@ Comparison compare(const RotorOptions& o, const RotorInputs& in, double settle_s
       const Eigen::Vector3d a = out.curvature_A[I], b = out.integrated_A(i, 0), s = out.loads_A[I];
       const double ca[2] = {flap_bending_N_m(a), lag_bending_N_m(a)}, cb[2] = {flap_bending_N_m(b), lag_bending_N_m(b)};
       const double cs[2] = {flap_bending_N_m(s), lag_bending_N_m(s)};
+      const Eigen::Vector3d e = a - out.structural_damping_A[I];
+      const double ce[2] = {flap_bending_N_m(e), lag_bending_N_m(e)};
       for (int d = 0; d < 2; ++d) {
+        c.err_elastic[d] = std::max(c.err_elastic[d], std::abs(ce[d] - cb[d]));
         c.amplitude[d] = std::max(c.amplitude[d], std::abs(cb[d]));
         c.err[d] = std::max(c.err[d], std::abs(ca[d] - cb[d]));
         c.err_step[d] = std::max(c.err_step[d], std::abs(ca[d] - cs[d]));
@@ -104,7 +108,9 @@ Comparison compare(const RotorOptions& o, const RotorInputs& in, double settle_s
 // every frame and blade. The integrated form is complete: the step's element loads plus the modal terms it keeps
 // outside them (blade_moments.hpp). "Load amplitude" = the largest |M| over the revolution and the blades (in
 // hover the moments are steady, so a peak-to-peak range cannot scale a tolerance; the range is printed).
-// The criterion (1 %) is REPORTED, not asserted: it is not met (2026-12-17, after the hub loads took the
+// The criterion (1 %): since eq 79 holds the structural damping's moment (2026-12-18, blade_moments.hpp) it
+// is met in hover (flap 0.40 %, lag 0.38 %) and for the lag at mu = 0.3 (0.81 %), ASSERTED; mu = 0.3 flap, 1.24 %,
+// is REPORTED (the error grows with the square of the cyclic: the deflected geometry). History: not met (2026-12-17, after the hub loads took the
 // elastic inertia and the loads were resolved in C_i: hover flap 5.9 %, lag 1.4 %; mu = 0.3 flap 12.7 %, lag 4.3 %;
 // before those fixes mu = 0.3 was flap 25 %, lag 42 %; since the blade inside the cut-out carries its inertia,
 // 2026-12-18: hover flap 3.5 %, lag 0.99 %; mu = 0.3 flap 10.0 %, lag 4.1 %). What remains is the deflected-blade
@@ -135,6 +141,13 @@ TEST(RotorValidationEq79Eq80, RootMomentsCurvatureAgainstIntegratedLoadsReported
                 "terms up to %.1f N m (tol: max tip angle %.4f rad x that = %.2f N m)\n", c.err_root_terms,
                 c.amp_root_terms, c.deflection_angle, c.deflection_angle * c.amp_root_terms);
     EXPECT_LT(c.err_root_terms, c.deflection_angle * c.amp_root_terms) << k.name;
+    // The 1 %, asserted where it is met (2026-12-18, since eq 79 holds the structural damping's moment: hover
+    // flap 0.40 %, lag 0.38 %; mu = 0.3 lag 0.81 %); mu = 0.3 flap (1.24 %) is reported above, not asserted.
+    const bool hover = k.mu == 0.0;
+    if (hover) {
+      EXPECT_LT(c.err[0], 1e-2 * c.amplitude[0]) << k.name << ": flap";
+    }
+    EXPECT_LT(c.err[1], 1e-2 * c.amplitude[1]) << k.name << ": lag";
   }
 }
 
@@ -153,8 +166,9 @@ TEST(RotorValidationEq79Eq80, RootMomentsCurvatureAgainstIntegratedLoadsReported
 //      centrifugal moments that nearly cancel at the root of this soft-in-flap blade: the net is 5 % of it);
 //  (ii) the elastic acceleration's D'Alembert load is a real part of the root moment: at mu = 0.3 the step's loads
 //      without it miss by more than 5 times the complete form's error (eq 80 of rotor_step's hub loads: the same);
-//  (iii) modal structural damping (2 zeta w M q' on the centrifugally stiffened modal stiffness; the curvature form
-//      holds EI w'' only) adds to the disagreement at mu = 0.3: zeta = 1 % gives a larger error than zeta = 0;
+//  (iii) modal structural damping (2 zeta w M q'): internal to the blade, its moment is part of the root moment, and
+//      eq 79 holds it since 2026-12-18 (blade_moments.hpp); before, with EI w'' alone, zeta = 1 % gave twice the
+//      error of zeta = 0 at mu = 0.3. Asserted both ways below;
 //  (iv) cyclic pitch with lag modes: the deflections are along C_i's axes (eq 60, pitched by the cyclic), the
 //      loads are projected on the modes in A_i: the lag disagreement with theta1s = -5 deg exceeds 5 times that
 //      without cyclic.
@@ -225,7 +239,13 @@ TEST(RotorValidationEq79Eq80, DiagnosisGeometryElasticInertiaDampingAndTheCyclic
   row("(iv) 12 flap + 6 lag modes, hover 8 deg, no cyclic", c_nocyc);
   row("(iv) 12 flap + 6 lag modes, hover 8 deg, theta1s -5 deg", c_cyc);
   EXPECT_GT(c_damped.err_step[0], 5.0 * c_damped.err[0]);  // (ii)
-  EXPECT_GT(c_damped.err[0], c_undamped.err[0]);          // (iii)
+  // (iii) with the damping's moment in eq 79, the damped error is the undamped one within 20 % (measured 2026-12-18:
+  // 271.6 against 283.4 N m); the elastic moment alone misses the damping's and errs by more than 1.5 times that
+  // (587.5 N m).
+  std::printf("  (iii) eq 79 without the structural damping's moment: |eq 79 - eq 80| %.1f N m (1 %% damping) against %.1f "
+              "N m undamped; with it %.1f N m\n", c_damped.err_elastic[0], c_undamped.err[0], c_damped.err[0]);
+  EXPECT_LT(std::abs(c_damped.err[0] - c_undamped.err[0]), 0.2 * c_undamped.err[0]);  // (iii)
+  EXPECT_GT(c_damped.err_elastic[0], 1.5 * c_undamped.err[0]);                      // (iii)
   EXPECT_GT(c_cyc.err[1], 5.0 * c_nocyc.err[1]);          // (iv)
   EXPECT_LT(c_cut.err[0], 0.01 * c_cut.amplitude[0]);     // (v)
   EXPECT_GT(c_cut_no_points.err[0], 5.0 * c_cut.err[0]);

@@ -1,8 +1,18 @@
 // Blade flap and chord bending and torsion moments at any radial station (issue 14, "Hub loads": "from the
 // modal curvatures and from integrating the loads outboard (compare)"), two ways:
 //
-//  (a) curvature form, paper eq 79 generalised from the root to a station s:
-//        M^A(s) = ( GJ(s) theta'(s),  -EI_F(s) w_F''(s),  -EI_L(s) w_L''(s) )
+//  (a) curvature form, paper eq 79 generalised from the root to a station s, with the structural damping's moment:
+//        M^A(s) = ( GJ(s) theta'(s),  -EI_F(s) w_F''(s),  -EI_L(s) w_L''(s) )  +  M_damping^A(s)
+//      The structural damping is internal to the blade: like the elastic moment, its moment is carried by the root to
+//      the hub, and it resists the rate of bending (a flap rate up adds positive flap bending, as a deflection up
+//      does). The modal equation holds it as C_k q_k' (C_k = 2 zeta_k w_k M_k); the load distribution that gives
+//      exactly this diagonal modal damping is the mode's inertia distribution, (C_k / M_k) m phi_k q_k' (the modes
+//      are orthogonal in m). M_damping^A(s) is the moment at s of that load, outboard of s, on the undeflected blade:
+//      per mode, the mode's D'Alembert load per unit q'' (BladeMomentModel::damping_moment_per_qddot) times
+//      q''_damping = -2 zeta_k w_k q_k', the part of q'' that eq 80's elastic-acceleration term holds. Without it eq
+//      79 and eq 80 differed by the damping's moment, first order in the 1P flapping: 5.3 % of the root flap moment in
+//      hover at 1 deg of cyclic, 6.7 % (flap) and 3.2 % (lag) at mu = 0.3 (docs/rotor.md "eq 79 vs eq 80"). Modes
+//      that respond quasi-statically (ModalResponseModel::quasi_static) have no modelled q'' and add nothing.
 //      w'' and theta' from the modal coordinates and the mode curvatures and slopes sampled ONCE at set-up at
 //      the stations (blade::ModeSet::sample); EI_F, EI_L, GJ linear in the blade description's station tables
 //      (as the modal analysis reads them, blade/shape_functions.hpp). Signs: hub_loads.hpp,
@@ -90,6 +100,11 @@ class BladeMomentModel {
     blade::ShapeTable flap, lag, torsion;
   };
   LoadPoints elements, root_points;  // eq 80 from eR: both (the root points empty when the rotor has none)
+  // (a)'s damping term: per station and mode, the moment at the station of the mode's D'Alembert load per unit q''
+  // (flap -m phi_F along z_A, lag +m phi_L along y_A, torsion -I_theta phi_T about x_A) outboard of it, on the
+  // undeflected blade (elements and root points), in the component of the mode's DOF (flap y, lag z, torsion x):
+  // N m s^2 per m (flap, lag) or per rad (torsion). At the root it is RotorModel::root_moment_per_qddot.
+  Eigen::MatrixXd damping_moment_per_qddot;  // n_stations x n_modes
 };
 
 // Scratch, allocated once.
@@ -105,7 +120,8 @@ struct BladeMomentWorkspace {
 // Moments the outboard blade exerts on the inboard part, in A_i (N m): index i * n_stations + s.
 struct BladeMoments {
   explicit BladeMoments(const BladeMomentModel& model);
-  std::vector<Eigen::Vector3d> curvature_A;    // (a)
+  std::vector<Eigen::Vector3d> curvature_A;    // (a), complete: the elastic moment plus structural_damping_A
+  std::vector<Eigen::Vector3d> structural_damping_A;  // (a)'s damping term alone (the elastic moment is the difference)
   std::vector<Eigen::Vector3d> loads_A;        // (b) from the workspace loads as the step computed them
   std::vector<Eigen::Vector3d> modal_terms_A;  // (b)'s modal terms: elastic-acceleration D'Alembert + propeller
   // The modal terms' root force and moment per blade (eq 80 over the whole span, in A_i, about the root): what
