@@ -1,5 +1,6 @@
 # ctest suite. Labels: unit (fast, per module), validation (physics against independent truth),
-# timing (wall-clock ratios, run serially), soak (long runs). tools/test runs unit + validation.
+# integration (whole CLI processes: flights, fault injection, every documented error; seconds each),
+# timing (wall-clock ratios, run serially), soak (long runs). tools/test runs unit + validation + integration.
 include(GoogleTest)  # GTest and benchmark are found at the top level (bench/ needs them too)
 
 # Counting allocator and other test helpers, linked into every test executable.

@@ -17,7 +17,7 @@ add_dependencies(trim_cli_tests rotorsim_cli)
 target_compile_definitions(trim_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
 # `rotorsim fly` on a fast model: columns and units, a schedule step read back, the trimmed start holds, a divergence
 # flushed and dumped, bad schedule rows and options -> exit 2 naming file:line / the option.
-rotorsim_gtest(fly_cli_tests LABEL unit SOURCES test_fly_cli.cpp TIMEOUT 120)
+rotorsim_gtest(fly_cli_tests LABEL integration SOURCES test_fly_cli.cpp TIMEOUT 120)
 add_dependencies(fly_cli_tests rotorsim_cli)
 target_compile_definitions(fly_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
 # `rotorsim bench` on a fast model (modes 2,1,1, 0.1-0.2 s flights): the CSV's columns and rows, the ratios' definitions
@@ -43,7 +43,7 @@ target_compile_definitions(numeric_options_tests PRIVATE ROTORSIM_CLI="$<TARGET_
 
 # `rotorsim response` on a fast model: three variants with fly's header, the schedule read back, variants differ, bad
 # scenarios exit 2 naming file:line (docs/response_cli.md).
-rotorsim_gtest(response_cli_tests LABEL unit SOURCES test_response_cli.cpp TIMEOUT 120)
+rotorsim_gtest(response_cli_tests LABEL integration SOURCES test_response_cli.cpp TIMEOUT 120)
 add_dependencies(response_cli_tests rotorsim_cli)
 target_compile_definitions(response_cli_tests PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
 # tools/paper_report.py --quick (issue 16, item 4; label validation: it runs a dozen trims and marches, about 60 s): docs/validation/paper.md's generator on the fast model; the report
@@ -64,7 +64,7 @@ add_dependencies(loads_validation rotorsim_cli)
 target_compile_definitions(loads_validation PRIVATE ROTORSIM_CLI="$<TARGET_FILE:rotorsim_cli>")
 # Issue 18 items 1-2: every case row of docs/errors.md (command line, exit code, message) run as written; the doc's
 # table is the test's table, so the two cannot drift.
-rotorsim_gtest(errors_doc_tests LABEL unit SOURCES test_errors_doc.cpp TIMEOUT 300)
+rotorsim_gtest(errors_doc_tests LABEL integration SOURCES test_errors_doc.cpp TIMEOUT 300)
 add_dependencies(errors_doc_tests rotorsim_cli rotorsim_inject)
 # `rotorsim batch` on fast scenarios: response's files byte for byte with 2 and 5 jobs; a bad file, an output-name
 # collision and a divergence do not stop the others (summary, exit 2 / 3); bad options -> exit 2 (docs/batch_cli.md).

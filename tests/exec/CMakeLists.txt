@@ -24,7 +24,7 @@ rotorsim_gtest(exec_soak LABEL soak TIMEOUT 120 SERIAL
   LIBS lcmtypes)
 # Fault injection (issue 18 item 5): divergence guard, dead injector, LCM unavailable / lost, flood, stalled
 # recorder, replay of another model; in process (memq://, seams), a few seconds of realtime runs, serial.
-rotorsim_gtest(exec_faults LABEL unit TIMEOUT 120 SERIAL
+rotorsim_gtest(exec_faults LABEL integration TIMEOUT 120 SERIAL
   SOURCES test_faults.cpp test_faults_cli.cpp exec_test_support.cpp
   LIBS lcmtypes)
 add_dependencies(exec_faults rotorsim_cli)
