@@ -108,6 +108,10 @@ RotorPlaneOperator::RotorPlaneOperator(const SourceBody& body, const RotorDiscGr
     for (int s = 0; s < grid_.n_skew; ++s)
       for (int r = 0; r < 3; ++r) wake_[wake_offset(s, i, k) + static_cast<std::size_t>(r) * n_radial] = G(r, 6 + s);
   });
+  // The run-time copies in single precision (header: induced_velocity_row): rounding each entry is a relative change of
+  // at most 2^-24, far below the error of interpolating the field linearly between azimuth nodes.
+  main_f_.assign(main_.begin(), main_.end());
+  wake_f_.assign(wake_.begin(), wake_.end());
 }
 
 double RotorPlaneOperator::skew_table_rad(int s) const { return s * dchi_; }
@@ -123,37 +127,55 @@ void RotorPlaneOperator::prepare(FuselageOnset& o) const {
 }
 
 namespace {
-// Station lanes of the row lookup: L is double, or a GCC vector of 2 or 4 doubles. A station's component is the sum of
-// 16 terms, run_j[i] * w_j: the bracketing nodes' six [G_V G_omega] entries and two skew columns of G_w (node k0 then
+// Station lanes of the row lookup: L is float, or a GCC vector of 4 or 8 floats (single precision: the header's
+// induced_velocity_row). A station's component is the sum of 16 terms, run_j[i] * w_j: the bracketing nodes' six [G_V G_omega] entries and two skew columns of G_w (node k0 then
 // k1), each input already scaled by its node's azimuth weight (RowTerms). Every lane performs the same operations in
 // the same order (one multiply, then 15 multiply-adds as a multiply and an add: no FMA, the build does not enable it
 // and the AVX2 function below enables AVX2 only), so every width and blocking gives the same bits.
-using math::load_lanes;
-using math::store_lanes;
 template <class L>
-__attribute__((always_inline)) inline L broadcast(double a) {
+__attribute__((always_inline)) inline L broadcast(float a) {
   L v;
-  for (std::size_t k = 0; k < sizeof(L) / sizeof(double); ++k) v[k] = a;  // a in every lane, bit for bit
+  for (std::size_t k = 0; k < sizeof(L) / sizeof(float); ++k) v[k] = a;  // a in every lane, bit for bit
   return v;
 }
 template <>
-__attribute__((always_inline)) inline double broadcast<double>(double a) {
+__attribute__((always_inline)) inline float broadcast<float>(float a) {
   return a;
 }
 
 constexpr int kTerms = 16;
 struct RowTerms {  // one row's runs over the stations and their weights (the same for the three rows)
-  const double* run[kTerms];
-  const double* w;
+  const float* run[kTerms];
+  const float* w;
 };
 
 // The 16 weights: the onset's 8 inputs times the weight of node k0 (1 - t), then times that of k1 (t).
-inline void bracket_weights(const FuselageOnset& o, double t, double* w) {
+inline void bracket_weights(const FuselageOnset& o, double t, float* w) {
   const double s0 = 1.0 - t;
   for (int e = 0; e < 8; ++e) {
-    w[e] = s0 * o.input[static_cast<std::size_t>(e)];
-    w[8 + e] = t * o.input[static_cast<std::size_t>(e)];
+    w[e] = static_cast<float>(s0 * o.input[static_cast<std::size_t>(e)]);
+    w[8 + e] = static_cast<float>(t * o.input[static_cast<std::size_t>(e)]);
   }
+}
+
+#if defined(__SSE2__)
+typedef float v4 __attribute__((vector_size(16)));
+typedef float v8 __attribute__((vector_size(32)));
+#endif
+template <class L>
+__attribute__((always_inline)) inline L load_f(const float* p) {
+  L v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+// The lanes' sums widened to the double outputs (exact).
+template <class L>
+__attribute__((always_inline)) inline void store_widened(double* out, L v) {
+  for (std::size_t k = 0; k < sizeof(L) / sizeof(float); ++k) out[k] = static_cast<double>(v[k]);
+}
+template <>
+__attribute__((always_inline)) inline void store_widened<float>(double* out, float v) {
+  *out = static_cast<double>(v);
 }
 
 // Stations i .. i + B lanes: per lane vector two accumulators, node k0's eight terms and node k1's, added at the end.
@@ -163,34 +185,34 @@ inline void bracket_weights(const FuselageOnset& o, double t, double* w) {
 constexpr int kMaxBlock = 5;  // 2 x 5 accumulators, two weights and the products fit the 16 vector registers
 template <class L, int B>
 __attribute__((always_inline)) inline void row_block(const RowTerms& q, std::size_t i, double* v) {
-  constexpr std::size_t W = sizeof(L) / sizeof(double);
+  constexpr std::size_t W = sizeof(L) / sizeof(float);
   constexpr int kHalf = kTerms / 2;
   L a[B], c[B];  // fully unrolled below, so the accumulators live in registers
   {
     const L wa = broadcast<L>(q.w[0]), wc = broadcast<L>(q.w[kHalf]);
 #pragma GCC unroll 8
     for (int b = 0; b < B; ++b) {
-      a[b] = load_lanes<L>(q.run[0] + i + b * W) * wa;
-      c[b] = load_lanes<L>(q.run[kHalf] + i + b * W) * wc;
+      a[b] = load_f<L>(q.run[0] + i + b * W) * wa;
+      c[b] = load_f<L>(q.run[kHalf] + i + b * W) * wc;
     }
   }
   for (int j = 1; j < kHalf; ++j) {
     const L wa = broadcast<L>(q.w[j]), wc = broadcast<L>(q.w[kHalf + j]);
 #pragma GCC unroll 8
     for (int b = 0; b < B; ++b) {
-      a[b] += load_lanes<L>(q.run[j] + i + b * W) * wa;
-      c[b] += load_lanes<L>(q.run[kHalf + j] + i + b * W) * wc;
+      a[b] += load_f<L>(q.run[j] + i + b * W) * wa;
+      c[b] += load_f<L>(q.run[kHalf + j] + i + b * W) * wc;
     }
   }
 #pragma GCC unroll 8
-  for (int b = 0; b < B; ++b) store_lanes<L>(v + i + b * W, a[b] + c[b]);
+  for (int b = 0; b < B; ++b) store_widened<L>(v + i + b * W, a[b] + c[b]);
 }
 
 // Stations [0, n) in blocks of up to kMaxBlock lane vectors, the rest in smaller lane widths down to one station
 // (whatever the width and the blocking, a station's arithmetic is the same).
 template <class L>
 __attribute__((always_inline)) inline std::size_t row_blocks(const RowTerms& q, std::size_t n, double* v) {
-  constexpr std::size_t W = sizeof(L) / sizeof(double);
+  constexpr std::size_t W = sizeof(L) / sizeof(float);
   std::size_t i = 0;
   for (; i + kMaxBlock * W <= n; i += kMaxBlock * W) row_block<L, kMaxBlock>(q, i, v);
   switch ((n - i) / W) {
@@ -204,17 +226,15 @@ __attribute__((always_inline)) inline std::size_t row_blocks(const RowTerms& q, 
 }
 
 #if defined(__SSE2__)
-typedef double v2 __attribute__((vector_size(16)));
-typedef double v4 __attribute__((vector_size(32)));
 // The three rows (x, y, z) in one call.
 __attribute__((target("avx2"))) void rows_avx2(const RowTerms* q, std::size_t n, double* const* v) {
   for (int r = 0; r < 3; ++r) {
-    std::size_t i = row_blocks<v4>(q[r], n, v[r]);
-    if (i + 2 <= n) {
-      row_block<v2, 1>(q[r], i, v[r]);
-      i += 2;
+    std::size_t i = row_blocks<v8>(q[r], n, v[r]);
+    if (i + 4 <= n) {
+      row_block<v4, 1>(q[r], i, v[r]);
+      i += 4;
     }
-    if (i < n) row_block<double, 1>(q[r], i, v[r]);
+    for (; i < n; ++i) row_block<float, 1>(q[r], i, v[r]);
   }
 }
 #endif
@@ -223,20 +243,20 @@ void rows_portable(const RowTerms* q, std::size_t n, double* const* v) {
   for (int r = 0; r < 3; ++r) {
     std::size_t i = 0;
 #if defined(__SSE2__)
-    i = row_blocks<v2>(q[r], n, v[r]);
+    i = row_blocks<v4>(q[r], n, v[r]);
 #endif
-    for (; i < n; ++i) row_block<double, 1>(q[r], i, v[r]);
+    for (; i < n; ++i) row_block<float, 1>(q[r], i, v[r]);
   }
 }
 
 // Row r's 16 runs (station 0) at the bracketing nodes: the node's map entry (row r, column c) sits at (3c + r) nr from its
 // first entry, the skew columns' row r at r nr (the layouts of main_ and wake_).
 struct NodeStart {
-  const double* map;
-  const double* wake_lo;
-  const double* wake_hi;
+  const float* map;
+  const float* wake_lo;
+  const float* wake_hi;
 };
-inline RowTerms row_terms(const NodeStart& n0, const NodeStart& n1, std::size_t nr, std::size_t r, const double* w) {
+inline RowTerms row_terms(const NodeStart& n0, const NodeStart& n1, std::size_t nr, std::size_t r, const float* w) {
   RowTerms q{};
   const NodeStart* nodes[2] = {&n0, &n1};
   for (int k = 0; k < 2; ++k) {
@@ -287,13 +307,13 @@ Eigen::Vector3d RotorPlaneOperator::induced_velocity(const FuselageOnset& o, int
   azimuth_bracket(psi, inv_dpsi_, grid_.n_azimuth, k0, k1, t);
   const std::size_t nr = grid_.radial_stations_m.size();
   const int s = o.skew_index;
-  double w[kTerms];
+  float w[kTerms];
   bracket_weights(o, t, w);
   // The runs start at station i: row_block's one-lane instance, the row lookup's arithmetic for this station.
-  const NodeStart n0{&main_[main_offset(i, k0)], &wake_[wake_offset(s, i, k0)], &wake_[wake_offset(s + 1, i, k0)]};
-  const NodeStart n1{&main_[main_offset(i, k1)], &wake_[wake_offset(s, i, k1)], &wake_[wake_offset(s + 1, i, k1)]};
+  const NodeStart n0{&main_f_[main_offset(i, k0)], &wake_f_[wake_offset(s, i, k0)], &wake_f_[wake_offset(s + 1, i, k0)]};
+  const NodeStart n1{&main_f_[main_offset(i, k1)], &wake_f_[wake_offset(s, i, k1)], &wake_f_[wake_offset(s + 1, i, k1)]};
   double v[3];
-  for (std::size_t r = 0; r < 3; ++r) row_block<double, 1>(row_terms(n0, n1, nr, r, w), 0, v + r);
+  for (std::size_t r = 0; r < 3; ++r) row_block<float, 1>(row_terms(n0, n1, nr, r, w), 0, v + r);
   return {v[0], v[1], v[2]};
 }
 
@@ -317,10 +337,10 @@ void RotorPlaneOperator::induced_velocity_row(const FuselageOnset& o, int n, dou
   azimuth_bracket(psi, inv_dpsi_, grid_.n_azimuth, k0, k1, t);
   const std::size_t nr = grid_.radial_stations_m.size();
   const int s = o.skew_index;
-  double w[kTerms];
+  float w[kTerms];
   bracket_weights(o, t, w);
-  const NodeStart n0{&main_[main_offset(0, k0)], &wake_[wake_offset(s, 0, k0)], &wake_[wake_offset(s + 1, 0, k0)]};
-  const NodeStart n1{&main_[main_offset(0, k1)], &wake_[wake_offset(s, 0, k1)], &wake_[wake_offset(s + 1, 0, k1)]};
+  const NodeStart n0{&main_f_[main_offset(0, k0)], &wake_f_[wake_offset(s, 0, k0)], &wake_f_[wake_offset(s + 1, 0, k0)]};
+  const NodeStart n1{&main_f_[main_offset(0, k1)], &wake_f_[wake_offset(s, 0, k1)], &wake_f_[wake_offset(s + 1, 0, k1)]};
   double* const out[3] = {x, y, z};
   const RowTerms q[3] = {row_terms(n0, n1, nr, 0, w), row_terms(n0, n1, nr, 1, w), row_terms(n0, n1, nr, 2, w)};
 #if defined(__SSE2__)
@@ -360,7 +380,8 @@ Eigen::Vector3d RotorPlaneOperator::G_w(int i, int k, int s) const {
 }
 
 std::size_t RotorPlaneOperator::memory_bytes() const {
-  return sizeof(*this) + (main_.capacity() + wake_.capacity() + grid_.radial_stations_m.capacity()) * sizeof(double);
+  return sizeof(*this) + (main_.capacity() + wake_.capacity() + grid_.radial_stations_m.capacity()) * sizeof(double) +
+         (main_f_.capacity() + wake_f_.capacity()) * sizeof(float);
 }
 
 }  // namespace rotorsim::panel

@@ -45,6 +45,19 @@ Vector3d direct_sum(const SourceBody& body, const RotorDiscGrid& g, const Fusela
   return body.induced_velocity(disc_point_body(g, r, psi), body.strengths(m));
 }
 
+// The interpolating lookups compute in single precision (rotor_plane_operator.hpp): each of the 16 terms rounds its map
+// entry, its weight and its product, and the sum of 16 rounds 15 times, so per component |error| <= 18 u sum|term| with
+// u = 2^-24 (the summation bound gamma_n sum|x_i|; 20 u below for the widening and the weights' double products).
+// sum|term| at one node k, the downwash split over the skew bracket (js, weight sw), as the lookup splits it.
+Vector3d abs_terms(const RotorPlaneOperator& op, const FuselageOnset& o, int i, int k) {
+  const double dchi = op.skew_table_rad(1) - op.skew_table_rad(0);
+  const int js = std::min(static_cast<int>(o.wake_skew_rad / dchi), op.grid().n_skew - 2);
+  const double sw = o.wake_skew_rad / dchi - js;
+  return op.G_V(i, k).cwiseAbs() * o.v_air_body.cwiseAbs() + op.G_omega(i, k).cwiseAbs() * o.omega_body.cwiseAbs() +
+         std::abs(o.w_wake_m_s) * ((1.0 - sw) * op.G_w(i, k, js).cwiseAbs() + sw * op.G_w(i, k, js + 1).cwiseAbs());
+}
+constexpr double kSingleBound = 20.0 * 5.9604644775390625e-8;  // 20 u, u = 2^-24
+
 }  // namespace
 
 TEST(RotorPlaneOperator, ReproducesTheDirectPanelSumForBothMethods) {
@@ -55,7 +68,7 @@ TEST(RotorPlaneOperator, ReproducesTheDirectPanelSumForBothMethods) {
   for (SourceMethod method : {SourceMethod::Direct, SourceMethod::Neumann}) {
     const SourceBody body(panels, method);
     const RotorPlaneOperator op(body, g);
-    double worst = 0.0;
+    double worst = 0.0, worst_single = 0.0;
     for (int trial = 0; trial < 20; ++trial) {
       FuselageOnset o;
       o.v_air_body = Vector3d(-30.0 + 5 * u(rng), 5 * u(rng), 5 * u(rng));
@@ -68,11 +81,16 @@ TEST(RotorPlaneOperator, ReproducesTheDirectPanelSumForBothMethods) {
       const Vector3d ref = direct_sum(body, g, o, g.radial_stations_m[i], 2 * M_PI * k / g.n_azimuth);
       const Vector3d got = op.induced_velocity_at_node(o, i, k);
       const Vector3d got_psi = op.induced_velocity(o, i, 2 * M_PI * k / g.n_azimuth);
-      worst = std::max({worst, (got - ref).norm() / ref.norm(), (got_psi - ref).norm() / ref.norm()});
+      worst = std::max(worst, (got - ref).norm() / ref.norm());
+      // The interpolating lookup at the node, in single precision: within its rounding bound of the double node.
+      const Vector3d bound = kSingleBound * abs_terms(op, o, i, k);
+      worst_single = std::max(worst_single, ((got_psi - got).cwiseAbs().array() / bound.array()).maxCoeff());
     }
     std::printf("operator vs direct panel sum (%s, %zu panels, 20 random nodes and onsets): worst relative "
-                "difference %.2e (tol 1e-10)\n", to_string(method), panels.size(), worst);
+                "difference %.2e (tol 1e-10); the single-precision lookup at the node against it: %.2f of its rounding "
+                "bound (tol 1)\n", to_string(method), panels.size(), worst, worst_single);
     EXPECT_LT(worst, 1e-10);
+    EXPECT_LT(worst_single, 1.0);
   }
 }
 
@@ -101,9 +119,13 @@ TEST(RotorPlaneOperator, InterpolatesLinearlyInAzimuthAndSkew) {
   };
   const Vector3d ref = 0.7 * (0.4 * at(a, g.n_azimuth - 1) + 0.6 * at(a, 0)) + 0.3 * (0.4 * at(b, g.n_azimuth - 1) + 0.6 * at(b, 0));
   const Vector3d got = op.induced_velocity(o, 2, psi);
-  const double err = (got - ref).norm() / ref.norm();
-  std::printf("azimuth wrap-around and skew interpolation: relative difference %.2e (tol 1e-10)\n", err);
-  EXPECT_LT(err, 1e-10);
+  // Tolerance: the build's 1e-10 plus the single-precision lookup's rounding bound at the two nodes.
+  const Vector3d bound = kSingleBound * (0.4 * abs_terms(op, o, 2, g.n_azimuth - 1) + 0.6 * abs_terms(op, o, 2, 0)) +
+                         Vector3d::Constant(1e-10 * ref.norm());
+  const double err = ((got - ref).cwiseAbs().array() / bound.array()).maxCoeff();
+  std::printf("azimuth wrap-around and skew interpolation: relative difference %.2e, %.2f of the tolerance (the "
+              "single-precision rounding bound + 1e-10)\n", (got - ref).norm() / ref.norm(), err);
+  EXPECT_LT(err, 1.0);
   // Radial interpolation halfway between stations 1 and 2.
   const double rm = 0.5 * (g.radial_stations_m[1] + g.radial_stations_m[2]);
   const Vector3d vr = op.induced_velocity_at(o, rm, psi), v1 = op.induced_velocity(o, 1, psi), v2 = op.induced_velocity(o, 2, psi);
@@ -134,7 +156,8 @@ TEST(RotorPlaneOperator, MemoryDoesNotGrowWithThePanelCount) {
   const RotorPlaneOperator b(SourceBody(body_panels(16, 24), SourceMethod::Direct), g);
   std::printf("operator memory: %zu bytes (64 panels), %zu bytes (384 panels)\n", a.memory_bytes(), b.memory_bytes());
   EXPECT_EQ(a.memory_bytes(), b.memory_bytes());
-  EXPECT_LT(a.memory_bytes(), 6u * 24u * 3u * (6u + 10u) * sizeof(double) + 1024u);
+  // The maps in double (node lookup, accessors) and their single-precision copies (the interpolating lookups).
+  EXPECT_LT(a.memory_bytes(), 6u * 24u * 3u * (6u + 10u) * (sizeof(double) + sizeof(float)) + 1024u);
 }
 
 TEST(RotorPlaneOperator, LookupAllocatesNothingAndIsDeterministic) {
@@ -244,8 +267,9 @@ TEST(RotorPlaneOperator, RowLookupEqualsTheElementLookupBitForBit) {
 // The row lookup against the maps applied by hand: at any azimuth, the two bracketing nodes' G_V v_air + G_omega omega
 // + G_w (downwash split over the skew bracket), read through the accessors and weighted (1 - t, t) with Eigen in the
 // test. 23 stations, so every blocking of the kernel is exercised (five lane vectors at once, fewer, two lanes, one),
-// at every row length 1..23 and on both paths. Round-off only: the relative tolerance is 1e-13 of the row's largest
-// component. A wrong weight, a dropped term or a wrong run stride shows at the per cent level.
+// at every row length 1..23 and on both paths. Round-off only: the tolerance is the single-precision lookup's rounding
+// bound per component (abs_terms above; about 1e-6 of the sum of the terms' sizes). A wrong weight, a dropped term or a
+// wrong run stride shows at the per cent level.
 TEST(RotorPlaneOperator, RowLookupMatchesTheBracketingMapsAppliedByHand) {
   RotorDiscGrid g = disc();
   g.radial_stations_m.clear();
@@ -274,7 +298,7 @@ TEST(RotorPlaneOperator, RowLookupMatchesTheBracketingMapsAppliedByHand) {
       for (int n = 1; n <= nr; ++n) {
         for (const auto path : {RotorPlaneOperator::RowPath::Portable, RotorPlaneOperator::RowPath::Auto}) {
           op.induced_velocity_row(o, n, psi, x.data(), y.data(), z.data(), path);
-          double scale = 0.0, err = 0.0;
+          double err = 0.0;
           for (int i = 0; i < n; ++i) {
             const auto node = [&](int k) -> Vector3d {
               return op.G_V(i, k) * o.v_air_body + op.G_omega(i, k) * o.omega_body +
@@ -282,17 +306,17 @@ TEST(RotorPlaneOperator, RowLookupMatchesTheBracketingMapsAppliedByHand) {
             };
             const Vector3d want = (1.0 - t) * node(k0) + t * node(k1);
             const std::size_t e = static_cast<std::size_t>(i);
-            err = std::max(err, (want - Vector3d(x[e], y[e], z[e])).cwiseAbs().maxCoeff());
-            scale = std::max(scale, want.cwiseAbs().maxCoeff());
+            const Vector3d bound = kSingleBound * ((1.0 - t) * abs_terms(op, o, i, k0) + t * abs_terms(op, o, i, k1));
+            err = std::max(err, ((want - Vector3d(x[e], y[e], z[e])).cwiseAbs().array() / bound.array()).maxCoeff());
             compared += 3;
           }
-          worst = std::max(worst, err / scale);
+          worst = std::max(worst, err);
         }
       }
     }
   }
   std::printf("row lookup vs the bracketing maps applied by hand (23 stations, rows of 1..23, both paths): %ld "
-              "components, largest difference %.3g of the row's largest (tolerance 1e-13)\n",
+              "components, largest difference %.3g of the single-precision rounding bound (tolerance 1)\n",
               compared, worst);
-  EXPECT_LT(worst, 1e-13);
+  EXPECT_LT(worst, 1.0);
 }

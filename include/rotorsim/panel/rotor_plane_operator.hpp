@@ -80,11 +80,15 @@ class RotorPlaneOperator {
   // stations), into x, y, z [0..n): station i gets exactly induced_velocity(onset, i, psi_rad), bit for bit (the same
   // operations in the same order, done station-wise in vector lanes); the azimuth bracket is found once, no call per
   // element. No allocation. std::invalid_argument unless 0 <= n <= n_radial().
-  // Four stations per operation where the CPU has AVX2 (chosen at run time; the build stays SSE2), two otherwise:
+  // The interpolating lookups (this, induced_velocity and induced_velocity_at) compute in single precision: the maps'
+  // float copies times the inputs rounded to float, summed in float, widened to double at the end. Per component the
+  // error is at most about 20 u sum|term| (u = 2^-24; measured at most 0.17 of that bound, about 1e-7 of the induced
+  // velocity), far below the error of interpolating the field linearly in azimuth; it halves the bytes and the vector
+  // operations of the frame's lookup (docs/performance.md). The node lookup and the accessors stay in double.
+  // Eight stations per operation where the CPU has AVX2 (chosen at run time; the build stays SSE2), four otherwise:
   // the same lane-wise operations without FMA, so every path gives the same bits. Up to five lane vectors of stations
-  // are summed side by side (a 20-station row at once), and the maps are stored on 64-byte boundaries so that no
-  // vector load splits a cache line. `path` forces one (tests, benchmarks); std::invalid_argument for Avx2 on a CPU
-  // without it.
+  // are summed side by side, and the maps are stored on 64-byte boundaries so that no vector load splits a cache line.
+  // `path` forces one (tests, benchmarks); std::invalid_argument for Avx2 on a CPU without it.
   enum class RowPath { Auto, Portable, Avx2 };
   void induced_velocity_row(const FuselageOnset& onset, int n, double psi_rad, double* x, double* y, double* z,
                             RowPath path = RowPath::Auto) const;
@@ -120,6 +124,10 @@ class RotorPlaneOperator {
   std::vector<double, math::AlignedAllocator<double>> main_;
   // Per skew entry s, per azimuth k, per row r of G_w, the stations: [((s n_azimuth + k) 3 + r) n_radial + i].
   std::vector<double, math::AlignedAllocator<double>> wake_;
+  // The same maps in single precision, what the interpolating lookups read and compute with (induced_velocity, _row,
+  // _at; see induced_velocity_row). The node lookup and the accessors read the double maps above.
+  std::vector<float, math::AlignedAllocator<float>> main_f_;
+  std::vector<float, math::AlignedAllocator<float>> wake_f_;
   double dpsi_ = 0.0, inv_dpsi_ = 0.0, dchi_ = 0.0;
 };
 
