@@ -162,12 +162,7 @@ inline void bracket_weights(const FuselageOnset& o, double t, float* w) {
 typedef float v4 __attribute__((vector_size(16)));
 typedef float v8 __attribute__((vector_size(32)));
 #endif
-template <class L>
-__attribute__((always_inline)) inline L load_f(const float* p) {
-  L v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
+using math::load_lanes;
 // The lanes' sums widened to the double outputs (exact).
 template <class L>
 __attribute__((always_inline)) inline void store_widened(double* out, L v) {
@@ -192,16 +187,16 @@ __attribute__((always_inline)) inline void row_block(const RowTerms& q, std::siz
     const L wa = broadcast<L>(q.w[0]), wc = broadcast<L>(q.w[kHalf]);
 #pragma GCC unroll 8
     for (int b = 0; b < B; ++b) {
-      a[b] = load_f<L>(q.run[0] + i + b * W) * wa;
-      c[b] = load_f<L>(q.run[kHalf] + i + b * W) * wc;
+      a[b] = load_lanes<L>(q.run[0] + i + b * W) * wa;
+      c[b] = load_lanes<L>(q.run[kHalf] + i + b * W) * wc;
     }
   }
   for (int j = 1; j < kHalf; ++j) {
     const L wa = broadcast<L>(q.w[j]), wc = broadcast<L>(q.w[kHalf + j]);
 #pragma GCC unroll 8
     for (int b = 0; b < B; ++b) {
-      a[b] += load_f<L>(q.run[j] + i + b * W) * wa;
-      c[b] += load_f<L>(q.run[kHalf + j] + i + b * W) * wc;
+      a[b] += load_lanes<L>(q.run[j] + i + b * W) * wa;
+      c[b] += load_lanes<L>(q.run[kHalf + j] + i + b * W) * wc;
     }
   }
 #pragma GCC unroll 8
