@@ -7,7 +7,6 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 
