@@ -14,6 +14,7 @@ endif()
 
 option(ROTORSIM_BUILD_TESTS "Build the ctest suite and benchmarks" ON)
 option(ROTORSIM_WERROR "Treat warnings in project code as errors" ON)
+option(ROTORSIM_PRECOMPILED_HEADERS "Parse Eigen (and gtest in the tests) once per kind of target (cmake/PrecompiledHeaders.cmake)" ON)
 # libFuzzer binaries of tests/fuzz (preset `fuzz`, docs/reliability.md); the corpus replay tests exist without it.
 option(ROTORSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 if(ROTORSIM_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -29,6 +30,7 @@ include(GNUInstallDirs)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
+include(cmake/PrecompiledHeaders.cmake)
 
 # The engine: one library target per module (src/CMakeLists.txt, graph in cmake/module_graph.txt) and
 # the umbrella target rotorsim (rotorsim::rotorsim) that links them all.

@@ -11,6 +11,7 @@
 #include "rotorsim/aero/lb_batch.hpp"
 
 #include "rotorsim/aero/fast_math.hpp"
+#include "lb_limits.hpp"
 
 #include "rotorsim/math/lanes.hpp"
 #include "rotorsim/math/units.hpp"
@@ -36,10 +37,9 @@ using math::kTwoPi;
 
 namespace {
 
-// The constants of leishman_beddoes.cpp (keep in step).
-constexpr double kMaxMach = 0.95;
-constexpr double kCutoutBlendRad = kPi / 36.0;
-constexpr double kMaxEffectiveRad = 0.5 * kPi;
+using detail::kCutoutBlendRad;
+using detail::kMaxEffectiveRad;
+using detail::kMaxMach;
 
 typedef double v2d __attribute__((vector_size(16)));
 typedef double v4d __attribute__((vector_size(32)));

@@ -3,6 +3,7 @@
 #include "rotorsim/aero/leishman_beddoes.hpp"
 
 #include "rotorsim/aero/fast_math.hpp"
+#include "lb_limits.hpp"
 
 #include "rotorsim/math/units.hpp"
 
@@ -17,9 +18,9 @@ using math::kTwoPi;
 
 namespace {
 
-constexpr double kMaxMach = 0.95;                     // keeps beta > 0; the tables stop at 0.9
-constexpr double kCutoutBlendRad = kPi / 36.0;        // 5 deg: unsteady weight falls from 1 to 0 below the cut-out
-constexpr double kMaxEffectiveRad = 0.5 * kPi;  // static lookups of alpha_E stay on the forward half in transients
+using detail::kCutoutBlendRad;
+using detail::kMaxEffectiveRad;
+using detail::kMaxMach;
 
 // One first-order deficiency lag (section 1): E = exp(-x) and the weight (1 - E)/x that makes the
 // recursion exact for an input varying linearly within the step (the note's exp(-x/2) is its

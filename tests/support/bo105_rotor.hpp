@@ -15,11 +15,17 @@
 
 namespace rotorsim::test {
 
+// A file of the source tree. Not inlined: gcc 12 at -O3 reports a false -Warray-bounds in the inlined
+// std::string(literal) + literal of libstdc++ (gcc bug 105651) when this header is inlined into some test files.
+[[gnu::noinline]] inline std::string bo105_source_file(const char* relative) {
+  return std::string(ROTORSIM_SOURCE_DIR) + relative;
+}
+
 // The Bo105-like elastic blade of config/blades/bo105.yaml on a rotor: its description (solved at set-up), radius,
 // root offset and rotor speed, the aerodynamic blade from 0.2 R.
 inline void use_bo105_blade(rotor::RotorOptions& o) {
   o.blade_description =
-      config::load_blade_file(std::string(ROTORSIM_SOURCE_DIR) + "/config/blades/bo105.yaml").description;
+      config::load_blade_file(bo105_source_file("/config/blades/bo105.yaml")).description;
   o.radius_m = o.blade_description->radius_m;
   o.root_offset_m = o.blade_description->root_offset_m;
   o.root_cutout_m = 0.2 * o.radius_m;
@@ -36,7 +42,7 @@ inline rotor::RotorOptions bo105_rotor_options(int max_harmonic, int max_power, 
   o.n_elements = 20;
   o.chord_m = 0.27;
   o.modes_per_dof = modes;
-  o.airfoil = config::load_airfoil(std::string(ROTORSIM_SOURCE_DIR) + "/config/airfoils/naca0012_lb.yaml");
+  o.airfoil = config::load_airfoil(bo105_source_file("/config/airfoils/naca0012_lb.yaml"));
   o.lb = {aero::LbMode::Full, false};
   if (max_harmonic >= 0) {
     o.inflow = rotor::InflowChoice::PetersHe;
