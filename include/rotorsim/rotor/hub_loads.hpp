@@ -16,6 +16,8 @@ namespace rotorsim::rotor {
 // The printed eq 79 shows theta and w where their span derivatives are meant (a moment is stiffness x
 // curvature). Signs from the cantilever: an upward tip load F at arm L bends the root by EI w'' = F L and
 // its moment about the root, passed to the hub, is r x F = (0, -F L, 0).
+// The elastic part only: the blade's structural damping passes a moment to the hub as well, which the complete
+// eq 79 of blade_moments.hpp (blade_moments_from_curvature) adds.
 Eigen::Vector3d root_moment_from_stiffness_A(double GJ_N_m2, double dtheta_dr_per_m, double EI_flap_N_m2,
                                              double d2w_flap_dr2_per_m, double EI_lag_N_m2,
                                              double d2w_lag_dr2_per_m);
