@@ -111,6 +111,9 @@ AircraftFrameModel::AircraftFrameModel(std::unique_ptr<const aircraft::AircraftM
   if (initial_.rotor.modal.q.rows() != static_cast<Eigen::Index>(nm) || initial_.rotor.Q_previous.cols() != static_cast<Eigen::Index>(nb) ||
       initial_.rotor.lb.size() != r.size())
     throw InputError("aircraft frame model: the initial state is not of this aircraft model (sizes differ)");
+  if (r.options().inflow_forcing_extrapolated)  // its lift_previous_N_m is not in the state vector below (yet)
+    throw InputError("aircraft frame model: rotor option inflow_forcing_extrapolated is not carried by the flight's "
+                     "state vector; turn it off");
   has_peters_he_ = r.peters_he.has_value();
   n_cos_ = has_peters_he_ ? static_cast<std::size_t>(initial_.rotor.peters_he.alpha.size()) : 0;
   n_sin_ = has_peters_he_ ? static_cast<std::size_t>(initial_.rotor.peters_he.beta.size()) : 0;

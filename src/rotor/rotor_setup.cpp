@@ -305,6 +305,7 @@ RotorState make_rotor_state(const RotorModel& model) {
   RotorState s{0.0, make_modal_state(model.modal),
                Eigen::MatrixXd::Zero(model.modal.n_modes(), model.n_blades()), false,
                aero::LbBatch(model.lb_model, model.size()), inflow::PetersHeState{},
+               Eigen::MatrixXd::Zero(model.n_elements(), model.n_blades()), false,
                Eigen::MatrixXd::Zero(model.n_elements(), model.n_blades()), false};
   if (model.peters_he) s.peters_he = inflow::make_state(*model.peters_he);
   return s;

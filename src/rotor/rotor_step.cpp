@@ -431,6 +431,18 @@ static RotorOutputs rotor_own_step(const RotorModel& m, const RotorInputs& in, d
           pw.lift_slope(j, i) = 0.5 * o.density_kg_m3 * m.sections.chord_m()[p] * a * WR * std::abs(ws.u_air_b.y[p]);
         }
     }
+    if (o.inflow_forcing_extrapolated && !o.implicit_wake_coupling) {  // second-order forcing (rotor_model.hpp)
+      if (st.has_lift_previous)
+        for (int i = 0; i < nb; ++i)
+          for (int j = 0; j < ne; ++j) {
+            const double l = ws.lift_N_m(j, i);
+            ws.lift_N_m(j, i) = l + 0.5 * (l - st.lift_previous_N_m(j, i));
+            st.lift_previous_N_m(j, i) = l;
+          }
+      else
+        st.lift_previous_N_m = ws.lift_N_m;
+      st.has_lift_previous = true;
+    }
     inflow::step(*m.peters_he, ii, ws.lift_N_m, ws.azimuth_rad, dt_s, st.peters_he, *ws.peters_he);
   } else {
     out.lambda_mean = o.prescribed_inflow_ratio;

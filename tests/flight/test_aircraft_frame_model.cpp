@@ -206,6 +206,20 @@ TEST_F(AircraftFrameModelTest, RestoreRefusesAWrongSizeOrANonFiniteValueNamingTh
   EXPECT_TRUE(bit_equal(m.state_snapshot(), good));
 }
 
+// A rotor option whose state the flat vector does not carry (RotorOptions::inflow_forcing_extrapolated, its
+// RotorState::lift_previous_N_m) is refused at construction, naming the option, rather than lost on save/restore.
+TEST_F(AircraftFrameModelTest, ARotorOptionTheStateVectorDoesNotCarryIsRefusedByName) {
+  aircraft::AircraftOptions o = model().model().options();
+  o.main_rotor.inflow_forcing_extrapolated = true;
+  auto m = std::make_unique<const aircraft::AircraftModel>(o);
+  const aircraft::AircraftState initial = aircraft::make_aircraft_state(*m, model().state().body);
+  const std::string message = rotorsim::test::input_error_message([&] {
+    AircraftFrameModel refused(std::move(m), initial, aircraft::PilotControls{}, {2.0});
+  });
+  std::printf("refused: %s\n", message.c_str());
+  EXPECT_NE(message.find("inflow_forcing_extrapolated"), std::string::npos) << message;
+}
+
 TEST_F(AircraftFrameModelTest, StepAndOutputsAllocateNothing) {
   AircraftFrameModel& m = model();
   m.reset();

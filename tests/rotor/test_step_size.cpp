@@ -148,6 +148,39 @@ TEST(RotorValidationStepSize, TwoMillisecondsAgainstHalfAMillisecondReportedAgai
   }
 }
 
+// 1e. The held lift extrapolated to mid-frame (RotorOptions::inflow_forcing_extrapolated), 2 ms against 0.5 ms, both
+// with the option (the scheme's own convergence), the Bo105 elastic rotor with the cyclic of 1a at mu 0.1 and 0.3,
+// over one revolution as 1a. Holding the frame's lift delays the lift-wake loop by half a frame (first order in the
+// step); the extrapolation makes it second order, so the error of the loads the wake feeds back on (thrust, hub
+// roll and pitch) falls. ASSERTED: at mu 0.1 Fz, Mx and My each at most half of the held lift's; at mu 0.3 Fz and
+// Mx at most 3/4 of it. Measured 2026-12-18 (held -> extrapolated, % of the range): mu 0.1 Fz 6.8 -> 2.0, Mx 18.7 ->
+// 1.9, My 16.2 -> 2.2; mu 0.3 Fz 9.4 -> 5.6, Mx 4.9 -> 3.1, My 4.9 -> 3.8. Printed, not asserted: the in-plane forces
+// (mu 0.3 Fx 7.9 -> 8.5, Fy 13.6 -> 12.3: the inboard reversed-flow loads of docs/rotor.md, not the wake) and Mz.
+// The 2 % stays not met at mu 0.3.
+TEST(RotorValidationStepSize, TheLiftExtrapolatedToMidFrameTakesTheLiftWakeLoopToSecondOrder) {
+  const char* name[] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  const RotorOptions held = test::bo105_elastic_options();
+  RotorOptions extrapolated = held;
+  extrapolated.inflow_forcing_extrapolated = true;
+  for (const double mu : {0.1, 0.3}) {
+    RotorInputs in = forward_flight(held);
+    in.wind_body_m_s = test::tunnel_wind_body_m_s(held, mu, deg_to_rad(-5.0));
+    const StepSizeResult off = compare_step_sizes(held, in), on = compare_step_sizes(extrapolated, in);
+    for (std::size_t c = 0; c < 6; ++c) {
+      const double e_off = 100.0 * off.worst[c] / off.range[c], e_on = 100.0 * on.worst[c] / on.range[c];
+      std::printf("step size 2 ms vs 0.5 ms, mu %.1f, %s: held lift %.2f %%, extrapolated %.2f %% of the range (ratio %.2f;"
+                  " %s)\n", mu, name[c], e_off, e_on, e_on / e_off,
+                  mu < 0.2 && c >= 2 && c <= 4 ? "tol 0.5" : mu > 0.2 && (c == 2 || c == 3) ? "tol 0.75" : "reported");
+      if (mu < 0.2 && c >= 2 && c <= 4) {
+        EXPECT_LT(e_on, 0.5 * e_off) << name[c] << " at mu " << mu;
+      }
+      if (mu > 0.2 && (c == 2 || c == 3)) {
+        EXPECT_LT(e_on, 0.75 * e_off) << name[c] << " at mu " << mu;
+      }
+    }
+  }
+}
+
 // 1d. The mean hub loads, 2 ms against 0.5 ms: the rotor of config/bo105.yaml (its elastic blade, NACA 23012, full
 // L-B, Peters-He 33 states) in the tunnel at mu 0.2 and 0.3 (alpha_s -4 deg, theta0 8, theta1s -4, theta1c 1 deg),
 // 4 s from rest, thrust, torque and the hub moment averaged over the last 4 revolutions. With the inflow forcing at

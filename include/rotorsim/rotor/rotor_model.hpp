@@ -151,6 +151,18 @@ struct RotorOptions {
   // skew refresh tolerance), and the divergence tests' tumble is +37 % (the 150 kt trim's stick moved to 62.2 %).
   // docs/rotor.md, "Step size".
   bool inflow_forcing_mid_frame = true;
+  // The blade lift that drives the wake over the frame, extrapolated to mid-frame: L_n + (L_n - L_{n-1}) / 2 per
+  // element (in the rotating frame, before its projection at the mid-frame azimuth), in place of the lift of t_n held
+  // over the frame. Holding it delays the lift-wake loop by half a frame, a first-order error that over-amplifies the
+  // N_b/rev loads (docs/rotor.md, "Step size, decomposed by harmonic"); the extrapolation (Adams-Bashforth 2 on the
+  // forcing) makes it second order. Explicit coupling only (the long-step scheme's implicit coupling ignores it).
+  // Measured 2026-12-18, Bo105 elastic, theta1c 1.5, theta1s -5 deg, 2 ms against 0.5 ms (both with the option), max
+  // over a revolution in % of the range, off -> on: mu 0.1 Fz 6.8 -> 2.0, Mx 18.7 -> 1.9, My 16.2 -> 2.2; mu 0.3 Fz
+  // 9.4 -> 5.6, Mx 4.9 -> 3.1, My 4.9 -> 3.8, Fx 7.9 -> 8.5, Fy 13.6 -> 12.3 (tests/rotor/test_step_size.cpp, 1e).
+  // Off by default until every result of the 2 ms model it moves has been rechecked (docs/rotor.md); the flight's
+  // state vector (flight/aircraft_frame_model.hpp) does not carry its RotorState::lift_previous_N_m yet, so the flight
+  // adapter refuses it.
+  bool inflow_forcing_extrapolated = false;
   // The blade lift's response to the wake's inflow taken implicitly over the step (inflow/implicit_lift_coupling.hpp;
   // Peters-He only): the per-element lift slope g = 1/2 rho c a Omega R |u_chordwise|, a = 2 pi / sqrt(1 - M^2) (M
   // capped at 0.9), the attached-flow estimate of -dL/dlambda. Off by default: at 2 ms the explicit loop is stable
@@ -251,6 +263,8 @@ struct RotorState {
   inflow::PetersHeState peters_he; // empty for the prescribed inflow
   Eigen::MatrixXd lambda_previous; // the wake's inflow ratio at every element last frame (n_elements x n_blades)
   bool has_lambda_previous = false;
+  Eigen::MatrixXd lift_previous_N_m;  // the elements' lift per span of the last frame (n_elements x n_blades)
+  bool has_lift_previous = false;
 };
 
 // Undeflected blades at rest at psi = 0, L-B at zero state, Peters-He with no circulation.
