@@ -1,6 +1,6 @@
 # Precompiled headers: the third-party and standard headers every file of a kind parses (Eigen; gtest in the
 # tests) are parsed once per kind and reused by every target of that kind. A cold release build went from
-# 16.0 to 13.x min on 2 cores with them (docs/reliability.md, "CI time"). Project headers stay out, so
+# 16.0 to 14.1 min on 2 cores with them (docs/reliability.md, "CI time"). Project headers stay out, so
 # editing one never rebuilds the precompiled header. ROTORSIM_PRECOMPILED_HEADERS=OFF builds without.
 #
 # Not for the CLI (apps/): its cost is CLI11 2.1's code (validators, formatter: about 7 s of -O3 per file that

@@ -17,6 +17,7 @@
 #include <limits>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 namespace rotorsim::rotor {
@@ -168,14 +169,13 @@ TEST(RotorValidationStepSize, TheLiftExtrapolatedToMidFrameTakesTheLiftWakeLoopT
     const StepSizeResult off = compare_step_sizes(held, in), on = compare_step_sizes(extrapolated, in);
     for (std::size_t c = 0; c < 6; ++c) {
       const double e_off = 100.0 * off.worst[c] / off.range[c], e_on = 100.0 * on.worst[c] / on.range[c];
+      // The asserted ratio (0: printed only): mu 0.1 Fz, Mx, My; mu 0.3 Fz, Mx.
+      const double max_ratio = mu < 0.2 ? (c >= 2 && c <= 4 ? 0.5 : 0.0) : (c == 2 || c == 3 ? 0.75 : 0.0);
       std::printf("step size 2 ms vs 0.5 ms, mu %.1f, %s: held lift %.2f %%, extrapolated %.2f %% of the range (ratio %.2f;"
-                  " %s)\n", mu, name[c], e_off, e_on, e_on / e_off,
-                  mu < 0.2 && c >= 2 && c <= 4 ? "tol 0.5" : mu > 0.2 && (c == 2 || c == 3) ? "tol 0.75" : "reported");
-      if (mu < 0.2 && c >= 2 && c <= 4) {
-        EXPECT_LT(e_on, 0.5 * e_off) << name[c] << " at mu " << mu;
-      }
-      if (mu > 0.2 && (c == 2 || c == 3)) {
-        EXPECT_LT(e_on, 0.75 * e_off) << name[c] << " at mu " << mu;
+                  " tol %s)\n", mu, name[c], e_off, e_on, e_on / e_off,
+                  max_ratio > 0.0 ? std::to_string(max_ratio).substr(0, 4).c_str() : "none, reported");
+      if (max_ratio > 0.0) {
+        EXPECT_LT(e_on, max_ratio * e_off) << name[c] << " at mu " << mu;
       }
     }
   }
