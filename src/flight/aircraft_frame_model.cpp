@@ -111,9 +111,6 @@ AircraftFrameModel::AircraftFrameModel(std::unique_ptr<const aircraft::AircraftM
   if (initial_.rotor.modal.q.rows() != static_cast<Eigen::Index>(nm) || initial_.rotor.Q_previous.cols() != static_cast<Eigen::Index>(nb) ||
       initial_.rotor.lb.size() != r.size())
     throw InputError("aircraft frame model: the initial state is not of this aircraft model (sizes differ)");
-  if (r.options().inflow_forcing_extrapolated)  // its lift_previous_N_m is not in the state vector below (yet)
-    throw InputError("aircraft frame model: rotor option inflow_forcing_extrapolated is not carried by the flight's "
-                     "state vector; turn it off");
   has_peters_he_ = r.peters_he.has_value();
   n_cos_ = has_peters_he_ ? static_cast<std::size_t>(initial_.rotor.peters_he.alpha.size()) : 0;
   n_sin_ = has_peters_he_ ? static_cast<std::size_t>(initial_.rotor.peters_he.beta.size()) : 0;
@@ -122,7 +119,8 @@ AircraftFrameModel::AircraftFrameModel(std::unique_ptr<const aircraft::AircraftM
   off_lb_ = off_Q_ + nm * nb + 1;
   off_ph_ = off_lb_ + kLbFields * r.size();
   off_lp_ = off_ph_ + (has_peters_he_ ? n_cos_ + n_sin_ + kPhScalars : 0);
-  off_tail_ = off_lp_ + (has_peters_he_ ? r.size() + 1 : 0);
+  off_lift_ = off_lp_ + (has_peters_he_ ? r.size() + 1 : 0);
+  off_tail_ = off_lift_ + (has_peters_he_ ? r.size() + 1 : 0);
   off_pub_ = off_tail_ + 1;
   off_before_ = off_pub_ + PublishedLoads::kSize;
   size_ = off_before_ + 7;
@@ -236,6 +234,8 @@ void AircraftFrameModel::do_save_state(std::span<double> x) const {
     x[k++] = static_cast<double>(ph.curvature_floor_count);
     for (Eigen::Index i = 0; i < s.rotor.lambda_previous.size(); ++i) x[k++] = s.rotor.lambda_previous.data()[i];
     x[k++] = s.rotor.has_lambda_previous ? 1.0 : 0.0;
+    for (Eigen::Index i = 0; i < s.rotor.lift_previous_N_m.size(); ++i) x[k++] = s.rotor.lift_previous_N_m.data()[i];
+    x[k++] = s.rotor.has_lift_previous ? 1.0 : 0.0;
   }
   x[k++] = s.tail_rotor.lambda0;
   published_to(published_, &x[k]);
@@ -260,7 +260,8 @@ void AircraftFrameModel::do_restore_state(std::span<const double> x) {
     flag(s0 + 6);
     for (std::size_t i = s0 + 7; i < s0 + 10; ++i)
       if (!(x[i] >= 0.0 && x[i] <= 9007199254740992.0 && x[i] == std::floor(x[i]))) refuse(i, "a whole count >= 0");
-    flag(off_tail_ - 1);  // has_lambda_previous
+    flag(off_lift_ - 1);  // has_lambda_previous
+    flag(off_tail_ - 1);  // has_lift_previous
   }
   flag(size_ - 1);  // has_rates_before
 
@@ -293,6 +294,8 @@ void AircraftFrameModel::do_restore_state(std::span<const double> x) {
     ph.curvature_floor_count = static_cast<std::uint64_t>(x[k++]);
     for (Eigen::Index i = 0; i < s.rotor.lambda_previous.size(); ++i) s.rotor.lambda_previous.data()[i] = x[k++];
     s.rotor.has_lambda_previous = x[k++] == 1.0;
+    for (Eigen::Index i = 0; i < s.rotor.lift_previous_N_m.size(); ++i) s.rotor.lift_previous_N_m.data()[i] = x[k++];
+    s.rotor.has_lift_previous = x[k++] == 1.0;
   }
   s.tail_rotor.lambda0 = x[k++];
   published_ = published_from(&x[k]);
@@ -331,10 +334,15 @@ std::string AircraftFrameModel::state_label(std::size_t i) const {
     const std::size_t ne = static_cast<std::size_t>(r.n_elements());
     return fmt::format("rotor.lb[blade {}, element {}].{}", e / ne + 1, e % ne + 1, kLbNames[f]);
   }
-  if (i >= off_lp_ && i < off_tail_) {
-    if (i == off_tail_ - 1) return "rotor.has_lambda_previous";
+  if (i >= off_lp_ && i < off_lift_) {
+    if (i == off_lift_ - 1) return "rotor.has_lambda_previous";
     const std::size_t j = i - off_lp_, ne = static_cast<std::size_t>(r.n_elements());
     return fmt::format("rotor.lambda_previous[blade {}, element {}]", j / ne + 1, j % ne + 1);
+  }
+  if (i >= off_lift_ && i < off_tail_) {
+    if (i == off_tail_ - 1) return "rotor.has_lift_previous";
+    const std::size_t j = i - off_lift_, ne = static_cast<std::size_t>(r.n_elements());
+    return fmt::format("rotor.lift_previous_N_m[blade {}, element {}]", j / ne + 1, j % ne + 1);
   }
   if (i < off_tail_) {
     const std::size_t j = i - off_ph_;

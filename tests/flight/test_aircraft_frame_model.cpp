@@ -87,9 +87,10 @@ TEST_F(AircraftFrameModelTest, StateLayoutIsTheDocumentedOne) {
   const std::size_t n_sin = static_cast<std::size_t>(s.rotor.peters_he.beta.size());
   ASSERT_EQ(nm, 18u);
   ASSERT_EQ(n_cos + n_sin, 33u);  // the 33-state preset
-  // The header's table: 1 + 12 + 12 + 1 + 2 nm nb + nm nb + 1 + 17 nb ne + n_cos + n_sin + 10 + ne nb + 1 + 1 + 20 + 7.
+  // The header's table: 1 + 12 + 12 + 1 + 2 nm nb + nm nb + 1 + 17 nb ne + n_cos + n_sin + 10 + 2 (ne nb + 1) + 1 +
+  // 20 + 7.
   const std::size_t expected =
-      1 + 12 + 12 + 1 + 2 * nm * nb + nm * nb + 1 + 17 * nb * ne + n_cos + n_sin + 10 + ne * nb + 1 + 1 + 20 + 7;
+      1 + 12 + 12 + 1 + 2 * nm * nb + nm * nb + 1 + 17 * nb * ne + n_cos + n_sin + 10 + 2 * (ne * nb + 1) + 1 + 20 + 7;
   std::printf("state size %zu (18 modes x 4 blades, 80 elements x 17 L-B fields, 33 inflow states), expected %zu\n",
               m.state_size(), expected);
   ASSERT_EQ(m.state_size(), expected);
@@ -123,7 +124,10 @@ TEST_F(AircraftFrameModelTest, StateLayoutIsTheDocumentedOne) {
   const std::size_t lp0 = ph0 + n_cos + n_sin + 10;
   at(lp0 + 2 * ne + 13, s.rotor.lambda_previous(13, 2), "rotor.lambda_previous[blade 3, element 14]");
   at(lp0 + ne * nb, s.rotor.has_lambda_previous ? 1.0 : 0.0, "rotor.has_lambda_previous");
-  const std::size_t tail = lp0 + ne * nb + 1;
+  const std::size_t lift0 = lp0 + ne * nb + 1;  // zero here (the option off); its values: the test below
+  at(lift0 + 2 * ne + 13, s.rotor.lift_previous_N_m(13, 2), "rotor.lift_previous_N_m[blade 3, element 14]");
+  at(lift0 + ne * nb, s.rotor.has_lift_previous ? 1.0 : 0.0, "rotor.has_lift_previous");
+  const std::size_t tail = lift0 + ne * nb + 1;
   at(tail, s.tail_rotor.lambda0, "tail_rotor.lambda0");
   at(tail + 1, m.published().thrust_N, "published.thrust_N");
   at(tail + 20, m.published().hub_moment_body_N_m[2], "published.hub_moment_body_N_m[2]");
@@ -169,6 +173,39 @@ TEST_F(AircraftFrameModelTest, SaveStepRestoreStepIsBitIdentical) {
   EXPECT_TRUE(bit_equal(ra, rb));
 }
 
+// With RotorOptions::inflow_forcing_extrapolated (off in the config), the lift of the last frame that the wake's
+// forcing extrapolates from is part of the state value: at its documented place, and carried through save and
+// restore (without it the first frame after a restore would extrapolate from zero lift and differ).
+TEST_F(AircraftFrameModelTest, TheWakeForcingsLastLiftIsCarriedBySaveAndRestore) {
+  aircraft::AircraftOptions o = model().model().options();
+  o.main_rotor.inflow_forcing_extrapolated = true;
+  model().reset();
+  const exec::ControlInputs u = model().initial_controls();
+  AircraftFrameModel m(std::make_unique<const aircraft::AircraftModel>(o), model().state(),
+                       aircraft::PilotControls{u.collective_pct, u.longitudinal_pct, u.lateral_pct, u.pedal_pct}, {2.0});
+  std::vector<std::vector<double>> warm, first, second;
+  fly(m, 60, warm);
+  const aircraft::AircraftState& s = m.state();
+  ASSERT_TRUE(s.rotor.has_lift_previous);
+  const std::size_t ne = 20, nb = 4;
+  const std::size_t lift0 = m.state_size() - (ne * nb + 1) - 1 - 20 - 7;  // before the tail rotor, published, rates_before
+  const std::vector<double> saved = m.state_snapshot();
+  EXPECT_EQ(m.state_label(lift0 + 2 * ne + 13), "rotor.lift_previous_N_m[blade 3, element 14]");
+  EXPECT_EQ(saved[lift0 + 2 * ne + 13], s.rotor.lift_previous_N_m(13, 2));
+  EXPECT_GT(std::abs(saved[lift0 + 2 * ne + 13]), 10.0);  // a lift per span, N/m
+  EXPECT_EQ(saved[lift0 + ne * nb], 1.0);
+  const std::vector<double> end1 = fly(m, 150, first);
+  m.restore_state(saved);
+  const std::vector<double> end2 = fly(m, 150, second);
+  int differing_frames = 0;
+  for (std::size_t k = 0; k < first.size(); ++k) differing_frames += bit_equal(first[k], second[k]) ? 0 : 1;
+  std::printf("inflow forcing extrapolated: lift_previous[blade 3, element 14] %.3f N/m at index %zu; save, 150 "
+              "frames, restore, 150 frames: %d frames with differing outputs (expected 0)\n",
+              saved[lift0 + 2 * ne + 13], lift0 + 2 * ne + 13, differing_frames);
+  EXPECT_EQ(differing_frames, 0);
+  EXPECT_TRUE(bit_equal(end1, end2));
+}
+
 TEST_F(AircraftFrameModelTest, RestoreRefusesAWrongSizeOrANonFiniteValueNamingTheIndex) {
   AircraftFrameModel& m = model();
   m.reset();
@@ -204,20 +241,6 @@ TEST_F(AircraftFrameModelTest, RestoreRefusesAWrongSizeOrANonFiniteValueNamingTh
   msg = test::input_error_message([&] { m.restore_state(bad); });
   EXPECT_NE(msg.find("(rotor.peters_he.mass_flow_floor_count)"), std::string::npos) << msg;
   EXPECT_TRUE(bit_equal(m.state_snapshot(), good));
-}
-
-// A rotor option whose state the flat vector does not carry (RotorOptions::inflow_forcing_extrapolated, its
-// RotorState::lift_previous_N_m) is refused at construction, naming the option, rather than lost on save/restore.
-TEST_F(AircraftFrameModelTest, ARotorOptionTheStateVectorDoesNotCarryIsRefusedByName) {
-  aircraft::AircraftOptions o = model().model().options();
-  o.main_rotor.inflow_forcing_extrapolated = true;
-  auto m = std::make_unique<const aircraft::AircraftModel>(o);
-  const aircraft::AircraftState initial = aircraft::make_aircraft_state(*m, model().state().body);
-  const std::string message = rotorsim::test::input_error_message([&] {
-    AircraftFrameModel refused(std::move(m), initial, aircraft::PilotControls{}, {2.0});
-  });
-  std::printf("refused: %s\n", message.c_str());
-  EXPECT_NE(message.find("inflow_forcing_extrapolated"), std::string::npos) << message;
 }
 
 TEST_F(AircraftFrameModelTest, StepAndOutputsAllocateNothing) {

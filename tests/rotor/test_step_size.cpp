@@ -160,7 +160,8 @@ TEST(RotorValidationStepSize, TwoMillisecondsAgainstHalfAMillisecondReportedAgai
 // The 2 % stays not met at mu 0.3.
 TEST(RotorValidationStepSize, TheLiftExtrapolatedToMidFrameTakesTheLiftWakeLoopToSecondOrder) {
   const char* name[] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
-  const RotorOptions held = test::bo105_elastic_options();
+  RotorOptions held = test::bo105_elastic_options();
+  held.inflow_forcing_extrapolated = false;
   RotorOptions extrapolated = held;
   extrapolated.inflow_forcing_extrapolated = true;
   for (const double mu : {0.1, 0.3}) {

@@ -36,6 +36,8 @@
 //     curvature_floor_count (counters)                                                 n_cos + n_sin + 10
 //   rotor.lambda_previous (with Peters-He: the wake's inflow ratio at every element last frame, n_elements x
 //     n_blades column-major), has_lambda_previous (flag)                               ne nb + 1
+//   rotor.lift_previous_N_m (with Peters-He: the elements' lift per span last frame, N/m, n_elements x n_blades
+//     column-major, RotorOptions::inflow_forcing_extrapolated), has_lift_previous (flag)  ne nb + 1
 //   tail_rotor.lambda0                                        1
 //   published: main-rotor thrust N, torque N m, power W; tail-rotor thrust N, torque N m; mean inflow ratio;
 //     flap MBC (collective, cos, sin, differential) rad; lag MBC rad; main-rotor force on the body N (body axes);
@@ -106,7 +108,7 @@ class AircraftFrameModel final : public exec::FrameModel {
   mutable rotor::BladeMoments moments_;  // scratch of outputs() (the frame thread's only)
   std::string name_;
   // Offsets of the state blocks (see the top).
-  std::size_t off_modal_ = 0, off_Q_ = 0, off_lb_ = 0, off_ph_ = 0, off_lp_ = 0, off_tail_ = 0, off_pub_ = 0, off_before_ = 0, size_ = 0;
+  std::size_t off_modal_ = 0, off_Q_ = 0, off_lb_ = 0, off_ph_ = 0, off_lp_ = 0, off_lift_ = 0, off_tail_ = 0, off_pub_ = 0, off_before_ = 0, size_ = 0;
   std::size_t n_cos_ = 0, n_sin_ = 0;
   bool has_peters_he_ = false;
 };

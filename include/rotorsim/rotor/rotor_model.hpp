@@ -159,9 +159,12 @@ struct RotorOptions {
   // Measured 2026-12-18, Bo105 elastic, theta1c 1.5, theta1s -5 deg, 2 ms against 0.5 ms (both with the option), max
   // over a revolution in % of the range, off -> on: mu 0.1 Fz 6.8 -> 2.0, Mx 18.7 -> 1.9, My 16.2 -> 2.2; mu 0.3 Fz
   // 9.4 -> 5.6, Mx 4.9 -> 3.1, My 4.9 -> 3.8, Fx 7.9 -> 8.5, Fy 13.6 -> 12.3 (tests/rotor/test_step_size.cpp, 1e).
-  // Off by default until every result of the 2 ms model it moves has been rechecked (docs/rotor.md); the flight's
-  // state vector (flight/aircraft_frame_model.hpp) does not carry its RotorState::lift_previous_N_m yet, so the flight
-  // adapter refuses it.
+  // Off by default: Adams-Bashforth 2 has half the stability interval of the held forcing on the negative real axis,
+  // and the fast states of the higher-order wakes leave it at 2 ms (thirteenth session: 62 states diverge in hover
+  // from rest at frame 253, 96 states at mu 0.05 after 6.8 s, the 62-state aircraft trim at its first guess; the
+  // 33-state wake stays bounded). docs/rotor.md, "The lift extrapolated to mid-frame: why it stays off". Config
+  // rotor_model.inflow_forcing_extrapolated; its state, RotorState::lift_previous_N_m, is in the flight's state
+  // vector (flight/aircraft_frame_model.hpp).
   bool inflow_forcing_extrapolated = false;
   // The blade lift's response to the wake's inflow taken implicitly over the step (inflow/implicit_lift_coupling.hpp;
   // Peters-He only): the per-element lift slope g = 1/2 rho c a Omega R |u_chordwise|, a = 2 pi / sqrt(1 - M^2) (M
