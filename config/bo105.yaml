@@ -151,7 +151,8 @@ rotor_model:                       # the assembled rotor's discretisation (src/r
   # steps_per_frame: 2            # the rotor's own steps per frame, 1..16; absent = what the wake needs (2 for 96 states, else 1)
   long_step_threshold_deg: 5.5     # rotor steps of more azimuth take the long-step scheme (quasi-static fast modes + implicit wake coupling): the explicit one is bounded to 5.75 deg, diverges at 6 (docs/rotor.md); 2 ms = 5.09 deg here
   tension_from_loads: true         # the loads' radial tension (centrifugal on the deflected blade, Coriolis of the elastic rates) on the flap and lag modes (docs/rotor.md "The tension of the loads")
-  inflow_forcing_extrapolated: false  # true: the lift that drives the wake extrapolated to mid-frame, L_n + (L_n - L_n-1)/2 (the lift-wake loop second order in the step; bounded at 33 states, diverges at 62 and 96: docs/rotor.md "The lift extrapolated to mid-frame")
+  inflow_forcing_extrapolated: true  # the lift that drives the wake extrapolated to mid-frame, L_n + (L_n - L_n-1)/2: the lift-wake loop second order in the step (docs/rotor.md "The lift extrapolated to mid-frame")
+  inflow_forcing_extrapolated_max_radial_index: 5  # only the wake states (r, j) with j <= 5 take it; the faster ones keep the held lift (all of them extrapolated, 62 and 96 states diverge at 2 ms)
   root_inertia_points: 4           # inertia-only points between the blade root and root_cutout_m (0..50; 0 = their mass in no load): eq 80 from eR
 
 inflow:                            # Peters–He dynamic wake + Zhao–Prasad wake distortion (src/inflow, paper §2.4)

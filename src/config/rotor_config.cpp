@@ -25,7 +25,8 @@ namespace rotorsim::config {
 RotorModelConfig parse_rotor_model(const ConfigNode& n) {
   n.expect_keys({"n_elements", "element_spacing", "modes_per_dof", "damping_ratio", "dt_s", "steps_per_frame",
                   "quasi_static_beyond_nyquist", "root_inertia_points", "implicit_wake_coupling", "long_step_threshold_deg",
-                  "tension_from_loads", "inflow_forcing_extrapolated"});
+                  "tension_from_loads", "inflow_forcing_extrapolated",
+                  "inflow_forcing_extrapolated_max_radial_index"});
   RotorModelConfig c;
   if (n.has("n_elements")) c.n_elements = n.integer("n_elements", 1, 200);
   if (n.has("element_spacing"))
@@ -52,6 +53,8 @@ RotorModelConfig parse_rotor_model(const ConfigNode& n) {
   if (n.has("implicit_wake_coupling")) c.implicit_wake_coupling = n.boolean("implicit_wake_coupling");
   if (n.has("tension_from_loads")) c.tension_from_loads = n.boolean("tension_from_loads");
   if (n.has("inflow_forcing_extrapolated")) c.inflow_forcing_extrapolated = n.boolean("inflow_forcing_extrapolated");
+  if (n.has("inflow_forcing_extrapolated_max_radial_index"))
+    c.inflow_forcing_extrapolated_max_radial_index = n.integer("inflow_forcing_extrapolated_max_radial_index", 1, 99);
   if (n.has("long_step_threshold_deg")) c.long_step_threshold_deg = n.number("long_step_threshold_deg", Range::closed(1.0, 180.0));
   return c;
 }
@@ -162,6 +165,7 @@ rotor::RotorOptions wind_tunnel_rotor_options(const RotorConfig& c, int peters_h
   o.long_step_threshold_rad = math::deg_to_rad(c.rotor_model.long_step_threshold_deg);
   o.tension_from_loads = c.rotor_model.tension_from_loads;
   o.inflow_forcing_extrapolated = c.rotor_model.inflow_forcing_extrapolated;
+  o.inflow_forcing_extrapolated_max_radial_index = c.rotor_model.inflow_forcing_extrapolated_max_radial_index;
   o.steps_per_frame = c.rotor_model.steps_per_frame > 0
                           ? c.rotor_model.steps_per_frame
                           : rotor_steps_needed_for_wake(o.peters_he.max_harmonic, o.peters_he.max_power);

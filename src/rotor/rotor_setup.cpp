@@ -76,6 +76,9 @@ void check(const RotorOptions& o) {
   require(finite(o.speed_of_sound_m_s) && o.speed_of_sound_m_s > 0.0, "speed_of_sound_m_s must be finite and > 0",
           o.speed_of_sound_m_s);
   require(finite(o.dt_s) && o.dt_s > 0.0 && o.dt_s < 0.1, "dt_s must be in (0, 0.1)", o.dt_s);
+  require(o.inflow_forcing_extrapolated_max_radial_index >= 1,
+          "inflow_forcing_extrapolated_max_radial_index must be >= 1 (the radial index j of a wake state)",
+          o.inflow_forcing_extrapolated_max_radial_index);
   require(!std::isnan(o.long_step_threshold_rad) && o.long_step_threshold_rad > 0.0,
           "long_step_threshold_rad must be > 0 (+infinity: never)", o.long_step_threshold_rad);
   require(o.steps_per_frame >= 1 && o.steps_per_frame <= 16, "steps_per_frame must be an integer in [1, 16]",
@@ -272,6 +275,15 @@ RotorModel::RotorModel(const RotorOptions& options)
       p.element_width_rbar.push_back(width_m[j] / o.radius_m);
     }
     peters_he = inflow::make_peters_he_model(p);
+    const int j_max = o.inflow_forcing_extrapolated_max_radial_index;
+    wake_forcing_extrapolated_c = Eigen::VectorXd::Zero(peters_he->n_cos());
+    wake_forcing_extrapolated_s = Eigen::VectorXd::Zero(peters_he->n_sin());
+    for (int k = 0; k < peters_he->n_cos(); ++k)
+      wake_forcing_extrapolated_c(k) = peters_he->set.cosine[static_cast<std::size_t>(k)].j <= j_max ? 1.0 : 0.0;
+    for (int k = 0; k < peters_he->n_sin(); ++k)
+      wake_forcing_extrapolated_s(k) = peters_he->set.sine[static_cast<std::size_t>(k)].j <= j_max ? 1.0 : 0.0;
+    all_wake_states_extrapolated =
+        wake_forcing_extrapolated_c.minCoeff() == 1.0 && (peters_he->n_sin() == 0 || wake_forcing_extrapolated_s.minCoeff() == 1.0);
   }
 
   if (o.fuselage) {  // the operator must describe this rotor's disc (its lookups are in the hub's azimuth)
@@ -333,6 +345,9 @@ RotorWorkspace::RotorWorkspace(const RotorModel& model)
       Q_end(Eigen::MatrixXd::Zero(model.modal.n_modes(), model.n_blades())),
       q_ddot(Eigen::MatrixXd::Zero(model.modal.n_modes(), model.n_blades())),
       lift_N_m(Eigen::MatrixXd::Zero(model.n_elements(), model.n_blades())),
+      lift_extrapolated_N_m(Eigen::MatrixXd::Zero(model.n_elements(), model.n_blades())),
+      tau_held_c(Eigen::VectorXd::Zero(model.peters_he ? model.peters_he->n_cos() : 0)),
+      tau_held_s(Eigen::VectorXd::Zero(model.peters_he ? model.peters_he->n_sin() : 0)),
       lambda_elements(Eigen::MatrixXd::Zero(model.n_elements(), model.n_blades())),
       alpha_wake_shift_rad(model.size(), 0.0),
       azimuth_rad(Eigen::VectorXd::Zero(model.n_blades())),

@@ -432,18 +432,30 @@ static RotorOutputs rotor_own_step(const RotorModel& m, const RotorInputs& in, d
         }
     }
     if (o.inflow_forcing_extrapolated && !o.implicit_wake_coupling) {  // second-order forcing (rotor_model.hpp)
-      if (st.has_lift_previous)
-        for (int i = 0; i < nb; ++i)
-          for (int j = 0; j < ne; ++j) {
-            const double l = ws.lift_N_m(j, i);
-            ws.lift_N_m(j, i) = l + 0.5 * (l - st.lift_previous_N_m(j, i));
-            st.lift_previous_N_m(j, i) = l;
-          }
-      else
-        st.lift_previous_N_m = ws.lift_N_m;
+      const inflow::PetersHeModel& ph = *m.peters_he;
+      inflow::PetersHeWorkspace& pw = *ws.peters_he;
+      if (!st.has_lift_previous) st.lift_previous_N_m = ws.lift_N_m;
+      for (int i = 0; i < nb; ++i)
+        for (int j = 0; j < ne; ++j) {
+          const double l = ws.lift_N_m(j, i);
+          ws.lift_extrapolated_N_m(j, i) = l + 0.5 * (l - st.lift_previous_N_m(j, i));
+          st.lift_previous_N_m(j, i) = l;
+        }
       st.has_lift_previous = true;
+      if (!m.all_wake_states_extrapolated) {  // the fast states keep the held lift's forcing
+        inflow::generalized_forcing(ph, ws.lift_N_m, ws.azimuth_rad, W, o.density_kg_m3, pw);
+        ws.tau_held_c = pw.tau_c;
+        ws.tau_held_s = pw.tau_s;
+      }
+      inflow::generalized_forcing(ph, ws.lift_extrapolated_N_m, ws.azimuth_rad, W, o.density_kg_m3, pw);
+      if (!m.all_wake_states_extrapolated) {
+        pw.tau_c = (m.wake_forcing_extrapolated_c.array() > 0.5).select(pw.tau_c, ws.tau_held_c);
+        pw.tau_s = (m.wake_forcing_extrapolated_s.array() > 0.5).select(pw.tau_s, ws.tau_held_s);
+      }
+      inflow::advance(ph, ii, dt_s, st.peters_he, pw);
+    } else {
+      inflow::step(*m.peters_he, ii, ws.lift_N_m, ws.azimuth_rad, dt_s, st.peters_he, *ws.peters_he);
     }
-    inflow::step(*m.peters_he, ii, ws.lift_N_m, ws.azimuth_rad, dt_s, st.peters_he, *ws.peters_he);
   } else {
     out.lambda_mean = o.prescribed_inflow_ratio;
   }

@@ -164,6 +164,7 @@ TEST(RotorValidationStepSize, TheLiftExtrapolatedToMidFrameTakesTheLiftWakeLoopT
   held.inflow_forcing_extrapolated = false;
   RotorOptions extrapolated = held;
   extrapolated.inflow_forcing_extrapolated = true;
+  extrapolated.inflow_forcing_extrapolated_max_radial_index = 99;  // every state: the scheme's order (33 states)
   for (const double mu : {0.1, 0.3}) {
     RotorInputs in = forward_flight(held);
     in.wind_body_m_s = test::tunnel_wind_body_m_s(held, mu, deg_to_rad(-5.0));
@@ -180,6 +181,97 @@ TEST(RotorValidationStepSize, TheLiftExtrapolatedToMidFrameTakesTheLiftWakeLoopT
       }
     }
   }
+}
+
+// 1f. The default on the rotor the aircraft flies: config/bo105.yaml's (NACA 23012, full L-B, Peters-He 62 states),
+// the lift extrapolated to mid-frame for the wake states (r, j) with j <= 5 and held for the faster ones
+// (RotorOptions::inflow_forcing_extrapolated_max_radial_index), against the held lift for every state; 2 ms against
+// 0.5 ms as 1a, with 1a's cyclic, in hover and at mu 0.2. ASSERTED: the hub roll and pitch moments' errors at most
+// half the held lift's. Measured 2026-12-18 (scratch, four revolutions; held -> default, % of the range): hover Mx
+// 9.6 -> 2.9, My 14.4 -> 1.5; mu 0.2 Mx 3.2 -> 1.1, My 5.4 -> 1.0 (the forces are printed: hover Fz 7.9 -> 7.6).
+TEST(RotorValidationStepSize, TheDefaultExtrapolationHalvesTheHubMomentErrorOfTheFlownWake) {
+  const char* name[] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  const RotorOptions flown = config::wind_tunnel_rotor_options(
+      config::load_rotor_config(rotorsim::test::bo105_source_file("/config/bo105.yaml")), 62);
+  ASSERT_TRUE(flown.inflow_forcing_extrapolated);
+  ASSERT_EQ(flown.inflow_forcing_extrapolated_max_radial_index, 5);
+  RotorOptions held = flown;
+  held.inflow_forcing_extrapolated = false;
+  for (const double mu : {0.0, 0.2}) {
+    RotorInputs in = forward_flight(flown);
+    in.wind_body_m_s = test::tunnel_wind_body_m_s(flown, mu, deg_to_rad(-5.0));
+    const StepSizeResult off = compare_step_sizes(held, in), on = compare_step_sizes(flown, in);
+    for (std::size_t c = 0; c < 6; ++c) {
+      const double e_off = 100.0 * off.worst[c] / off.range[c], e_on = 100.0 * on.worst[c] / on.range[c];
+      const bool asserted = c == 3 || c == 4;
+      std::printf("step size 2 ms vs 0.5 ms, config rotor, 62 states, mu %.1f, %s: held lift %.2f %%, the default %.2f %% "
+                  "of the range (ratio %.2f; tol %s)\n", mu, name[c], e_off, e_on, e_on / e_off,
+                  asserted ? "0.5" : "none, reported");
+      if (asserted) {
+        EXPECT_LT(e_on, 0.5 * e_off) << name[c] << " at mu " << mu;
+      }
+    }
+  }
+}
+
+// 1g. Why the fast wake states keep the held lift: with every state of the 62-state wake extrapolated, the rotor of
+// config/bo105.yaml diverges in hover from rest within a second at 2 ms (on y' = lambda y with its forcing from the
+// state, Adams-Bashforth 2 is stable for h lambda in (-1, 0), half the held forcing's interval); with the default
+// (j <= 5) it stays bounded for the same 4 s, and its last revolution's mean thrust is the held lift's (every state
+// held, the scheme before the option) within 0.1 % (measured 1.2e-5). ASSERTED all three. Measured 2026-12-18:
+// every state, divergence at 0.50 s; j <= 7, bounded in hover but divergence at mu 0.3 after 1.5 s (scratch).
+TEST(RotorValidationStepSize, EveryWakeStateExtrapolatedDivergesAtSixtyTwoStatesTheDefaultStaysBounded) {
+  const RotorOptions flown = config::wind_tunnel_rotor_options(
+      config::load_rotor_config(rotorsim::test::bo105_source_file("/config/bo105.yaml")), 62);
+  struct Run {
+    long diverged_at_frame = -1;
+    double last_revolution_thrust_N = 0.0;
+  };
+  const auto hover_from_rest = [](const RotorOptions& o) {
+    const RotorModel m(o);
+    RotorState st = make_rotor_state(m);
+    RotorWorkspace ws(m);
+    RotorInputs in;
+    in.theta0_rad = deg_to_rad(8.0);
+    const long frames = std::lround(4.0 / o.dt_s), per_rev = test::frames_per_revolution(o);
+    Run r;
+    for (long n = 0; n < frames; ++n) {
+      double thrust_N = 0.0;
+      try {
+        thrust_N = rotor_step(m, in, o.dt_s, st, ws).performance.thrust_N;
+      } catch (const std::exception&) {
+        r.diverged_at_frame = n;
+        return r;
+      }
+      if (!(std::abs(thrust_N) < 1e6)) {  // a runaway before the first non-finite value
+        r.diverged_at_frame = n;
+        return r;
+      }
+      if (n >= frames - per_rev) r.last_revolution_thrust_N += thrust_N / static_cast<double>(per_rev);
+    }
+    return r;
+  };
+  RotorOptions held = flown, every = flown;
+  held.inflow_forcing_extrapolated = false;
+  every.inflow_forcing_extrapolated_max_radial_index = 99;
+  const Run r_held = hover_from_rest(held), r_every = hover_from_rest(every), r_default = hover_from_rest(flown);
+  const auto said = [&](const char* what, const Run& r) {
+    if (r.diverged_at_frame < 0)
+      std::printf("62 states, hover from rest, 2 ms, %s: bounded for 4 s, last revolution's thrust %.1f N\n", what,
+                  r.last_revolution_thrust_N);
+    else
+      std::printf("62 states, hover from rest, 2 ms, %s: diverged at %.3f s\n", what,
+                  static_cast<double>(r.diverged_at_frame) * flown.dt_s);
+  };
+  said("held lift", r_held);
+  said("every state extrapolated (expected: divergence)", r_every);
+  said("j <= 5 extrapolated (the default)", r_default);
+  ASSERT_EQ(r_held.diverged_at_frame, -1);
+  EXPECT_GE(r_every.diverged_at_frame, 0);
+  ASSERT_EQ(r_default.diverged_at_frame, -1);
+  const double dT = std::abs(r_default.last_revolution_thrust_N / r_held.last_revolution_thrust_N - 1.0);
+  std::printf("  the default's mean thrust against the held lift's: %.3e (tol 1e-3)\n", dT);
+  EXPECT_LT(dT, 1e-3);
 }
 
 // 1d. The mean hub loads, 2 ms against 0.5 ms: the rotor of config/bo105.yaml (its elastic blade, NACA 23012, full
@@ -389,11 +481,14 @@ TEST(RotorValidationStepSize, TwentyDegreesOfAzimuthPerStepReported) {
 // 1b'. The implicit wake coupling at 2 ms in hover, where the explicit step's solution is steady in the blades' frame:
 // the correction vanishes when the blade-seen inflow does not change (its (s_1 - s_0) . x_n term keeps the m = N_b
 // pattern that turns with the blades from reading as a change), so the settled thrust and mean inflow equal the
-// explicit run's (the two transients differ; their difference decays: 1.8e-5 of the thrust at 3 s, 1.4e-8 at 10 s,
-// 1.3e-12 at 20 s). Without that term the coupling biased the hover thrust by +0.8 % per degree of step (2026-12-18,
-// docs/rotor.md). And the coupled step allocates nothing.
+// explicit run's (the two transients differ; their difference decays). Without that term the coupling biased the
+// hover thrust by +0.8 % per degree of step (2026-12-18, docs/rotor.md). And the coupled step allocates nothing.
+// The explicit run is the default, the wake's lift extrapolated to mid-frame (RotorOptions::inflow_forcing_extrapolated,
+// which the implicit coupling ignores): its transient decays more slowly than the held lift's, so 20 s. Measured
+// 2026-12-18, thrust difference to the implicit run at 5 / 10 / 20 / 30 s: extrapolated 2.3e-5, 2.9e-6, 2.6e-8,
+// 1.4e-10; held 1.0e-5, 6.2e-7, 9.2e-9, 5.3e-11.
 TEST(RotorValidationStepSize, ImplicitWakeCouplingKeepsTheHoverSolutionAndAllocatesNothing) {
-  constexpr int kSettleFrames = 5000;  // 10 s: the transients differ (1.8e-5 of the thrust at 3 s, 1.3e-12 at 20 s)
+  constexpr int kSettleFrames = 10000;  // 20 s: the transients differ (2.9e-6 of the thrust at 10 s, 2.6e-8 at 20 s)
   double thrust[2] = {0.0, 0.0}, lambda[2] = {0.0, 0.0};
   std::size_t allocations = 0;
   for (const int implicit : {0, 1}) {
@@ -415,7 +510,7 @@ TEST(RotorValidationStepSize, ImplicitWakeCouplingKeepsTheHoverSolutionAndAlloca
     lambda[implicit] = st.peters_he.lambda_m;
   }
   const double dT = std::abs(thrust[1] - thrust[0]) / thrust[0], dl = std::abs(lambda[1] - lambda[0]) / lambda[0];
-  std::printf("hover, 2 ms, settled 10 s: thrust explicit %.6f N, implicit wake coupling %.6f N (relative difference %.2e, "
+  std::printf("hover, 2 ms, settled 20 s: thrust explicit %.6f N, implicit wake coupling %.6f N (relative difference %.2e, "
               "tol 1e-6); lambda_m %.8f vs %.8f (%.2e, tol 1e-6); allocations of a coupled step %zu\n",
               thrust[0], thrust[1], dT, lambda[0], lambda[1], dl, allocations);
   EXPECT_LT(dT, 1e-6);

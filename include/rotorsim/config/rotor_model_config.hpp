@@ -24,7 +24,8 @@ struct RotorModelConfig {
   bool implicit_wake_coupling = false;       // rotor::RotorOptions::implicit_wake_coupling: the lift's response to the wake, implicit
   double long_step_threshold_deg = 5.5;      // rotor::RotorOptions::long_step_threshold_rad, in deg (1..180)
   bool tension_from_loads = true;            // rotor::RotorOptions::tension_from_loads
-  bool inflow_forcing_extrapolated = false;  // rotor::RotorOptions::inflow_forcing_extrapolated
+  bool inflow_forcing_extrapolated = true;   // rotor::RotorOptions::inflow_forcing_extrapolated
+  int inflow_forcing_extrapolated_max_radial_index = 5;  // rotor::RotorOptions::inflow_forcing_extrapolated_max_radial_index
 };
 // The rotor steps per frame a Peters-He truncation needs at a 2 ms frame (see steps_per_frame above): 2 for P >= 13.
 int rotor_steps_needed_for_wake(int max_harmonic, int max_power);

@@ -159,13 +159,18 @@ struct RotorOptions {
   // Measured 2026-12-18, Bo105 elastic, theta1c 1.5, theta1s -5 deg, 2 ms against 0.5 ms (both with the option), max
   // over a revolution in % of the range, off -> on: mu 0.1 Fz 6.8 -> 2.0, Mx 18.7 -> 1.9, My 16.2 -> 2.2; mu 0.3 Fz
   // 9.4 -> 5.6, Mx 4.9 -> 3.1, My 4.9 -> 3.8, Fx 7.9 -> 8.5, Fy 13.6 -> 12.3 (tests/rotor/test_step_size.cpp, 1e).
-  // Off by default: Adams-Bashforth 2 has half the stability interval of the held forcing on the negative real axis,
-  // and the fast states of the higher-order wakes leave it at 2 ms (thirteenth session: 62 states diverge in hover
-  // from rest at frame 253, 96 states at mu 0.05 after 6.8 s, the 62-state aircraft trim at its first guess; the
-  // 33-state wake stays bounded). docs/rotor.md, "The lift extrapolated to mid-frame: why it stays off". Config
-  // rotor_model.inflow_forcing_extrapolated; its state, RotorState::lift_previous_N_m, is in the flight's state
-  // vector (flight/aircraft_frame_model.hpp).
-  bool inflow_forcing_extrapolated = false;
+  // On by default since the thirteenth session (2026-12-18), with the fast wake states held (next option): all
+  // states extrapolated, the 62- and 96-state wakes diverged at 2 ms (docs/rotor.md, "The lift extrapolated to
+  // mid-frame: the fast wake states held, on by default"). Config rotor_model.inflow_forcing_extrapolated; its state,
+  // RotorState::lift_previous_N_m, is in the flight's state vector (flight/aircraft_frame_model.hpp).
+  bool inflow_forcing_extrapolated = true;
+  // With inflow_forcing_extrapolated: the wake states (r, j) with radial index j at most this one take the
+  // extrapolated lift; the others keep the lift of t_n (projected at mid-frame as without the option). Why: the
+  // fast high-j states of the 62- and 96-state wakes leave Adams-Bashforth 2's stability interval at 2 ms (all
+  // states extrapolated: 62 states diverge in hover from rest at 0.51 s, at mu 0.3 at 0.12 s; j <= 7: 62 states at
+  // mu 0.3 at 1.5 s; j <= 5: bounded at 33, 62 and 96 states, hover to mu 0.3; thirteenth session, docs/rotor.md).
+  // 5 keeps radial shapes up to the fourth power of rbar; a value >= every j of the wake extrapolates them all.
+  int inflow_forcing_extrapolated_max_radial_index = 5;
   // The blade lift's response to the wake's inflow taken implicitly over the step (inflow/implicit_lift_coupling.hpp;
   // Peters-He only): the per-element lift slope g = 1/2 rho c a Omega R |u_chordwise|, a = 2 pi / sqrt(1 - M^2) (M
   // capped at 0.9), the attached-flow estimate of -dL/dlambda. Off by default: at 2 ms the explicit loop is stable
@@ -250,6 +255,10 @@ class RotorModel {
   std::unique_ptr<ModalForcing> forcing;
   aero::LbModel lb_model;
   std::optional<inflow::PetersHeModel> peters_he;
+  // Per wake state (cosine, sine sets): 1 where the extrapolated lift drives it, 0 where the held lift does
+  // (RotorOptions::inflow_forcing_extrapolated_max_radial_index); all_wake_states_extrapolated when no state is held.
+  Eigen::VectorXd wake_forcing_extrapolated_c, wake_forcing_extrapolated_s;
+  bool all_wake_states_extrapolated = true;
   // Per element: the operator's radial station at the element's radius (exact grid lookup), or -1 where
   // the element lies between stations (radial interpolation). Empty without a fuselage.
   std::vector<int> fuselage_radial_index;
@@ -294,6 +303,8 @@ struct RotorWorkspace {
   Eigen::MatrixXd Q, Q_end;           // n_modes x n_blades
   Eigen::MatrixXd q_ddot;             // modal accelerations at t_n (stage 6)
   Eigen::MatrixXd lift_N_m;           // n_elements x n_blades
+  Eigen::MatrixXd lift_extrapolated_N_m;  // the same at mid-frame (RotorOptions::inflow_forcing_extrapolated)
+  Eigen::VectorXd tau_held_c, tau_held_s;  // the wake's forcing from the held lift (the states it still drives)
   Eigen::MatrixXd lambda_elements;    // n_elements x n_blades
   std::vector<double> alpha_wake_shift_rad;  // per element: the angle change of this frame's inflow change
   Eigen::VectorXd azimuth_rad;        // n_blades
