@@ -29,8 +29,9 @@
 //     hold keeps them bounded (rotor_step_tests, Bo105 6/6/6); a mode with omega h > 1 sees the load's
 //     variation within a step unresolved anyway, so the extrapolation buys it no accuracy;
 //  7. inflow: blade lift (the aerodynamic force's component along z_O, per unit span) -> Peters-He forcing
-//     -> one step of the wake states, with the body's pitch and roll rates and the multi-blade flap rates
-//     (the tip-path plane's rotation) in the wake distortion (eqs 17-18);
+//     (by default the lift extrapolated to mid-frame for the wake states j <= 5, the lift of t_n for the faster
+//     ones; both projected at the mid-frame azimuth) -> one step of the wake states, with the body's pitch and
+//     roll rates and the multi-blade flap rates (the tip-path plane's rotation) in the wake distortion (eqs 17-18);
 //  8. hub loads from the root loads (eq 80 summed, the root offset's r_A x F), on the body about the CG
 //     (eqs 81-82), thrust, torque, power, multi-blade flap/lag coordinates (eqs 48-50).
 // Then the azimuth advances by Omega dt. The outputs are those at t_n (the loads from the state given).
