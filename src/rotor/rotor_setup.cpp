@@ -275,15 +275,16 @@ RotorModel::RotorModel(const RotorOptions& options)
       p.element_width_rbar.push_back(width_m[j] / o.radius_m);
     }
     peters_he = inflow::make_peters_he_model(p);
-    const int j_max = o.inflow_forcing_extrapolated_max_radial_index;
-    wake_forcing_extrapolated_c = Eigen::VectorXd::Zero(peters_he->n_cos());
-    wake_forcing_extrapolated_s = Eigen::VectorXd::Zero(peters_he->n_sin());
-    for (int k = 0; k < peters_he->n_cos(); ++k)
-      wake_forcing_extrapolated_c(k) = peters_he->set.cosine[static_cast<std::size_t>(k)].j <= j_max ? 1.0 : 0.0;
-    for (int k = 0; k < peters_he->n_sin(); ++k)
-      wake_forcing_extrapolated_s(k) = peters_he->set.sine[static_cast<std::size_t>(k)].j <= j_max ? 1.0 : 0.0;
+    const auto extrapolated = [&](const std::vector<inflow::HarmonicIndex>& states) {
+      Eigen::VectorXd w(static_cast<Eigen::Index>(states.size()));
+      for (std::size_t k = 0; k < states.size(); ++k)
+        w(static_cast<Eigen::Index>(k)) = states[k].j <= o.inflow_forcing_extrapolated_max_radial_index ? 1.0 : 0.0;
+      return w;
+    };
+    wake_forcing_extrapolated_c = extrapolated(peters_he->set.cosine);
+    wake_forcing_extrapolated_s = extrapolated(peters_he->set.sine);
     all_wake_states_extrapolated =
-        wake_forcing_extrapolated_c.minCoeff() == 1.0 && (peters_he->n_sin() == 0 || wake_forcing_extrapolated_s.minCoeff() == 1.0);
+        (wake_forcing_extrapolated_c.array() > 0.5).all() && (wake_forcing_extrapolated_s.array() > 0.5).all();
   }
 
   if (o.fuselage) {  // the operator must describe this rotor's disc (its lookups are in the hub's azimuth)

@@ -124,7 +124,8 @@ TEST_F(AircraftFrameModelTest, StateLayoutIsTheDocumentedOne) {
   const std::size_t lp0 = ph0 + n_cos + n_sin + 10;
   at(lp0 + 2 * ne + 13, s.rotor.lambda_previous(13, 2), "rotor.lambda_previous[blade 3, element 14]");
   at(lp0 + ne * nb, s.rotor.has_lambda_previous ? 1.0 : 0.0, "rotor.has_lambda_previous");
-  const std::size_t lift0 = lp0 + ne * nb + 1;  // zero here (the option off); its values: the test below
+  const std::size_t lift0 = lp0 + ne * nb + 1;  // the wake forcing's last lift (on in the config; save/restore below)
+  ASSERT_TRUE(s.rotor.has_lift_previous);
   at(lift0 + 2 * ne + 13, s.rotor.lift_previous_N_m(13, 2), "rotor.lift_previous_N_m[blade 3, element 14]");
   at(lift0 + ne * nb, s.rotor.has_lift_previous ? 1.0 : 0.0, "rotor.has_lift_previous");
   const std::size_t tail = lift0 + ne * nb + 1;

@@ -149,6 +149,26 @@ TEST(RotorValidationStepSize, TwoMillisecondsAgainstHalfAMillisecondReportedAgai
   }
 }
 
+// The held lift against an extrapolated one, 2 ms against 0.5 ms (compare_step_sizes), each component printed; where
+// max_ratio(c) > 0 the extrapolated error is asserted below max_ratio(c) times the held one.
+template <class MaxRatio>
+void expect_error_ratios(const char* label, const RotorOptions& held, const RotorOptions& extrapolated,
+                         const RotorInputs& in, MaxRatio max_ratio) {
+  static constexpr const char* kName[] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  const StepSizeResult off = compare_step_sizes(held, in), on = compare_step_sizes(extrapolated, in);
+  for (std::size_t c = 0; c < 6; ++c) {
+    const double e_off = 100.0 * off.worst[c] / off.range[c], e_on = 100.0 * on.worst[c] / on.range[c];
+    const double r = max_ratio(c);
+    char tol[32];
+    std::snprintf(tol, sizeof tol, r > 0.0 ? "%.2f" : "none, reported", r);
+    std::printf("step size 2 ms vs 0.5 ms, %s, %s: held lift %.2f %%, extrapolated %.2f %% of the range (ratio %.2f; "
+                "tol %s)\n", label, kName[c], e_off, e_on, e_on / e_off, tol);
+    if (r > 0.0) {
+      EXPECT_LT(e_on, r * e_off) << kName[c] << ", " << label;
+    }
+  }
+}
+
 // 1e. The held lift extrapolated to mid-frame (RotorOptions::inflow_forcing_extrapolated), 2 ms against 0.5 ms, both
 // with the option (the scheme's own convergence), the Bo105 elastic rotor with the cyclic of 1a at mu 0.1 and 0.3,
 // over one revolution as 1a. Holding the frame's lift delays the lift-wake loop by half a frame (first order in the
@@ -159,7 +179,6 @@ TEST(RotorValidationStepSize, TwoMillisecondsAgainstHalfAMillisecondReportedAgai
 // (mu 0.3 Fx 7.9 -> 8.5, Fy 13.6 -> 12.3: the inboard reversed-flow loads of docs/rotor.md, not the wake) and Mz.
 // The 2 % stays not met at mu 0.3.
 TEST(RotorValidationStepSize, TheLiftExtrapolatedToMidFrameTakesTheLiftWakeLoopToSecondOrder) {
-  const char* name[] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
   RotorOptions held = test::bo105_elastic_options();
   held.inflow_forcing_extrapolated = false;
   RotorOptions extrapolated = held;
@@ -168,18 +187,11 @@ TEST(RotorValidationStepSize, TheLiftExtrapolatedToMidFrameTakesTheLiftWakeLoopT
   for (const double mu : {0.1, 0.3}) {
     RotorInputs in = forward_flight(held);
     in.wind_body_m_s = test::tunnel_wind_body_m_s(held, mu, deg_to_rad(-5.0));
-    const StepSizeResult off = compare_step_sizes(held, in), on = compare_step_sizes(extrapolated, in);
-    for (std::size_t c = 0; c < 6; ++c) {
-      const double e_off = 100.0 * off.worst[c] / off.range[c], e_on = 100.0 * on.worst[c] / on.range[c];
-      // The asserted ratio (0: printed only): mu 0.1 Fz, Mx, My; mu 0.3 Fz, Mx.
-      const double max_ratio = mu < 0.2 ? (c >= 2 && c <= 4 ? 0.5 : 0.0) : (c == 2 || c == 3 ? 0.75 : 0.0);
-      std::printf("step size 2 ms vs 0.5 ms, mu %.1f, %s: held lift %.2f %%, extrapolated %.2f %% of the range (ratio %.2f;"
-                  " tol %s)\n", mu, name[c], e_off, e_on, e_on / e_off,
-                  max_ratio > 0.0 ? std::to_string(max_ratio).substr(0, 4).c_str() : "none, reported");
-      if (max_ratio > 0.0) {
-        EXPECT_LT(e_on, max_ratio * e_off) << name[c] << " at mu " << mu;
-      }
-    }
+    const std::string label = "mu " + std::to_string(mu).substr(0, 3);
+    // The asserted ratio (0: printed only): mu 0.1 Fz, Mx, My; mu 0.3 Fz, Mx.
+    expect_error_ratios(label.c_str(), held, extrapolated, in, [mu](std::size_t c) {
+      return mu < 0.2 ? (c >= 2 && c <= 4 ? 0.5 : 0.0) : (c == 2 || c == 3 ? 0.75 : 0.0);
+    });
   }
 }
 
@@ -190,7 +202,6 @@ TEST(RotorValidationStepSize, TheLiftExtrapolatedToMidFrameTakesTheLiftWakeLoopT
 // half the held lift's. Measured 2026-12-18 (scratch, four revolutions; held -> default, % of the range): hover Mx
 // 9.6 -> 2.9, My 14.4 -> 1.5; mu 0.2 Mx 3.2 -> 1.1, My 5.4 -> 1.0 (the forces are printed: hover Fz 7.9 -> 7.6).
 TEST(RotorValidationStepSize, TheDefaultExtrapolationHalvesTheHubMomentErrorOfTheFlownWake) {
-  const char* name[] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
   const RotorOptions flown = config::wind_tunnel_rotor_options(
       config::load_rotor_config(rotorsim::test::bo105_source_file("/config/bo105.yaml")), 62);
   ASSERT_TRUE(flown.inflow_forcing_extrapolated);
@@ -200,17 +211,8 @@ TEST(RotorValidationStepSize, TheDefaultExtrapolationHalvesTheHubMomentErrorOfTh
   for (const double mu : {0.0, 0.2}) {
     RotorInputs in = forward_flight(flown);
     in.wind_body_m_s = test::tunnel_wind_body_m_s(flown, mu, deg_to_rad(-5.0));
-    const StepSizeResult off = compare_step_sizes(held, in), on = compare_step_sizes(flown, in);
-    for (std::size_t c = 0; c < 6; ++c) {
-      const double e_off = 100.0 * off.worst[c] / off.range[c], e_on = 100.0 * on.worst[c] / on.range[c];
-      const bool asserted = c == 3 || c == 4;
-      std::printf("step size 2 ms vs 0.5 ms, config rotor, 62 states, mu %.1f, %s: held lift %.2f %%, the default %.2f %% "
-                  "of the range (ratio %.2f; tol %s)\n", mu, name[c], e_off, e_on, e_on / e_off,
-                  asserted ? "0.5" : "none, reported");
-      if (asserted) {
-        EXPECT_LT(e_on, 0.5 * e_off) << name[c] << " at mu " << mu;
-      }
-    }
+    const std::string label = "config rotor, 62 states, the default, mu " + std::to_string(mu).substr(0, 3);
+    expect_error_ratios(label.c_str(), held, flown, in, [](std::size_t c) { return c == 3 || c == 4 ? 0.5 : 0.0; });
   }
 }
 
