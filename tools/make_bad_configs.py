@@ -30,6 +30,7 @@ CASES = {
                           "X_N_vs_alpha_rad: [-580.6, minus454, 6.2, 4648.9]"),
     "missing_section": None,
     "supersonic_tip": ("  omega_rad_s: 44.4 ", "  omega_rad_s: 80.0 "),
+    "fuselage_wake_zero_weight": ("z: -0.26}, weight: 1.15}", "z: -0.26}, weight: 0.0}"),
     # issue 18: silently accepted files
     "duplicate_key": ("  mass_kg: 2200.0\n", "  mass_kg: 2200.0\n  mass_kg: 2300.0\n"),
     "second_document": "append:---\nname: another_aircraft\n",

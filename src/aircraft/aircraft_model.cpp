@@ -43,7 +43,8 @@ AircraftModel::AircraftModel(const AircraftOptions& o)
       fuselage(fuselage::make_fuselage_loads_model(o.fuselage)),
       body(make_rigid_body_model(o.mass, o.gravity_m_s2)),
       rotor_rigid(rotor_rigid_inertia(*rotor)),
-      main_disc(main_disc_of(o.main_rotor)) {
+      main_disc(main_disc_of(o.main_rotor)),
+      fuselage_wake(make_fuselage_wake(o.fuselage_wake, main_disc)) {
   const auto range_ok = [](const rotor::ControlRange& c, const char* name) {
     if (!(std::isfinite(c.at_0_pct_rad) && std::isfinite(c.at_100_pct_rad) && c.at_0_pct_rad != c.at_100_pct_rad))
       throw InputError(std::string("aircraft: control range ") + name + " must be finite with different ends");
@@ -112,7 +113,9 @@ AircraftOutputs aircraft_loads_frame(const AircraftModel& m, const PilotControls
   const RotorWakeAtTail wake{&m.main_disc, lambda_m_before * ro.omega_rad_s * ro.radius_m, skew_before};
   out.horizontal_stabiliser = lifting_surface_loads(m.horizontal_stabiliser, b, wind_body, wake, density).on_body;
   out.vertical_fin = lifting_surface_loads(m.vertical_fin, b, wind_body, wake, density).on_body;
-  const fuselage::FuselageLoads fl = fuselage::fuselage_loads(m.fuselage, b.uvw_m_s - wind_body, density);
+  out.fuselage_wake = fuselage_wake_air(m.fuselage_wake, wake);
+  const fuselage::FuselageLoads fl =
+      fuselage::fuselage_loads(m.fuselage, b.uvw_m_s - (wind_body + out.fuselage_wake.velocity_body_m_s), density);
   out.fuselage = {fl.force_N, fl.moment_N_m};
 
   out.total = sum({&out.main_rotor, &out.tail_rotor, &out.horizontal_stabiliser, &out.vertical_fin, &out.fuselage});

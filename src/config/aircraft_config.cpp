@@ -115,6 +115,22 @@ FuselagePolynomialsConfig parse_fuselage_polynomials(const ConfigNode& n) {
   return f;
 }
 
+FuselageWakeConfig parse_fuselage_wake(const ConfigNode& n) {
+  n.expect_keys({"enabled", "edge_half_width_m", "points"});
+  FuselageWakeConfig w;
+  w.enabled = n.boolean("enabled");
+  w.edge_half_width_m = n.number("edge_half_width_m", Range::open_closed(0.0, 2.0));
+  const ConfigNode points = n.child("points");
+  if (!points.is_sequence() || points.size() == 0)
+    n.fail_at("points", "a list of at least one point {position_m: {x, y, z}, weight}");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const ConfigNode p = points.at(i);
+    p.expect_keys({"position_m", "weight"});
+    w.points.push_back({parse_vector3(p, "position_m"), p.number("weight", Range::positive())});
+  }
+  return w;
+}
+
 ControlRangeConfig parse_control(const ConfigNode& n) {
   n.expect_keys({"at_0_pct_deg", "at_100_pct_deg", "travel_m"});
   ControlRangeConfig c;
@@ -165,8 +181,8 @@ AircraftConfig load_aircraft_config(const std::string& path, std::vector<ConfigN
   const ConfigNode root = ConfigNode::load_file(path);
   // Top-level sections; a new module section adds its key here and its parse call below.
   root.expect_keys({"schema_version", "name", "environment", "mass", "main_rotor", "tail_rotor",
-                    "horizontal_stabiliser", "vertical_fin", "fuselage_polynomials", "controls",
-                    "blade", "executive", "inflow", "fuselage_mesh", "aero", "rotor_model"});
+                    "horizontal_stabiliser", "vertical_fin", "fuselage_polynomials", "fuselage_wake",
+                    "controls", "blade", "executive", "inflow", "fuselage_mesh", "aero", "rotor_model"});
   root.integer("schema_version", 1, 1);  // the only schema so far; a future change bumps it
   const MainRotorConfig main_rotor = parse_main_rotor(root.child("main_rotor"));
   // Designated initialisers run in member order, so sections are read (and fail) top to bottom.
@@ -180,6 +196,8 @@ AircraftConfig load_aircraft_config(const std::string& path, std::vector<ConfigN
       .horizontal_stabiliser = parse_surface(root.child("horizontal_stabiliser")),
       .vertical_fin = parse_surface(root.child("vertical_fin")),
       .fuselage_polynomials = parse_fuselage_polynomials(root.child("fuselage_polynomials")),
+      .fuselage_wake = root.has("fuselage_wake") ? parse_fuselage_wake(root.child("fuselage_wake"))
+                                                 : FuselageWakeConfig{},
       .controls = parse_controls(root.child("controls")),
       .blade = parse_blade_section(root.child("blade"), main_rotor.radius_m, main_rotor.omega_rad_s),
       .aero = parse_aero(root.child("aero")),

@@ -125,6 +125,9 @@ AircraftBuild build_aircraft_options(const AircraftConfig& c, const AircraftSwit
   o.fuselage.polynomials = {fp.reference_speed_m_s, fp.X_N_vs_alpha, fp.Y_N_vs_beta, fp.Z_N_vs_alpha,
                             fp.M_N_m_vs_alpha, fp.N_N_m_vs_beta};
   o.fuselage.density_reference_kg_m3 = math::isa_atmosphere(0.0).density_kg_m3;
+  o.fuselage_wake.enabled = c.fuselage_wake.enabled;
+  o.fuselage_wake.edge_half_width_m = c.fuselage_wake.edge_half_width_m;
+  for (const FuselageWakePointConfig& p : c.fuselage_wake.points) o.fuselage_wake.points.push_back({p.position_m, p.weight});
 
   o.mass = {c.mass.mass_kg, c.mass.Ixx_kg_m2, c.mass.Iyy_kg_m2, c.mass.Izz_kg_m2, c.mass.Ixz_kg_m2};
   o.gravity_m_s2 = c.environment.gravity_m_s2;

@@ -71,7 +71,7 @@ RotorConfig load_rotor_config(const std::string& path, std::vector<ConfigNode::R
   // The rotor sections, plus the aircraft-only ones an aircraft file has (allowed, not read here).
   root.expect_keys({"schema_version", "name", "environment", "main_rotor", "blade", "aero", "inflow",
                     "fuselage_mesh", "rotor_model", "mass", "tail_rotor", "horizontal_stabiliser", "vertical_fin",
-                    "fuselage_polynomials", "controls", "executive"});
+                    "fuselage_polynomials", "fuselage_wake", "controls", "executive"});
   root.integer("schema_version", 1, 1);
   const MainRotorConfig main_rotor = parse_main_rotor(root.child("main_rotor"));
   const ConfigNode blade = root.child("blade");

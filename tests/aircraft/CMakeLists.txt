@@ -15,3 +15,6 @@ rotorsim_gtest(aircraft_rotor_rigid_inertia_tests LABEL validation SOURCES test_
 # The body accelerations the rotor sees, extrapolated to t_n against the one-frame lag, with a 0.5 ms flight as the
 # reference (aircraft_model.hpp stage 2): the hover whirl of the rigid-share correction.
 rotorsim_gtest(aircraft_body_acceleration_feed_tests LABEL validation SOURCES test_body_acceleration_feed.cpp TIMEOUT 300)
+# The main-rotor wake on the fuselage (aircraft/fuselage_wake.hpp): the vortex cylinder's factor against its ring sum,
+# the skewed column's cover, and the hover download against the large-angle table by hand.
+rotorsim_gtest(aircraft_fuselage_wake_tests LABEL validation SOURCES test_fuselage_wake.cpp TIMEOUT 120)

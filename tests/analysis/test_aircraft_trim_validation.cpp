@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -160,10 +161,8 @@ TEST(AircraftTrimValidation, PowerCurveMinimumLiesBetween50And90Knots) {
 }
 
 // c. Hover thrust against the weight plus the downloads the model predicts (the paper: the wake's download on the
-// fuselage is ~8 % of the weight). Our fuselage loads (fuselage/fuselage_loads.hpp) are the Helisim polynomials in
-// the FREE STREAM: no free stream in hover, no fuselage load at all; the wake's download on the fuselage is not
-// modelled (a documented gap). What the model does put under the wake in hover is the tailplane (aircraft/empennage.hpp:
-// inside the wake column it sees 2 w down the shaft).
+// fuselage is ~8 % of the weight). In hover the fuselage (fuselage/fuselage_loads.hpp) and the tailplane
+// (aircraft/empennage.hpp) sit in the rotor's wake; each carries a download.
 //  - The model's tailplane download against a hand estimate: w = sqrt(T / (2 rho A)) (momentum), the air 2 w down
 //    the shaft (3 deg forward of body z) on the tailplane: alpha = -87 deg, alpha_e = -83 deg with the 4 deg
 //    incidence; C_D = cd0 + cd_90 sin^2(alpha_e) = 0.01 + 1.2 x 0.9851 = 1.192, C_L = a alpha_s sin(2 alpha_e) /
@@ -171,6 +170,14 @@ TEST(AircraftTrimValidation, PowerCurveMinimumLiesBetween50And90Knots) {
 //    C_L e_L - C_D e_u = (0.350, 0, 1.212) in body axes, earth-down at Theta = 2.9 deg: -0.350 sin + 1.212 cos =
 //    1.193; D = 1.193 (rho (2 w)^2 / 2) S = 1.193 T S / A. Tolerance 3 %: Peters-He's mean inflow against momentum
 //    theory's (a few %).
+//  - The fuselage's download against a hand estimate (aircraft/fuselage_wake.hpp): the air k w down the shaft, k the
+//    vortex cylinder's 1 + z / sqrt(z^2 + R^2) at each station's depth z along the shaft, weighted by the stations'
+//    plan areas and by their cover (a station farther from the shaft axis than R + h is out, closer than R - h in,
+//    the smoothstep between; h = 0.25 m), all by hand from the config's stations; the flow from above at alpha_f =
+//    -87 deg is in the large-angle regime, F_z = q k_z C_z with C_z(-87 deg) = 1.3 (Table 4B.4's shape, flat from
+//    -60 to -120 deg), k_z = P_Z(-20 deg) / (q_ref C_z(-20 deg)) = P_Z(-20 deg) / (q_ref 0.15) the continuity scale,
+//    q_ref = 1.225 x 30.48^2 / 2 (fuselage_loads.hpp), earth-down by the attitude. Tolerance 3 % of it, as the
+//    tailplane's, for the same reason (the ratio goes with w^2 as the tailplane's).
 //  - The vertical balance by hand with the printed numbers: T (sin 3 deg sin Theta + cos 3 deg cos Phi cos Theta)
 //    (the shaft tilted 3 deg forward) + the tail rotor's thrust along body y (its up component -T_tr sin Phi cos
 //    Theta) = W + the model's vertical downloads (tailplane, fin, fuselage). Tolerance 2e-3 W: the trim's 1e-3 g and
@@ -196,20 +203,38 @@ TEST(AircraftTrimValidation, HoverThrustAgainstTheWeightAndTheDownloads) {
   const double A = math::kPi * std::pow(m->rotor->options().radius_m, 2);
   const double d_hand = 1.193 * T * m->options().horizontal_stabiliser.area_m2 / A;
   const double balance = (lift + tail_rotor_up - W - d_tail - d_fin - d_fus) / W;
+  // The fuselage's download by hand (see above): the config's stations, the hub and the shaft by hand.
+  const double R = m->rotor->options().radius_m, w_momentum = std::sqrt(T / (2.0 * m->rotor->options().density_kg_m3 * A));
+  const Eigen::Vector3d hub(-0.0163, 0.0, -1.48), shaft_down(-std::sin(tilt), 0.0, std::cos(tilt));
+  double k_mean = 0.0, weights = 0.0;
+  for (const aircraft::FuselageWakePoint& p : m->options().fuselage_wake.points) {
+    const Eigen::Vector3d d = p.position_body_m - hub;
+    const double z = d.dot(shaft_down), off_axis = (d - z * shaft_down).norm();
+    const double s = std::clamp((R - off_axis + 0.25) / 0.5, 0.0, 1.0);
+    k_mean += p.weight * s * s * (3.0 - 2.0 * s) * (1.0 + z / std::sqrt(z * z + R * R));
+    weights += p.weight;
+  }
+  k_mean /= weights;
+  const double a20 = -20.0 * math::kPi / 180.0, q_ref = 0.5 * 1.225 * 30.48 * 30.48;
+  const double P_Z20 = -51.1 - 1202.0 * a20 + 1515.7 * a20 * a20 - 604.2 * a20 * a20 * a20;  // config/bo105.yaml [H]
+  const double q_fus = 0.5 * m->rotor->options().density_kg_m3 * std::pow(k_mean * w_momentum, 2);
+  const double d_fus_hand = q_fus * (P_Z20 / (q_ref * 0.15)) * 1.3 * std::cos(theta) * std::cos(phi);
   std::printf("hover trim (%.2f s): thrust %.1f N, weight %.1f N: T/W = %.4f; pitch %.3f deg, roll %.3f deg, tail-rotor "
               "thrust %.1f N\n", seconds, T, W, T / W, rad_to_deg(theta), rad_to_deg(phi), r.march.tail_rotor_thrust_N);
-  std::printf("  downloads the model predicts (earth-down, over W): fuselage %.4f (%.1f N: NOT modelled in hover, the "
-              "polynomials see the free stream only), tailplane %.4f (%.1f N), fin %.4f (%.1f N); total %.4f\n",
+  std::printf("  downloads the model predicts (earth-down, over W): fuselage %.4f (%.1f N), tailplane %.4f (%.1f N), fin "
+              "%.4f (%.1f N); total %.4f\n",
               d_fus / W, d_fus, d_tail / W, d_tail, d_fin / W, d_fin, (d_fus + d_tail + d_fin) / W);
-  std::printf("  the paper: download ~0.08 W (the wake on the fuselage); ours %.4f W: NOT MET (the wake's download on "
-              "the fuselage is not modelled)\n", (d_fus + d_tail + d_fin) / W);
+  std::printf("  the paper's estimate for its Bo105 model: the wake's download on the fuselage ~0.08 W; ours %.4f W "
+              "(reported)\n", d_fus / W);
+  std::printf("  fuselage download: model %.2f N, hand (k_mean %.4f, momentum w %.2f m/s) %.2f N: error %.2f %% (tol 3 %%)\n",
+              d_fus, k_mean, w_momentum, d_fus_hand, 100.0 * (d_fus / d_fus_hand - 1.0));
   std::printf("  tailplane download: model %.2f N, hand 1.193 T S / A = %.2f N: error %.2f %% (tol 3 %%)\n", d_tail,
               d_hand, 100.0 * (d_tail / d_hand - 1.0));
   std::printf("  vertical balance by hand: thrust's lift %.2f N + tail rotor's %.2f N - W - downloads = %.2e W (tol 2e-3)\n",
               lift, tail_rotor_up, balance);
   EXPECT_NEAR(d_tail / d_hand, 1.0, 0.03);
   EXPECT_LT(std::abs(balance), 2e-3);
-  EXPECT_EQ(d_fus, 0.0);  // no free stream, no fuselage load: the gap is stated, not hidden
+  EXPECT_NEAR(d_fus / d_fus_hand, 1.0, 0.03);
 }
 
 // d. The paper's fuselage-interaction findings (§3.2, Fig. 9) at mu ~ 0.36, interaction on (direct) against off:

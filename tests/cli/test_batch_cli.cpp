@@ -60,10 +60,10 @@ const std::string kHover = kConfig + kFast + "speed_kt: 0\nduration_s: 0.3\n"
 // 40 kt, two user variants; a pedal step.
 const std::string kForward = kConfig + kFast + "speed_kt: 40\nduration_s: 0.3\ncontrols:\n  pedal: [[0.05, 0], [0.05, 2]]\n"
                              "variants:\n  plain: {fuselage: off}\n  nowake: {fuselage: direct, wake_distortion: false}\n";
-// fly's tumble (tests/cli/test_fly_cli.cpp): +37 % longitudinal, +37 % collective, -45 % lateral at 0.1 s from a
-// 150 kt trim; the loads go non-finite near t = 4.7 s.
+// fly's tumble (tests/cli/test_fly_cli.cpp): +37 % longitudinal, +36 % collective, -45 % lateral at 0.1 s from a
+// 150 kt trim; the loads go non-finite near t = 4.8 s.
 const std::string kTumble = kConfig + kFast + "speed_kt: 150\nduration_s: 10\n"
-                            "controls:\n  longitudinal: [[0.1, 0], [0.1, 37]]\n  collective: [[0.1, 0], [0.1, 37]]\n"
+                            "controls:\n  longitudinal: [[0.1, 0], [0.1, 37]]\n  collective: [[0.1, 0], [0.1, 36]]\n"
                             "  lateral: [[0.1, 0], [0.1, -45]]\nvariants:\n  a: {fuselage: off}\n";
 
 TEST(BatchCli, SameFilesAsResponseOneByOneByteForByteWhateverTheJobCount) {

@@ -54,6 +54,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"cutout_beyond_radius", "28:18: main_rotor.root_cutout_m: expected a root cut-out smaller than radius_m = 4.91 m, got 5 m"},
         BadCase{"inertia_not_positive_definite", "21:14: mass.Ixz_kg_m2: expected an inertia matrix that is positive definite (Ixx*Izz - Ixz^2 > 0), got Ixx*Izz - Ixz^2 = -3.12613e+06 kg^2 m^4"},
         BadCase{"inertia_triangle_inequality", "17:3: mass: expected principal moments of inertia obeying the triangle inequality (I1 + I2 >= I3), got principal moments 1375.87, 4973, 9057.13 kg m^2"},
+        BadCase{"fuselage_wake_zero_weight", "77:57: fuselage_wake.points[2].weight: expected a positive number, got 0"},
         BadCase{"infinite_value", "27:16: main_rotor.omega_rad_s: expected a positive number, got inf"},
         BadCase{"list_element_text", "63:30: fuselage_polynomials.X_N_vs_alpha_rad[1]: expected a finite number, got 'minus454'"},
         BadCase{"missing_key", "37:3: tail_rotor.radius_m: missing required key (expected 'radius_m' inside 'tail_rotor')"},

@@ -166,16 +166,18 @@ TEST(FlyCli, TheTrimmedStartHolds) {
   }
 }
 
-// A violent manoeuvre at 150 kt (+37 % longitudinal, +37 % collective and -45 % lateral at 0.1 s: each stick near
-// the end of its travel from the trim's 61.9 %, 62.5 %, 48.6 %) tumbles the aircraft until the rotor's loads go
-// non-finite (measured 2026-12-18: at t = 4.66 s). Before: -60 % longitudinal with -40 % collective (non-finite at
+// A violent manoeuvre at 150 kt (+37 % longitudinal, +36 % collective and -45 % lateral at 0.1 s: each stick near
+// the end of its travel from the trim's 60.6 %, 63.7 %, 49.2 %) tumbles the aircraft until the rotor's loads go
+// non-finite (measured 2026-12-18: at t = 4.80 s). The collective was +37 % until the rotor's wake reached the
+// fuselage's loads (aircraft/fuselage_wake.hpp): the trim's collective rose from 62.5 to 63.7 %, and +37 % left the
+// travel. Before: -60 % longitudinal with -40 % collective (non-finite at
 // 1.39 s), ridden out since the modes feel the tension of the loads (rotor/tension_stiffening.hpp; so were +37 % / -40 %,
 // -60 % / +30 %, +37 % / +37 % and four more tried at 150 kt); +37 % / -40 % before the blade inside the cut-out
 // carried its inertia in eq 80 (rotor/root_inertia.hpp); +38 % and, at 120 kt, +40 % / -25 % before that. The
 // run exits 3, the rows before the divergence are in the CSV (all finite), the dump names the frame, the last good
 // state and the inputs. Should a later model ride it out, the test fails on purpose (find a harder manoeuvre then).
 TEST(FlyCli, ADivergenceIsFlushedAndDumped) {
-  const std::string sched = write("tumble.csv", "time_s,control,pct_from_trim\n0.1,longitudinal,37\n0.1,collective,37\n"
+  const std::string sched = write("tumble.csv", "time_s,control,pct_from_trim\n0.1,longitudinal,37\n0.1,collective,36\n"
                                                 "0.1,lateral,-45\n");
   const std::string out = tmp("tumble.csv_out.csv"), dump = tmp("tumble.csv_out_divergence.txt");
   const auto r = run_cli(kFast + "--speed-kt 150 --duration 10 --inputs '" + sched + "' --out '" + out + "'");

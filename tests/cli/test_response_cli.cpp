@@ -130,13 +130,13 @@ TEST(ResponseCli, UserVariantsNameTheirFiles) {
   std::remove(scen.c_str());
 }
 
-// fly's tumble (tests/cli/test_fly_cli.cpp: +37 % longitudinal, +37 % collective, -45 % lateral at 0.1 s, 150 kt;
-// non-finite loads at t = 4.66 s): the variant that diverges (a) leaves its rows and fly's dump, the other (b, no wake
+// fly's tumble (tests/cli/test_fly_cli.cpp: +37 % longitudinal, +36 % collective, -45 % lateral at 0.1 s, 150 kt;
+// non-finite loads at t = 4.80 s): the variant that diverges (a) leaves its rows and fly's dump, the other (b, no wake
 // distortion: it rides the manoeuvre out, measured 2026-12-18) still runs to the end with no dump, the command exits 3.
 TEST(ResponseCli, ADivergenceDumpsAndExitsThree) {
   const std::string scen = write("tumble.yaml", "config: " + kSource + "/config/bo105.yaml\nspeed_kt: 150\nduration_s: 10\n"
                                  "switches: {states: 15, modes: [2, 1, 1]}\n"
-                                 "controls:\n  longitudinal: [[0.1, 0], [0.1, 37]]\n  collective: [[0.1, 0], [0.1, 37]]\n"
+                                 "controls:\n  longitudinal: [[0.1, 0], [0.1, 37]]\n  collective: [[0.1, 0], [0.1, 36]]\n"
                                  "  lateral: [[0.1, 0], [0.1, -45]]\n"
                                  "variants:\n  a: {fuselage: off}\n  b: {fuselage: off, wake_distortion: false}\n");
   const std::string dir = tmp("tumble_out");

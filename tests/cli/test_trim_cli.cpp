@@ -102,7 +102,8 @@ TEST(TrimCli, HoverCsvIsAnEquilibriumByHand) {
               "balance %.1f N: %.2f %% (tol 2 %%)\n", T / kWeight, vertical, T_tr, yaw_hand, 100.0 * (T_tr / yaw_hand - 1.0));
   EXPECT_LT(std::abs(vertical), 2e-3);
   EXPECT_NEAR(T_tr / yaw_hand, 1.0, 0.02);
-  EXPECT_EQ(c.num(0, "fuselage_Z_N"), 0.0);  // no free stream in hover: the polynomials give nothing
+  // The fuselage in the rotor wake carries a download (its size by hand: tests/analysis/test_aircraft_trim_validation.cpp c.).
+  EXPECT_GT(c.num(0, "fuselage_Z_N"), 0.0);
 
   // The rigging (% of travel -> deg), to the CSV's 4-5 decimals.
   EXPECT_NEAR(c.num(0, "theta0_deg"), 19.6 * c.num(0, "collective_pct") / 100.0, 1e-3);    // 0..19.6 deg

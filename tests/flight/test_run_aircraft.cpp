@@ -191,9 +191,11 @@ TEST(RunAircraft, InjectedLateralDoubletPublishesTheAircraftAndReplaysBitForBit)
   EXPECT_GT(n_loads, 15);   // 10 Hz
   EXPECT_EQ(stations, 4);
   EXPECT_TRUE(all_finite);
-  // The real aircraft: in a near-hover the mean thrust carries the weight (within 5 %: the tail-plane download and
-  // the thrust tilt take about 1 %, docs/analysis.md), and the blades bend (the root flap moment is not zero).
-  EXPECT_NEAR(thrust_mean / weight_N, 1.0, 0.05);
+  // The real aircraft: in a near-hover the mean thrust carries the weight and the downloads, 1.059 W at the hover
+  // trim (the tailplane's 1.3 % and the fuselage's 4.6 % in the rotor wake: tests/analysis/
+  // test_aircraft_trim_validation.cpp c.), within 5 % over the doublet, and the blades bend (the root flap moment is
+  // not zero).
+  EXPECT_NEAR(thrust_mean / weight_N, 1.059, 0.05);
   EXPECT_GT(root_flap_max, 100.0);
 
   RunOptions r = aircraft_options(0.0);

@@ -13,7 +13,8 @@
 //     With subtract_blade_rigid_share, the D'Alembert load of the blades riding rigidly with the body is taken
 //     out of its loads (the mass properties are the whole helicopter's, blades included:
 //     aircraft/rotor_rigid_inertia.hpp);
-//  3. tail rotor, empennage (with the main-rotor wake of this frame: lambda_m Omega R, skew 2 atan X), fuselage;
+//  3. tail rotor, empennage (with the main-rotor wake of this frame: lambda_m Omega R, skew 2 atan X), fuselage
+//     (with the same wake where it covers the fuselage: aircraft/fuselage_wake.hpp);
 //  4. rigid body: the sum of the loads about the CG, one RK4 step (aircraft/rigid_body.hpp). ALL loads are held
 //     over the four RK4 stages (the rotor is updated by its own discrete scheme once per frame, as issue 14's
 //     budget asks; holding the small airframe loads too keeps one evaluation of each per frame);
@@ -22,6 +23,7 @@
 #pragma once
 
 #include "rotorsim/aircraft/empennage.hpp"
+#include "rotorsim/aircraft/fuselage_wake.hpp"
 #include "rotorsim/aircraft/rigid_body.hpp"
 #include "rotorsim/aircraft/rotor_rigid_inertia.hpp"
 #include "rotorsim/aircraft/tail_rotor.hpp"
@@ -40,6 +42,7 @@ struct AircraftOptions {
   TailRotorOptions tail_rotor;
   LiftingSurfaceOptions horizontal_stabiliser, vertical_fin;
   fuselage::FuselageLoadsOptions fuselage;
+  FuselageWakeOptions fuselage_wake;  // the main-rotor wake on the fuselage (off unless the config enables it)
   MassProperties mass;
   double gravity_m_s2 = 9.80665;
   rotor::MainRotorRigging main_rigging;
@@ -74,7 +77,8 @@ class AircraftModel {
   fuselage::FuselageLoadsModel fuselage;
   RigidBodyModel body;
   RotorRigidInertia rotor_rigid;  // the blades as a rigid part of the airframe (already in `body`)
-  panel::RotorDiscGrid main_disc;  // the main rotor's disc for the wake on the empennage
+  panel::RotorDiscGrid main_disc;  // the main rotor's disc for the wake on the empennage and the fuselage
+  FuselageWakeModel fuselage_wake;
 };
 
 struct PilotControls {
@@ -103,6 +107,7 @@ struct AircraftOutputs {
   BodyForces main_rotor, tail_rotor, horizontal_stabiliser, vertical_fin, fuselage, total;  // about the CG, body axes
   rotor::RotorOutputs rotor;
   TailRotorOutputs tail;
+  FuselageWakeAir fuselage_wake;  // the downwash the fuselage's loads saw (zero when off or clear of the wake)
   double theta0_rad = 0, theta1s_rad = 0, theta1c_rad = 0, tail_collective_rad = 0;
   RigidBodyRates rates{};  // at t_n, with the loads of t_n
 };

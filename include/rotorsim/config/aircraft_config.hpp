@@ -74,6 +74,18 @@ struct FuselagePolynomialsConfig {
   std::vector<double> X_N_vs_alpha, Y_N_vs_beta, Z_N_vs_alpha, M_N_m_vs_alpha, N_N_m_vs_beta;
 };
 
+// The main-rotor wake on the fuselage (aircraft/fuselage_wake.hpp): points on the fuselage with their shares of its
+// plan area. Absent from a file: off.
+struct FuselageWakePointConfig {
+  Eigen::Vector3d position_m;
+  double weight;
+};
+struct FuselageWakeConfig {
+  bool enabled = false;
+  double edge_half_width_m = 0.25;
+  std::vector<FuselageWakePointConfig> points;
+};
+
 // Linear map from pilot control (% of travel, 0..100) to the blade angle it commands.
 struct ControlRangeConfig {
   double at_0_pct_rad;
@@ -96,6 +108,7 @@ struct AircraftConfig {
   SurfaceConfig horizontal_stabiliser;
   SurfaceConfig vertical_fin;
   FuselagePolynomialsConfig fuselage_polynomials;
+  FuselageWakeConfig fuselage_wake;   // `fuselage_wake:` (optional: absent, off)
   ControlsConfig controls;
   // Module sections (each parsed by its module's config/<section>_config.cpp).
   BladeConfig blade;                  // `blade:`          (config/blade_config.hpp)

@@ -18,8 +18,8 @@
 // flow, C = -sin(b)|sin(b)|, the yawing moment the slender body's Munk moment, C = -sin(2 b), both scaled the same
 // way [E]. Rolling moment: none available, zero [E]. Blend: the polynomial up to 20 deg, a smoothstep to the
 // table over 20-30 deg, the table beyond.
-// Left out: the main-rotor wake on the fuselage (the download in hover; the panel model gives the velocities the
-// fuselage induces on the rotor, not the loads the wake puts on the fuselage) — a documented gap.
+// The main-rotor wake on the fuselage (the download in hover) is not in this module: the aircraft adds the rotor's
+// downwash to the air the fuselage moves through (aircraft/fuselage_wake.hpp), so these loads see the washed flow.
 #pragma once
 
 #include <Eigen/Core>

@@ -66,6 +66,21 @@ fuselage_polynomials:              # [H] Padfield App. 4B: F = c0 + c1 a + c2 a^
   M_N_m_vs_alpha_rad: [-1191.8, 12752.0, 8201.3, -5796.7]
   N_N_m_vs_beta_rad: [0.0, -10028.0]
 
+fuselage_wake:                     # the main-rotor wake on the fuselage loads (aircraft/fuselage_wake.hpp): the hover download
+  enabled: true
+  edge_half_width_m: 0.25          # [E] the wake column's edge as a shear layer (the empennage's value)
+  # [E] eight stations along the stand-in body (meshes/bo105_fuselage.obj, 1.07 m wide, x -5.6..+3.0 m): each at its
+  # slice's centre line and mid-height, weighted by the slice's plan area in m^2 (7.0 m^2 in all; weights normalise).
+  points:
+    - {position_m: {x: 2.43, y: 0.0, z: -0.07}, weight: 1.06}
+    - {position_m: {x: 1.36, y: 0.0, z: -0.23}, weight: 1.15}
+    - {position_m: {x: 0.29, y: 0.0, z: -0.26}, weight: 1.15}
+    - {position_m: {x: -0.78, y: 0.0, z: -0.26}, weight: 1.15}
+    - {position_m: {x: -1.85, y: 0.0, z: -0.18}, weight: 1.03}
+    - {position_m: {x: -2.92, y: 0.0, z: -0.18}, weight: 0.75}
+    - {position_m: {x: -3.99, y: 0.0, z: -0.23}, weight: 0.48}
+    - {position_m: {x: -5.06, y: 0.0, z: -0.26}, weight: 0.28}
+
 controls:                          # pilot input in % of travel maps linearly onto blade angles
   collective:                      # span [P] (the paper's theta_0^R = 19.6 deg, text of its Fig. 9), offset [E]; travel [C]
     at_0_pct_deg: 0.0
@@ -149,6 +164,12 @@ rotor_model:                       # the assembled rotor's discretisation (src/r
   modes_per_dof: {flap: 6, lag: 6, torsion: 6}   # the paper's 6 per DOF
   damping_ratio: {flap: 0.01, lag: 0.01, torsion: 0.01}   # [E] structural, fraction of critical (no public Bo105 figure)
   dt_s: 0.002                      # the rotor's step for trims and `rotorsim rotor` (`rotorsim run` uses executive.frame_period_s)
+  # steps_per_frame: 2            # the rotor's own steps per frame, 1..16; absent = what the wake needs (2 for 96 states, else 1)
+  long_step_threshold_deg: 5.5     # rotor steps of more azimuth take the long-step scheme (quasi-static fast modes + implicit wake coupling): the explicit one is bounded to 5.75 deg, diverges at 6 (docs/rotor.md); 2 ms = 5.09 deg here
+  tension_from_loads: true         # the loads' radial tension (centrifugal on the deflected blade, Coriolis of the elastic rates) on the flap and lag modes (docs/rotor.md "The tension of the loads")
+  inflow_forcing_extrapolated: true  # the lift that drives the wake extrapolated to mid-frame, L_n + (L_n - L_n-1)/2: the lift-wake loop second order in the step (docs/rotor.md "The lift extrapolated to mid-frame")
+  inflow_forcing_extrapolated_max_radial_index: 5  # only the wake states (r, j) with j <= 5 take it; the faster ones keep the held lift (all of them extrapolated, 62 and 96 states diverge at 2 ms)
+  root_inertia_points: 4           # inertia-only points between the blade root and root_cutout_m (0..50; 0 = their mass in no load): eq 80 from eR
 
 inflow:                            # Peters–He dynamic wake + Zhao–Prasad wake distortion (src/inflow, paper §2.4)
   states: 62                       # paper: 62 states in most results = (M, P) = (8, 10) (peters_he_inflow.md §3); or give max_harmonic + max_power

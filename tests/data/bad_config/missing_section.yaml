@@ -66,3 +66,18 @@ fuselage_polynomials:              # [H] Padfield App. 4B: F = c0 + c1 a + c2 a^
   M_N_m_vs_alpha_rad: [-1191.8, 12752.0, 8201.3, -5796.7]
   N_N_m_vs_beta_rad: [0.0, -10028.0]
 
+fuselage_wake:                     # the main-rotor wake on the fuselage loads (aircraft/fuselage_wake.hpp): the hover download
+  enabled: true
+  edge_half_width_m: 0.25          # [E] the wake column's edge as a shear layer (the empennage's value)
+  # [E] eight stations along the stand-in body (meshes/bo105_fuselage.obj, 1.07 m wide, x -5.6..+3.0 m): each at its
+  # slice's centre line and mid-height, weighted by the slice's plan area in m^2 (7.0 m^2 in all; weights normalise).
+  points:
+    - {position_m: {x: 2.43, y: 0.0, z: -0.07}, weight: 1.06}
+    - {position_m: {x: 1.36, y: 0.0, z: -0.23}, weight: 1.15}
+    - {position_m: {x: 0.29, y: 0.0, z: -0.26}, weight: 1.15}
+    - {position_m: {x: -0.78, y: 0.0, z: -0.26}, weight: 1.15}
+    - {position_m: {x: -1.85, y: 0.0, z: -0.18}, weight: 1.03}
+    - {position_m: {x: -2.92, y: 0.0, z: -0.18}, weight: 0.75}
+    - {position_m: {x: -3.99, y: 0.0, z: -0.23}, weight: 0.48}
+    - {position_m: {x: -5.06, y: 0.0, z: -0.26}, weight: 0.28}
+
