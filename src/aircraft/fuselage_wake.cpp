@@ -37,10 +37,12 @@ FuselageWakeModel make_fuselage_wake(const FuselageWakeOptions& o, const panel::
     total += p.weight;
   }
   const Eigen::Vector3d down = panel::shaft_down_body(disc);
+  m.shaft_down_body = down;
   for (const FuselageWakePoint& p : o.points) {
     m.weight.push_back(p.weight / total);
     m.wake_factor.push_back(
         vortex_cylinder_axial_factor((p.position_body_m - disc.hub_position_m).dot(down), disc.rotor_radius_m));
+    m.hub_point.push_back(panel::hub_axes_point(disc, p.position_body_m));
   }
   return m;
 }
@@ -48,15 +50,16 @@ FuselageWakeModel make_fuselage_wake(const FuselageWakeOptions& o, const panel::
 FuselageWakeAir fuselage_wake_air(const FuselageWakeModel& m, const RotorWakeAtTail& wake) {
   FuselageWakeAir out;
   if (!m.options.enabled || !wake.disc) return out;
-  const double h = m.options.edge_half_width_m;
+  const double h = m.options.edge_half_width_m, tan_chi = panel::wake_skew_tan(wake.skew_rad);
   double mean_factor = 0.0;  // sum of weight * fraction * k
   for (std::size_t i = 0; i < m.weight.size(); ++i) {
-    const double inset = panel::wake_edge_inset_m(*wake.disc, wake.skew_rad, m.options.points[i].position_body_m);
+    // The points and the disc are the model's (set up on the aircraft's main disc); only the skew changes.
+    const double inset = panel::wake_edge_inset_m(m.hub_point[i], wake.disc->rotor_radius_m, tan_chi);
     const double s = std::clamp((inset + h) / (2.0 * h), 0.0, 1.0), fraction = s * s * (3.0 - 2.0 * s);
     out.covered_fraction += m.weight[i] * fraction;
     mean_factor += m.weight[i] * fraction * m.wake_factor[i];
   }
-  out.velocity_body_m_s = (mean_factor * wake.mean_induced_m_s) * panel::shaft_down_body(*wake.disc);
+  out.velocity_body_m_s = (mean_factor * wake.mean_induced_m_s) * m.shaft_down_body;
   return out;
 }
 

@@ -31,17 +31,24 @@ Eigen::Vector3d disc_point_body(const RotorDiscGrid& g, double r, double psi) {
 
 Eigen::Vector3d shaft_down_body(const RotorDiscGrid& g) { return R_body_from_hub(g).col(2); }
 
-double wake_edge_inset_m(const RotorDiscGrid& g, double chi, const Eigen::Vector3d& p_body_m) {
-  const Eigen::Matrix3d R = R_body_from_hub(g);
-  const Eigen::Vector3d z_hub = R.col(2), x_hub = R.col(0);
+HubAxesPoint hub_axes_point(const RotorDiscGrid& g, const Eigen::Vector3d& p_body_m) {
+  const Eigen::Vector3d q = R_body_from_hub(g).transpose() * (p_body_m - g.hub_position_m);
+  return {q.x(), q.y(), q.z()};
+}
+
+double wake_skew_tan(double chi) {
   const double c = std::cos(chi);
-  if (c < 1e-9) return -std::numeric_limits<double>::infinity();
-  const Eigen::Vector3d axis = c * z_hub - std::sin(chi) * x_hub;
-  const Eigen::Vector3d q = p_body_m - g.hub_position_m;
-  const double depth = q.dot(z_hub);
-  if (depth <= 0.0) return -std::numeric_limits<double>::infinity();
-  const Eigen::Vector3d on_disc = q - (depth / c) * axis;  // back along the column to the disc plane
-  return g.rotor_radius_m - on_disc.norm();
+  return c < 1e-9 ? std::numeric_limits<double>::infinity() : std::sin(chi) / c;
+}
+
+double wake_edge_inset_m(const HubAxesPoint& p, double rotor_radius_m, double tan_chi) {
+  if (p.depth_m <= 0.0 || std::isinf(tan_chi)) return -std::numeric_limits<double>::infinity();
+  // Back up the column (axis cos chi z_hub - sin chi x_hub, downstream aft) to the disc plane: forward by depth tan chi.
+  return rotor_radius_m - std::hypot(p.x_m + p.depth_m * tan_chi, p.y_m);
+}
+
+double wake_edge_inset_m(const RotorDiscGrid& g, double chi, const Eigen::Vector3d& p_body_m) {
+  return wake_edge_inset_m(hub_axes_point(g, p_body_m), g.rotor_radius_m, wake_skew_tan(chi));
 }
 
 bool wake_covers_point(const RotorDiscGrid& g, double chi, const Eigen::Vector3d& p_body_m) {

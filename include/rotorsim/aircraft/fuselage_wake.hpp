@@ -40,6 +40,8 @@ struct FuselageWakeModel {
   FuselageWakeOptions options;
   std::vector<double> weight;       // normalised to a sum of 1
   std::vector<double> wake_factor;  // k(z) of each point (see the top)
+  std::vector<panel::HubAxesPoint> hub_point;  // each point in the disc's hub axes (set up once)
+  Eigen::Vector3d shaft_down_body = Eigen::Vector3d::UnitZ();
 };
 // InputError naming the option (a weight <= 0, a non-finite position, no points when enabled, a bad edge width).
 FuselageWakeModel make_fuselage_wake(const FuselageWakeOptions& options, const panel::RotorDiscGrid& disc);
@@ -49,7 +51,8 @@ struct FuselageWakeAir {
   double covered_fraction = 0.0;  // weighted share of the points inside the column (edge-smoothed), 0..1
 };
 
-// Allocates nothing. A null wake.disc or a model that is not enabled gives no downwash.
+// Allocates nothing. A null wake.disc or a model that is not enabled gives no downwash. wake.disc must be the disc the
+// model was set up on (its points are held in that disc's hub axes); only its radius is read here.
 FuselageWakeAir fuselage_wake_air(const FuselageWakeModel& m, const RotorWakeAtTail& wake);
 
 // k(z) = 1 + z / sqrt(z^2 + R^2) for z >= 0 (1 above the disc: a point there is never covered).

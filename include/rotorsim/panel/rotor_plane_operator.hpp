@@ -43,6 +43,16 @@ bool wake_covers_point(const RotorDiscGrid& grid, double chi_rad, const Eigen::V
 // along the skewed column to the disc plane (negative outside the column; -infinity above the disc or at
 // chi -> 90 deg). wake_covers_point is this >= 0.
 double wake_edge_inset_m(const RotorDiscGrid& grid, double chi_rad, const Eigen::Vector3d& p_body_m);
+// The same in two parts, for points fixed in the body and tested every frame: the point in hub axes once (x
+// forward, y starboard, depth down the shaft, from the hub), then per frame only the column's shift d tan(chi).
+struct HubAxesPoint {
+  double x_m = 0.0, y_m = 0.0, depth_m = 0.0;
+};
+HubAxesPoint hub_axes_point(const RotorDiscGrid& grid, const Eigen::Vector3d& p_body_m);
+// tan(chi), +infinity where the column lies in the disc plane (cos chi < 1e-9).
+double wake_skew_tan(double chi_rad);
+// R - |(x + depth tan chi, y)|: -infinity above the disc (depth <= 0) or for an infinite tan_chi.
+double wake_edge_inset_m(const HubAxesPoint& p, double rotor_radius_m, double tan_chi);
 
 // Onset normal velocity of the wake downwash w (m/s, along shaft_down_body) on the covered panels.
 Eigen::VectorXd wake_onset_normal(const std::vector<Panel>& panels, const RotorDiscGrid& grid, double chi_rad,
