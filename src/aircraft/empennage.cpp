@@ -45,6 +45,11 @@ LiftingSurfaceModel make_lifting_surface(const LiftingSurfaceOptions& o) {
   return m;
 }
 
+double wake_edge_fraction(double inset_m, double h) {
+  const double s = std::clamp((inset_m + h) / (2.0 * h), 0.0, 1.0);
+  return s * s * (3.0 - 2.0 * s);
+}
+
 SurfaceLoads lifting_surface_loads(const LiftingSurfaceModel& m, const RigidBodyState& body,
                                    const Eigen::Vector3d& wind_body_m_s, const RotorWakeAtTail& wake,
                                    double density_kg_m3) {
@@ -52,10 +57,8 @@ SurfaceLoads lifting_surface_loads(const LiftingSurfaceModel& m, const RigidBody
   SurfaceLoads out;
   Eigen::Vector3d air = wind_body_m_s;  // air velocity at the surface, body axes
   if (wake.disc) {
-    const double h = o.wake_edge_half_width_m;
-    const double s = std::clamp((panel::wake_edge_inset_m(*wake.disc, wake.skew_rad, o.position_body_m) + h) / (2.0 * h),
-                                0.0, 1.0);
-    out.wake_fraction = s * s * (3.0 - 2.0 * s);
+    out.wake_fraction = wake_edge_fraction(panel::wake_edge_inset_m(*wake.disc, wake.skew_rad, o.position_body_m),
+                                           o.wake_edge_half_width_m);
     out.in_wake = out.wake_fraction > 0.0;
     if (out.in_wake) air += (out.wake_fraction * o.wake_factor * wake.mean_induced_m_s) * panel::shaft_down_body(*wake.disc);
   }

@@ -3,7 +3,6 @@
 
 #include "rotorsim/core/errors.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -50,12 +49,12 @@ FuselageWakeModel make_fuselage_wake(const FuselageWakeOptions& o, const panel::
 FuselageWakeAir fuselage_wake_air(const FuselageWakeModel& m, const RotorWakeAtTail& wake) {
   FuselageWakeAir out;
   if (!m.options.enabled || !wake.disc) return out;
-  const double h = m.options.edge_half_width_m, tan_chi = panel::wake_skew_tan(wake.skew_rad);
+  const double tan_chi = panel::wake_skew_tan(wake.skew_rad);
   double mean_factor = 0.0;  // sum of weight * fraction * k
   for (std::size_t i = 0; i < m.weight.size(); ++i) {
     // The points and the disc are the model's (set up on the aircraft's main disc); only the skew changes.
     const double inset = panel::wake_edge_inset_m(m.hub_point[i], wake.disc->rotor_radius_m, tan_chi);
-    const double s = std::clamp((inset + h) / (2.0 * h), 0.0, 1.0), fraction = s * s * (3.0 - 2.0 * s);
+    const double fraction = wake_edge_fraction(inset, m.options.edge_half_width_m);
     out.covered_fraction += m.weight[i] * fraction;
     mean_factor += m.weight[i] * fraction * m.wake_factor[i];
   }

@@ -66,6 +66,10 @@ struct SurfaceLoads {
   double wake_fraction = 0.0;  // 0 outside the column, 1 inside it, a smooth step across its edge
 };
 
+// The share of the wake's downwash at a point inset_m inside the column's edge (negative outside): the smoothstep
+// 3s^2 - 2s^3 of s = (inset + h) / 2h across the shear layer of half width h (see the top); 0 outside, 1 inside.
+double wake_edge_fraction(double inset_m, double half_width_m);
+
 SurfaceLoads lifting_surface_loads(const LiftingSurfaceModel& m, const RigidBodyState& body,
                                    const Eigen::Vector3d& wind_body_m_s, const RotorWakeAtTail& wake,
                                    double density_kg_m3);
