@@ -206,8 +206,17 @@ TEST(AircraftTrimValidation, HoverThrustAgainstTheWeightAndTheDownloads) {
   // The fuselage's download by hand (see above): the config's stations, the hub and the shaft by hand.
   const double R = m->rotor->options().radius_m, w_momentum = std::sqrt(T / (2.0 * m->rotor->options().density_kg_m3 * A));
   const Eigen::Vector3d hub(-0.0163, 0.0, -1.48), shaft_down(-std::sin(tilt), 0.0, std::cos(tilt));
+  // config/bo105.yaml's stations transcribed ([E]: x, z in m, plan-area weight in m^2; y = 0), so that the options'
+  // copy of the file is checked too.
+  const double stations[8][3] = {{2.43, -0.07, 1.06},  {1.36, -0.23, 1.15},  {0.29, -0.26, 1.15}, {-0.78, -0.26, 1.15},
+                                 {-1.85, -0.18, 1.03}, {-2.92, -0.18, 0.75}, {-3.99, -0.23, 0.48}, {-5.06, -0.26, 0.28}};
+  const auto& points = m->options().fuselage_wake.points;
+  ASSERT_EQ(points.size(), 8u);
   double k_mean = 0.0, weights = 0.0;
-  for (const aircraft::FuselageWakePoint& p : m->options().fuselage_wake.points) {
+  for (int j = 0; j < 8; ++j) {
+    const aircraft::FuselageWakePoint p{{stations[j][0], 0.0, stations[j][1]}, stations[j][2]};
+    EXPECT_EQ((points[static_cast<std::size_t>(j)].position_body_m - p.position_body_m).norm(), 0.0) << j;
+    EXPECT_EQ(points[static_cast<std::size_t>(j)].weight, p.weight) << j;
     const Eigen::Vector3d d = p.position_body_m - hub;
     const double z = d.dot(shaft_down), off_axis = (d - z * shaft_down).norm();
     const double s = std::clamp((R - off_axis + 0.25) / 0.5, 0.0, 1.0);
